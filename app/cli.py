@@ -1,0 +1,90 @@
+"""`biyon` (and `python -m app`): one tool, one subcommand per job.
+
+Exit codes: 0 done; 2 bad input (one line saying which value and what is allowed); 3 the simulation
+diverged; 130 interrupted. Nothing partial is ever left under an output's name.
+"""
+
+import argparse
+import sys
+
+from sim.settings import INTEGRATORS, ConfigError, help_table
+
+EXIT_BAD_INPUT = 2
+EXIT_DIVERGED = 3
+EXIT_INTERRUPTED = 130
+
+
+class UsageError(ConfigError):
+    """Bad command-line input outside the scene settings."""
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line instead of argparse's usage block
+        print(f"{self.prog}: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+
+
+SETTINGS_EPILOG = (
+    "settings (--set key=value; a TOML --config file takes the same keys; CLI beats file beats task preset):\n"
+    + help_table()
+)
+
+
+def add_scene_args(p, task_required=True):
+    p.add_argument("--task", help="handout task 1..8 (the preset whose constants every setting overrides)")
+    p.add_argument("--integrator", choices=INTEGRATORS, help="time-stepping method")
+    p.add_argument("--dt", help="time per frame, s (default 1/60)")
+    p.add_argument("--substeps", help="steps per frame: a whole number or auto")
+    p.add_argument("--precision", choices=("f32", "f64"), help="field precision (default f32)")
+    p.add_argument("--arch", choices=("auto", "cpu", "cuda", "vulkan"), help="Taichi backend (default auto)")
+    p.add_argument("--config", metavar="FILE", help="TOML file of settings")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="any setting, repeatable")
+
+
+def scene_config(args, default_task=None):
+    """Preset, then --config file, then --set, then the dedicated flags."""
+    from sim.presets import build, parse_sets, read_toml
+
+    settings = parse_sets(args.set)
+    for flag in ("integrator", "dt", "substeps", "precision", "arch"):
+        if getattr(args, flag, None) is not None:
+            settings[flag] = getattr(args, flag)
+    task = args.task
+    if task is None and args.config:
+        task = read_toml(args.config).get("task")
+    if task is None:
+        task = default_task
+    if task is None:
+        raise UsageError("--task is required (1..8) unless the --config file names one")
+    return build(str(task), file=args.config, settings=settings, task_wins=args.task is not None)
+
+
+def build_parser():
+    from . import trace
+
+    parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
+    for module in (trace,):
+        module.add_parser(sub)
+    return parser
+
+
+def main(argv=None):
+    from sim.run import Diverged
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not args.command:
+        parser.print_help()
+        return EXIT_BAD_INPUT
+    try:
+        return args.run(args) or 0
+    except ConfigError as exc:
+        print(f"biyon {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except Diverged as exc:
+        print(f"biyon {args.command}: {exc}; nothing written", file=sys.stderr)
+        return EXIT_DIVERGED
+    except KeyboardInterrupt:
+        print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
+        return EXIT_INTERRUPTED

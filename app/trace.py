@@ -1,0 +1,57 @@
+"""`biyon trace`: run a scene with no window and write its trajectory as .npz."""
+
+import argparse
+
+import numpy as np
+
+from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
+from .files import atomic_path, check_writable_folder
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "trace",
+        help="run a scene headless and write t, x, v, fixed, energy to .npz",
+        description="Run a scene with no window and write t (F+1,), x and v (F+1, P, D), fixed (P,) and "
+        "energy (F+1,) (kinetic + spring + gravity potential). Net knots are row-major, index i*nj + j.",
+        epilog=SETTINGS_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_scene_args(p)
+    p.add_argument("--frames", type=int, default=60, help="frames to run (default 60)")
+    p.add_argument("--out", required=True, metavar="FILE.npz", help="output file")
+    p.set_defaults(run=run)
+
+
+def record(scene, frames):
+    """Run `frames` frames; returns the arrays that trace writes."""
+    from sim.run import simulate
+
+    t, xs, vs, energy = [], [], [], []
+
+    def on_frame(sc):
+        x, v = sc.state()
+        t.append(sc.time)
+        xs.append(x)
+        vs.append(v)
+        energy.append(sc.energy())
+
+    simulate(scene, frames, on_frame)
+    return dict(t=np.array(t), x=np.stack(xs), v=np.stack(vs), fixed=scene.pinned(), energy=np.array(energy))
+
+
+def run(args):
+    from sim.scene import Scene
+
+    if args.frames < 0:
+        raise UsageError(f"--frames: {args.frames} must be >= 0")
+    problem = check_writable_folder(args.out)
+    if problem:
+        raise UsageError(problem)
+    cfg = scene_config(args)
+    data = record(Scene(cfg), args.frames)
+    with atomic_path(args.out) as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **data)
+    return 0
+

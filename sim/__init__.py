@@ -1,0 +1,11 @@
+"""biyon's physics: the handout's mass-spring tasks as Taichi scenes (no window code here)."""
+
+import os
+
+# Taichi prints a banner to stdout on import; machine-readable output never goes to stdout anyway.
+os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+
+from .presets import PRESETS, TASK_TITLES, build, parse_sets, preset
+from .settings import INTEGRATORS, Config, ConfigError
+
+__all__ = ["PRESETS", "TASK_TITLES", "build", "parse_sets", "preset", "INTEGRATORS", "Config", "ConfigError"]

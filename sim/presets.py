@@ -1,0 +1,91 @@
+"""The handout's tasks as named presets, each a complete Config with exactly the handout's constants.
+
+Layering: preset, then a TOML file, then command-line settings (each later one wins).
+"""
+
+from __future__ import annotations
+
+import sys
+
+from .settings import Config, ConfigError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+_BASE = Config()  # task 6: star chain, gravity, relative damper, semi-implicit Euler
+
+PRESETS = {
+    # Tasks 1-2 draw the star with every point free (the handout's screenshot shows all red).
+    "1": dict(motion="static", fixed=(), g=(0.0, 0.0), c=0.0),
+    "2": dict(motion="rotate", fixed=(), g=(0.0, 0.0), c=0.0),
+    # Task 3: only p0-p1 take part; the other four points are kept and drawn.
+    "3": dict(links=1, g=(0.0, 0.0), c=0.0),
+    "4": dict(g=(0.0, 0.0), c=0.0),
+    "5": dict(c=0.0),
+    "6": dict(),
+    "7": dict(integrator="heun-seed"),
+    # Task 8: the handout gives no constants; the spec's defaults (g scaled to a unit-spaced net).
+    "8": dict(scene="net", size=(10, 10), spacing=1.0, height=5.0, fixed="corners", g=(0.0, -9.8, 0.0)),
+}
+
+TASK_TITLES = {
+    "1": "Polyline and star",
+    "2": "Rotation",
+    "3": "One spring",
+    "4": "Chain",
+    "5": "Gravity",
+    "6": "Damper",
+    "7": "Heun (the handout's form)",
+    "8": "Cloth",
+}
+
+
+def preset(task) -> Config:
+    task = str(task)
+    if task not in PRESETS:
+        raise ConfigError(f"unknown task {task!r}; allowed: {', '.join(PRESETS)}")
+    import dataclasses
+
+    cfg = dataclasses.replace(_BASE, task=task, **PRESETS[task])
+    cfg.validate()
+    return cfg
+
+
+def read_toml(path) -> dict:
+    try:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    except FileNotFoundError:
+        raise ConfigError(f"config file {path!r} does not exist") from None
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise ConfigError(f"config file {path!r} is not valid TOML: {exc}") from None
+    return data
+
+
+def build(task="6", file=None, settings=None, task_wins=True) -> Config:
+    """Preset, overridden by the TOML file, overridden by `settings` (a dict of raw values).
+
+    A file's `task` picks the preset unless `task_wins` (a task given on the command line)."""
+    layers = {}
+    if file:
+        data = read_toml(file)
+        file_task = data.pop("task", None)
+        if file_task is not None and not task_wins:
+            task = str(file_task)
+        layers.update(data)
+    cfg = preset(task)
+    merged = {**layers, **(settings or {})}
+    return cfg.with_settings(merged) if merged else cfg
+
+
+def parse_sets(items) -> dict:
+    """`key=value` strings into a dict; a missing '=' is a ConfigError."""
+    out = {}
+    for item in items or ():
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--set {item!r} must be key=value")
+        out[key.strip()] = value.strip()
+    return out

@@ -1,0 +1,44 @@
+"""The one loop that drives a scene for a trace, a renderer, a window or a test: the viewer is passed in."""
+
+from __future__ import annotations
+
+from . import stability
+
+
+class Diverged(RuntimeError):
+    """The run blew up; str() is one line naming the method, dt and the stability estimate."""
+
+
+def divergence_message(scene, why):
+    cfg = scene.cfg
+    hw, lim = stability.margin(cfg, scene.substeps)
+    limit_text = "never stable without damping" if lim == stability.NEVER else f"this method's limit {lim:.3g}"
+    return (
+        f"diverged at t={scene.time:.4g} s (frame {scene.frame}): {why}; integrator {cfg.integrator}, "
+        f"dt={cfg.dt:.6g} s with {scene.substeps} substep(s) (h={scene.h:.4g} s); "
+        f"estimated h·ω_max = {hw:.3g} against {limit_text}"
+    )
+
+
+def check(scene):
+    """Raise Diverged if a coordinate is not finite or a spring is stretched past the limit."""
+    finite, stretch = scene.health()
+    if not finite:
+        raise Diverged(divergence_message(scene, "a coordinate became NaN/Inf"))
+    if stretch > scene.cfg.stretch_limit:
+        raise Diverged(
+            divergence_message(scene, f"a spring stretched {stretch:.3g}× its rest length "
+                                      f"(stretch_limit {scene.cfg.stretch_limit:g})")
+        )
+
+
+def simulate(scene, frames, on_frame=None, check_every=1):
+    """Advance `frames` frames; on_frame(scene) is called after the start state and after every frame."""
+    if on_frame:
+        on_frame(scene)
+    for f in range(frames):
+        scene.advance(1)
+        if (f + 1) % check_every == 0 or f + 1 == frames:
+            check(scene)
+        if on_frame:
+            on_frame(scene)

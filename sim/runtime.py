@@ -1,0 +1,60 @@
+"""Taichi start-up: one arch and one precision per process, chosen explicitly.
+
+`ti.gpu` on a machine without a GPU silently picks software Vulkan (many times slower than the CPU backend),
+so auto means CUDA when a driver is present, else the CPU.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import taichi as ti
+
+from .settings import ConfigError
+
+_state = {"arch": None, "precision": None}
+
+
+def cuda_present() -> bool:
+    try:
+        ctypes.CDLL("libcuda.so.1")
+    except OSError:
+        return False
+    return True
+
+
+def resolve_arch(name: str) -> str:
+    if name == "auto":
+        return "cuda" if cuda_present() else "cpu"
+    return name
+
+
+def init(arch: str = "auto", precision: str = "f32") -> str:
+    """Initialise Taichi once; a second call must ask for the same precision. Returns the arch used."""
+    arch = resolve_arch(arch)
+    if _state["arch"] is not None:
+        if precision != _state["precision"]:
+            raise ConfigError(
+                f"setting precision: {precision!r} differs from this process's {_state['precision']!r}; "
+                "Taichi allows one precision per process"
+            )
+        return _state["arch"]
+    fp = ti.f64 if precision == "f64" else ti.f32
+    ti.init(arch=getattr(ti, arch), default_fp=fp, log_level=ti.WARN, offline_cache=True)
+    _state.update(arch=arch, precision=precision)
+    return arch
+
+
+def real():
+    """The float type of this process's fields."""
+    return ti.f64 if _state["precision"] == "f64" else ti.f32
+
+
+def np_real():
+    import numpy as np
+
+    return np.float64 if _state["precision"] == "f64" else np.float32
+
+
+def current():
+    return dict(_state)

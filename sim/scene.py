@@ -1,0 +1,224 @@
+"""A scene: Taichi fields for the knots and the kernels that advance them.
+
+The config's switches (topology, damper, gravity, integrator) are read with ti.static, so a scene compiles
+only what it models; the constants k, c, m, g live in 0-D fields so that sliders need no recompile.
+Small scenes run a whole frame of substeps in one serial kernel launch (thread wake-up costs more than the
+work); large ones launch one parallel kernel per substep.
+"""
+
+
+import math
+
+import numpy as np
+import taichi as ti
+
+from . import forces, integrators, runtime, stability, topology
+from .integrators import STAGES, update
+
+FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
+
+
+@ti.data_oriented
+class Scene:
+    def __init__(self, cfg, fused=None):
+        runtime.init(cfg.arch, cfg.precision)
+        self.cfg = cfg
+        self.method = cfg.integrator
+        self.n, self.active, dim = cfg.knots, cfg.active, cfg.dim
+        real = runtime.real()
+        self.x = ti.Vector.field(dim, real, self.n)  # position (world units)
+        self.v = ti.Vector.field(dim, real, self.n)  # velocity (units/s)
+        self.a = ti.Vector.field(dim, real, self.n)  # acceleration at the current stage state
+        self.pin = ti.field(ti.i32, self.n)  # 1 fixed, 2 held by the mouse: either keeps the knot still
+        if STAGES[self.method] > 1:
+            self.xs = ti.Vector.field(dim, real, self.n)  # stage state: position
+            self.vs = ti.Vector.field(dim, real, self.n)  # stage state: velocity
+            self.xa = ti.Vector.field(dim, real, self.n)  # weighted sum of stage slopes of x
+            self.va = ti.Vector.field(dim, real, self.n)  # weighted sum of stage slopes of v
+        later = STAGES[self.method] - 1
+        self.X = (self.x,) + (self.xs,) * later if later else (self.x,)  # what stage s reads, by s
+        self.V = (self.v,) + (self.vs,) * later if later else (self.v,)
+        self.k = ti.field(real, ())  # stiffness
+        self.c = ti.field(real, ())  # damper coefficient
+        self.m = ti.field(real, ())  # knot mass
+        self.l0 = ti.field(real, ())  # polyline rest length
+        self.g = ti.Vector.field(dim, real, ())  # gravity
+        self.sums = ti.field(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
+        self.bad = ti.field(ti.i32, ())  # a non-finite coordinate was seen
+
+        self.net = cfg.scene == "net"
+        self.ni, self.nj = cfg.size if self.net else (1, self.n)
+        self.stencil = topology.full_stencil(cfg) if self.net else []
+        self.half = topology.half_stencil(cfg) if self.net else []
+        self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
+        on_cpu = runtime.current()["arch"] == "cpu"
+        self.fused = (on_cpu and self.n <= FUSE_MAX_KNOTS) if fused is None else fused
+        self.substeps = stability.auto_substeps(cfg) if cfg.substeps == "auto" else cfg.substeps
+        self.time = 0.0
+        self.frame = 0
+        self.set_params()
+        self.reset()
+
+    # ---- host-side API -------------------------------------------------------------------------------
+    def set_params(self, k=None, c=None, m=None, g=None, l0=None):
+        cfg = self.cfg
+        self.k[None] = cfg.k if k is None else k
+        self.c[None] = cfg.c if c is None else c
+        self.m[None] = cfg.m if m is None else m
+        self.l0[None] = cfg.l0 if l0 is None else l0
+        self.g[None] = list(cfg.g if g is None else g)
+
+    def reset(self):
+        self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)))
+        pin = np.zeros(self.n, np.int32)
+        pin[list(self.cfg.fixed_indices)] = 1
+        self.pin.from_numpy(pin)
+        self.time, self.frame = 0.0, 0
+
+    def set_state(self, x, v):
+        dtype = runtime.np_real()
+        self.x.from_numpy(np.ascontiguousarray(x, dtype=dtype))
+        self.v.from_numpy(np.ascontiguousarray(v, dtype=dtype))
+
+    def state(self):
+        return self.x.to_numpy(), self.v.to_numpy()
+
+    def pinned(self):
+        return self.pin.to_numpy() != 0
+
+    def set_pin(self, i, value):
+        """value: 0 free, 1 fixed, 2 held; a pinned knot's velocity is zeroed."""
+        self.pin[i] = value
+        if value:
+            self.v[i] = [0.0] * self.cfg.dim
+
+    @property
+    def h(self):
+        return self.cfg.dt / self.substeps
+
+    def advance(self, frames=1):
+        """Advance whole frames of dt (each `substeps` steps of h)."""
+        motion = self.cfg.motion
+        for _ in range(frames):
+            if motion == "physics":
+                if self.fused:
+                    self._frame_fused(self.substeps, self.h)
+                else:
+                    for _ in range(self.substeps):
+                        self._substep(self.h)
+            elif motion == "rotate":
+                angle = 2.0 * math.pi * self.cfg.turns * self.h
+                self._rotate(self.substeps, math.cos(angle), math.sin(angle))
+            self.frame += 1
+            self.time = self.frame * self.cfg.dt
+
+    def accel(self):
+        """Acceleration of every active knot at the current state (pinned knots: 0)."""
+        self._eval_all()
+        return self.a.to_numpy()
+
+    def energy(self):
+        """Kinetic + spring + gravity potential energy of the active knots."""
+        self._measure()
+        s = self.sums.to_numpy()
+        return float(s[0] + s[1] + s[2])
+
+    def health(self):
+        """(all coordinates finite, largest spring length / rest length)."""
+        self._measure()
+        return self.bad[None] == 0, float(self.sums[3])
+
+    # ---- kernels -------------------------------------------------------------------------------------
+    @ti.func
+    def _force(self, i, s: ti.template()):
+        """Sum of spring forces on knot i at stage s's state, gathered from its own neighbours."""
+        X, V = ti.static(self.X[s], self.V[s])
+        k, c = self.k[None], self.c[None]
+        f = X[i] * 0
+        if ti.static(self.net):
+            r, q = i // self.nj, i % self.nj
+            for o in ti.static(self.stencil):
+                rr, qq = r + o[0], q + o[1]
+                if 0 <= rr < self.ni and 0 <= qq < self.nj:
+                    j = rr * self.nj + qq
+                    f += forces.spring(X[i] - X[j], V[i] - V[j], k, o[2], c, self.damped, self.axial)
+        else:
+            rest = self.l0[None]
+            if i >= 1:
+                f += forces.spring(X[i] - X[i - 1], V[i] - V[i - 1], k, rest, c, self.damped, self.axial)
+            if i + 1 < self.active:
+                f += forces.spring(X[i] - X[i + 1], V[i] - V[i + 1], k, rest, c, self.damped, self.axial)
+        return f
+
+    @ti.func
+    def _eval(self, i, s: ti.template()):
+        a = self.x[i] * 0
+        if self.pin[i] == 0:
+            a = self._force(i, s) / self.m[None]
+            if ti.static(self.gravity):
+                a += self.g[None]
+        self.a[i] = a
+
+    @ti.kernel
+    def _eval_all(self):
+        for i in range(self.active):
+            self._eval(i, 0)
+
+    @ti.kernel
+    def _frame_fused(self, nsub: ti.i32, h: float):
+        ti.loop_config(serialize=True)
+        for _ in range(nsub):
+            for s in ti.static(range(STAGES[self.method])):
+                for i in range(self.active):
+                    self._eval(i, s)
+                for i in range(self.active):
+                    update(self, i, s, h)
+
+    @ti.kernel
+    def _substep(self, h: float):
+        for s in ti.static(range(STAGES[self.method])):
+            for i in range(self.active):
+                self._eval(i, s)
+            for i in range(self.active):
+                update(self, i, s, h)
+
+    @ti.kernel
+    def _rotate(self, nsub: ti.i32, cs: float, sn: float):
+        # The handout's precomputed matrix, applied to the previous state each step (clockwise, y up).
+        ti.loop_config(serialize=True)
+        for _ in range(nsub):
+            for i in range(self.n):
+                if self.pin[i] == 0:
+                    p = self.x[i]
+                    self.x[i] = [cs * p[0] + sn * p[1], -sn * p[0] + cs * p[1]]
+
+    @ti.func
+    def _spring_energy(self, i, j, rest):
+        d = self.x[i] - self.x[j]
+        length = d.norm()
+        ti.atomic_add(self.sums[1], 0.5 * self.k[None] * (length - rest) ** 2)
+        ti.atomic_max(self.sums[3], length / rest)
+
+    @ti.kernel
+    def _measure(self):
+        for q in range(4):
+            self.sums[q] = 0.0
+        self.bad[None] = 0
+        for i in range(self.n):
+            for d in ti.static(range(self.cfg.dim)):
+                if not (ti.abs(self.x[i][d]) < ti.math.inf and ti.abs(self.v[i][d]) < ti.math.inf):
+                    self.bad[None] = 1
+        for i in range(self.active):
+            m = self.m[None]
+            ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
+            if ti.static(self.gravity):
+                ti.atomic_add(self.sums[2], -m * self.g[None].dot(self.x[i]))
+            if ti.static(self.net):
+                r, q = i // self.nj, i % self.nj
+                for o in ti.static(self.half):
+                    rr, qq = r + o[0], q + o[1]
+                    if 0 <= rr < self.ni and 0 <= qq < self.nj:
+                        self._spring_energy(i, rr * self.nj + qq, o[2])
+            else:
+                if i + 1 < self.active:
+                    self._spring_energy(i, i + 1, self.l0[None])
