@@ -54,4 +54,3 @@ def run(args):
         with open(tmp, "wb") as fh:
             np.savez(fh, **data)
     return 0
-

@@ -10,15 +10,15 @@ from __future__ import annotations
 import numpy as np
 
 
-def _rk(x, v, accel, h, c, b):
-    """Explicit Runge-Kutta with a diagonal Butcher tableau (c: stage offsets, b: weights)."""
+def _rk(x, v, accel, h, offsets, weights):
+    """Explicit Runge-Kutta whose stage i+1 starts from stage i's slope (offsets[i]: its fraction of h)."""
     dx, dv = np.zeros_like(x), np.zeros_like(v)
-    xs, vs = x, v
-    for ci, bi in zip(c, b):
-        if ci is not None:  # stage state from the previous stage's slope
-            xs, vs = x + ci * h * slope_x, v + ci * h * slope_v
-        slope_x, slope_v = vs, accel(xs, vs)
-        dx, dv = dx + bi * slope_x, dv + bi * slope_v
+    sx, sv = v, accel(x, v)  # stage 0's slope
+    for i, w in enumerate(weights):
+        dx, dv = dx + w * sx, dv + w * sv
+        if i < len(offsets):
+            xs, vs = x + offsets[i] * h * sx, v + offsets[i] * h * sv
+            sx, sv = vs, accel(xs, vs)
     return x + h * dx, v + h * dv
 
 
@@ -33,11 +33,11 @@ def step(method, x, v, accel, h, pinned=None):
         vn = v + h * accel(x, v)
         xn = x + 0.5 * h * (v + vn)
     elif method == "heun":
-        xn, vn = _rk(x, v, accel, h, (None, 1.0), (0.5, 0.5))
+        xn, vn = _rk(x, v, accel, h, (1.0,), (0.5, 0.5))
     elif method == "midpoint":
-        xn, vn = _rk(x, v, accel, h, (None, 0.5), (0.0, 1.0))
+        xn, vn = _rk(x, v, accel, h, (0.5,), (0.0, 1.0))
     elif method == "rk4":
-        xn, vn = _rk(x, v, accel, h, (None, 0.5, 0.5, 1.0), (1 / 6, 1 / 3, 1 / 3, 1 / 6))
+        xn, vn = _rk(x, v, accel, h, (0.5, 0.5, 1.0), (1 / 6, 1 / 3, 1 / 3, 1 / 6))
     else:
         raise ValueError(f"unknown integrator {method!r}")
     if pinned is not None and np.any(pinned):

@@ -27,8 +27,9 @@ def check(scene):
         raise Diverged(divergence_message(scene, "a coordinate became NaN/Inf"))
     if stretch > scene.cfg.stretch_limit:
         raise Diverged(
-            divergence_message(scene, f"a spring stretched {stretch:.3g}× its rest length "
-                                      f"(stretch_limit {scene.cfg.stretch_limit:g})")
+            divergence_message(
+                scene, f"a spring stretched {stretch:.3g}× its rest length (stretch_limit {scene.cfg.stretch_limit:g})"
+            )
         )
 
 

@@ -6,13 +6,12 @@ Small scenes run a whole frame of substeps in one serial kernel launch (thread w
 work); large ones launch one parallel kernel per substep.
 """
 
-
 import math
 
 import numpy as np
 import taichi as ti
 
-from . import forces, integrators, runtime, stability, topology
+from . import forces, runtime, stability, topology
 from .integrators import STAGES, update
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep

@@ -99,7 +99,8 @@ def _springs(name, raw):
     kinds = tuple(_str(name, s) for s in _items(raw))
     for kind in kinds:
         if kind not in SPRING_KINDS:
-            raise ConfigError(f"setting {name}: {kind!r} is not a spring kind; allowed: {', '.join(SPRING_KINDS)}, none")
+            allowed = ", ".join(SPRING_KINDS)
+            raise ConfigError(f"setting {name}: {kind!r} is not a spring kind; allowed: {allowed}, none")
     return tuple(k for k in SPRING_KINDS if k in kinds)  # canonical order
 
 
@@ -120,19 +121,33 @@ SETTINGS = {
     s.name: s
     for s in (
         _s("scene", _str, "", "what the knots form", ("polyline", "net")),
-        _s("motion", _str, "", "static: drawn only (task 1); rotate: the handout's matrix (task 2); physics",
-           ("static", "rotate", "physics")),
+        _s(
+            "motion",
+            _str,
+            "",
+            "static: drawn only (task 1); rotate: the handout's matrix (task 2); physics",
+            ("static", "rotate", "physics"),
+        ),
         _s("points", _points, "world units", "polyline start positions, points=x,y;x,y;..."),
-        _s("links", _int, "", "polyline springs from point 0 (-1: every segment; task 3: 1); "
-           "points past the last spring stay put"),
+        _s(
+            "links",
+            _int,
+            "",
+            "polyline springs from point 0 (-1: every segment; task 3: 1); points past the last spring stay put",
+        ),
         _s("size", _size, "knots", "net size N or ROWSxCOLS (2..1024 each)"),
         _s("spacing", _float, "world units", "net spacing h; rest lengths h, sqrt(2)h, 2h follow it"),
         _s("height", _float, "world units", "net start height y"),
         _s("fixed", _indices, "knot indices", "pinned knots: i,j,... | none | corners (net, row-major i*nj+j)"),
         _s("k", _float, "N/unit", "spring stiffness (>= 0)"),
         _s("c", _float, "N·s/unit", "damper coefficient (>= 0; 0 compiles no damper)"),
-        _s("damper", _str, "", "relative: the handout's c(v1-v0); axial: projected on the spring",
-           ("relative", "axial")),
+        _s(
+            "damper",
+            _str,
+            "",
+            "relative: the handout's c(v1-v0); axial: projected on the spring",
+            ("relative", "axial"),
+        ),
         _s("m", _float, "mass units", "mass of every knot (> 0)"),
         _s("l0", _float, "world units", "polyline rest length (> 0)"),
         _s("g", _vec, "units/s²", "gravity vector, comma-separated (all zero compiles no gravity)"),
