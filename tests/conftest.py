@@ -1,0 +1,38 @@
+"""Tests run Taichi in f64 on the CPU in this process (one precision per process); f32 runs go through the
+CLI in a child process."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+
+from sim import build, runtime  # noqa: E402
+
+runtime.init("cpu", "f64")
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def scene(task, **settings):
+    """A scene of `task` with settings overridden (values as strings or numbers), f64 on the CPU."""
+    from sim.scene import Scene
+
+    raw = {k: v for k, v in settings.items()}
+    raw.update(precision="f64", arch="cpu")
+    return Scene(build(str(task), settings=raw))
+
+
+def biyon(*args, timeout=300):
+    """Run the CLI in a child process; returns CompletedProcess with text stdout/stderr."""
+    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+    return subprocess.run(
+        [sys.executable, "-m", "app", *args], cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout
+    )
+
+
+@pytest.fixture
+def make_scene():
+    return scene

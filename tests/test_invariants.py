@@ -1,0 +1,95 @@
+"""Properties every scene keeps: pinned knots stay put, internal forces cancel, l = 0 stays finite."""
+
+import numpy as np
+import pytest
+from conftest import scene
+
+from sim import INTEGRATORS, ConfigError, build
+
+RNG = np.random.default_rng(3)
+
+
+@pytest.mark.parametrize("method", INTEGRATORS)
+def test_fixed_knots_never_move(method):
+    sc = scene(8, integrator=method, substeps=4, fixed="0,9,45,90,99")
+    start = sc.state()[0]
+    sc.advance(90)
+    x, v = sc.state()
+    pins = [0, 9, 45, 90, 99]
+    assert np.array_equal(x[pins], start[pins])
+    assert np.all(v[pins] == 0.0)
+    assert np.abs(x - start).max() > 0.1  # the rest did move
+
+
+def test_held_knot_zero_velocity_and_release():
+    sc = scene(6)
+    sc.advance(10)
+    sc.set_pin(3, 2)  # held by the mouse
+    x_held = sc.state()[0][3].copy()
+    sc.advance(10)
+    x, v = sc.state()
+    assert np.array_equal(x[3], x_held) and np.all(v[3] == 0.0)
+    sc.set_pin(3, 0)
+    sc.advance(5)
+    assert np.abs(sc.state()[0][3] - x_held).max() > 0.0
+
+
+@pytest.mark.parametrize("task,settings", [(8, dict(size="6x7", springs="structural,shear,bending")), (4, {})])
+def test_internal_forces_sum_to_zero(task, settings):
+    sc = scene(task, fixed="none", g="0,0,0" if task == 8 else "0,0", c=3.0, **settings)
+    x0, _ = sc.state()
+    sc.set_state(x0 + RNG.normal(0, 0.3, x0.shape), RNG.normal(0, 1, x0.shape))
+    total = sc.accel().sum(axis=0)
+    assert np.abs(total).max() < 1e-9
+    assert np.abs(sc.accel()).max() > 1.0  # and there were forces to cancel
+
+
+@pytest.mark.parametrize("method", INTEGRATORS)
+def test_coincident_knots_stay_finite(method):
+    sc = scene(6, integrator=method)
+    x, v = sc.state()
+    x[2] = x[1]  # dragged on top of its neighbour
+    x[3] = x[1]
+    sc.set_state(x, v)
+    assert np.all(np.isfinite(sc.accel()))
+    sc.advance(5)
+    assert np.all(np.isfinite(sc.state()[0]))
+
+
+def test_scene_compiles_only_what_it_models():
+    assert not scene(4).gravity and not scene(4).damped
+    sc = scene(6)
+    assert sc.gravity and sc.damped and not sc.net
+    net = scene(8, springs="structural")
+    assert {abs(o[0]) + abs(o[1]) for o in net.stencil} == {1}
+
+
+def test_energy_decreases_with_damper_and_is_conserved_by_rk4_without():
+    damped = scene(6, points="0,0;0,50")
+    e0 = damped.energy()
+    damped.advance(60)
+    assert damped.energy() < e0
+    free = scene(3, points="0,0;0,50", integrator="rk4", substeps=8)
+    e0 = free.energy()
+    free.advance(120)
+    assert free.energy() == pytest.approx(e0, rel=1e-4)
+
+
+def test_config_layers(tmp_path):
+    path = tmp_path / "c.toml"
+    path.write_text('task = 4\nk = 100\ng = [0, -5]\nintegrator = "rk4"\n')
+    cfg = build("6", file=str(path), settings={"k": "200"}, task_wins=False)
+    assert cfg.task == "4" and cfg.k == 200.0 and cfg.g == (0.0, -5.0) and cfg.integrator == "rk4"
+    assert cfg.c == 0.0  # task 4 preset
+    with pytest.raises(ConfigError, match="unknown setting 'kk'"):
+        build("6", settings={"kk": "1"})
+
+
+def test_auto_substeps_stay_inside_the_limit():
+    from sim import stability
+
+    for method in ("semi-implicit-euler", "rk4", "explicit-euler"):
+        cfg = build("8", settings={"k": "1e4", "integrator": method, "substeps": "auto"})
+        n = stability.auto_substeps(cfg)
+        hw, lim = stability.margin(cfg, n)
+        assert hw <= lim and (n == 1 or stability.margin(cfg, n - 1)[0] > 0.9 * lim)
