@@ -5,13 +5,22 @@ diverged; 130 interrupted. Nothing partial is ever left under an output's name.
 """
 
 import argparse
+import signal
 import sys
 
 from sim.settings import INTEGRATORS, ConfigError, help_table
 
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
-EXIT_INTERRUPTED = 130
+EXIT_INTERRUPTED = 130  # Ctrl-C; a kill (SIGTERM) exits 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, turned into an exception so that temporary files are cleaned up on the way out."""
+
+
+def _on_sigterm(signum, frame):
+    raise Terminated()
 
 
 class UsageError(ConfigError):
@@ -60,11 +69,11 @@ def scene_config(args, default_task=None):
 
 
 def build_parser():
-    from . import trace
+    from . import render, trace
 
     parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
-    for module in (trace,):
+    for module in (trace, render):
         module.add_parser(sub)
     return parser
 
@@ -74,6 +83,7 @@ def main(argv=None):
 
     parser = build_parser()
     args = parser.parse_args(argv)
+    signal.signal(signal.SIGTERM, _on_sigterm)
     if not args.command:
         parser.print_help()
         return EXIT_BAD_INPUT
@@ -85,6 +95,6 @@ def main(argv=None):
     except Diverged as exc:
         print(f"biyon {args.command}: {exc}; nothing written", file=sys.stderr)
         return EXIT_DIVERGED
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        return 143 if isinstance(exc, Terminated) else EXIT_INTERRUPTED

@@ -1,0 +1,135 @@
+"""Drawing a scene with Taichi GGUI, the same whether a window shows it or not.
+
+The original helpers' look: white background, black lines between structural neighbours, knots as 7-px
+marks, red free and blue fixed. 2D draws on the canvas; 3D draws in a GGUI scene with the helper's camera.
+Vertex buffers are filled by kernels straight from the scene's fields (no NumPy round trip per frame).
+"""
+
+import contextlib
+import os
+import sys
+
+import numpy as np
+import taichi as ti
+
+from sim import topology
+
+from .view import View3D
+
+WHITE, BLACK = (1.0, 1.0, 1.0), (0.0, 0.0, 0.0)
+RED, BLUE = (0.9, 0.05, 0.05), (0.05, 0.2, 0.95)
+KNOT_PX = 7.0
+
+
+def open_window(title, size, show=True):
+    """A GGUI window, or a RuntimeError naming the system packages when Vulkan is missing.
+
+    The native layer's own messages (lavapipe's conformance warning, "RHI Error: ...") are kept off the
+    terminal: the one line raised here says what to do."""
+    try:
+        with _quiet_stderr():
+            return ti.ui.Window(title, size, show_window=show, vsync=show)
+    except Exception as exc:  # GGUI raises RuntimeError (sometimes others) without Vulkan
+        raise RuntimeError(
+            "no usable Vulkan for Taichi GGUI; on Debian/Ubuntu install: "
+            "sudo apt-get install mesa-vulkan-drivers libvulkan1 (and xvfb for a window without a screen)"
+        ) from exc
+
+
+@contextlib.contextmanager
+def _quiet_stderr():
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with open(os.devnull, "w") as null:
+        os.dup2(null.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+
+
+@ti.data_oriented
+class Drawing:
+    """Draws `knots` (anything with fields x, pin and a cfg) into a window with `view` (View2D or View3D)."""
+
+    def __init__(self, knots, view, line_color=BLACK):
+        self.knots, self.view, self.cfg = knots, view, knots.cfg
+        n, self.dim = self.cfg.knots, self.cfg.dim
+        self.line_color = line_color
+        pairs = topology.structural_lines(self.cfg).astype(np.int32).ravel()
+        self.indices = ti.field(ti.i32, max(len(pairs), 2))
+        if len(pairs):
+            self.indices.from_numpy(pairs)
+        self.has_lines = len(pairs) > 0
+        self.rot = ti.Matrix.field(3, 3, ti.f32, ())  # the 3D view's rotation
+        if self.dim == 2:
+            self.verts = ti.Vector.field(2, ti.f32, n)  # canvas coordinates [0, 1]²
+            # Two triangles per knot, free knots first, then fixed ones on top (the star's closing point lies
+            # on point 0): each pass collapses the other kind's squares to a point.
+            self.squares = ti.Vector.field(2, ti.f32, 12 * n)
+            self.square_colors = ti.Vector.field(3, ti.f32, 12 * n)
+        else:
+            self.verts = ti.Vector.field(3, ti.f32, n)  # rotated world positions
+            self.colors = ti.Vector.field(3, ti.f32, n)
+            self.camera = ti.ui.Camera()
+
+    @ti.kernel
+    def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
+        for i in self.verts:
+            p = self.knots.x[i]
+            c = ti.Vector([p[0] * sx + ox, p[1] * sy + oy], ti.f32)
+            self.verts[i] = c
+            fixed = self.knots.pin[i] != 0
+            for layer in ti.static(range(2)):  # 0: free (red), 1: fixed (blue)
+                base = 6 * (layer * self.cfg.knots + i)
+                show = ti.static(1.0) if fixed == (layer == 1) else ti.static(0.0)
+                for t in ti.static(range(6)):
+                    corner = ti.static(((-1, -1), (1, -1), (1, 1), (-1, -1), (1, 1), (-1, 1))[t])
+                    self.squares[base + t] = c + show * ti.Vector([corner[0] * hx, corner[1] * hy])
+                    self.square_colors[base + t] = ti.Vector(BLUE if layer else RED)
+
+    @ti.kernel
+    def _fill3d(self):
+        for i in self.verts:
+            self.verts[i] = self.rot[None] @ ti.cast(self.knots.x[i], ti.f32)
+            self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
+
+    def draw(self, window):
+        canvas = window.get_canvas()
+        canvas.set_background_color(WHITE)
+        v = self.view
+        if self.dim == 2:
+            w, h = v.width, v.height
+            self._fill2d(v.scale / w, v.scale / h, 0.5, 0.5, KNOT_PX / 2 / w, KNOT_PX / 2 / h)
+            if self.has_lines:
+                canvas.lines(self.verts, width=1.2 / h, indices=self.indices, color=self.line_color)
+            canvas.triangles(self.squares, per_vertex_color=self.square_colors)
+            return
+        self.rot[None] = v.rot.astype(np.float32)
+        self._fill3d()
+        scene = window.get_scene()
+        self.camera.position(*v.eye)
+        self.camera.lookat(*v.target)
+        self.camera.up(*v.up)
+        self.camera.fov(v.fov)
+        scene.set_camera(self.camera)
+        scene.ambient_light(WHITE)  # flat colours, as the helper's unlit GL points and lines
+        scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)
+        depth = float(np.linalg.norm(np.asarray(v.eye) - np.asarray(v.target)))
+        scene.particles(self.verts, radius=_radius_for_pixels(v, KNOT_PX, depth), per_vertex_color=self.colors)
+        canvas.scene(scene)
+
+
+def _radius_for_pixels(view: View3D, px, depth):
+    """World radius that covers about `px` pixels across at camera distance `depth`."""
+    import math
+
+    per_unit = view.height / (2 * depth * math.tan(math.radians(view.fov) / 2))
+    return 0.5 * px / per_unit
+
+
+def frame_rgb(window):
+    """The window's current image as (H, W, 3) uint8, top row first (read each frame once)."""
+    img = window.get_image_buffer_as_numpy()  # (W, H, 4) float, y up
+    return (np.clip(img[:, ::-1, :3], 0, 1) * 255 + 0.5).astype(np.uint8).transpose(1, 0, 2)

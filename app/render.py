@@ -1,0 +1,157 @@
+"""`biyon render`: frames and looping GIFs of any task with no display (GGUI with show_window=False).
+
+The scene advances with the live view's dt per frame; GIF frames are strided so that a GIF never asks for more
+than 50 fps, and each GIF frame lasts the simulated time it spans (it plays in real time).
+"""
+
+import argparse
+import math
+import os
+import shutil
+import sys
+import time
+
+from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
+from .files import atomic_path
+
+MAX_GIF_FPS = 50
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "render",
+        help="render tasks headless to GIFs (and PNG frames)",
+        description="Render a task (or all) headless: DIR/taskN.gif, and with --png DIR/taskN/frame_NNNN.png.",
+        epilog=SETTINGS_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_scene_args(p)
+    p.add_argument("--all", action="store_true", help="every handout task, 1..8")
+    p.add_argument("--frames", type=int, default=180, help="simulated frames per task (default 180 = 3 s)")
+    p.add_argument("--fps", type=float, default=30.0, help="GIF frame rate, at most 50 (default 30)")
+    p.add_argument("--size", default="640x480", help="image size WxH (default 640x480)")
+    p.add_argument("--png", action="store_true", help="also write every GIF frame as PNG")
+    p.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
+    p.set_defaults(run=run)
+
+
+def parse_size(text):
+    try:
+        w, h = (int(s) for s in text.lower().split("x"))
+    except ValueError:
+        raise UsageError(f"--size: {text!r} must be WxH, e.g. 640x480") from None
+    if not (16 <= w <= 4096 and 16 <= h <= 4096):
+        raise UsageError(f"--size: {text!r} must be 16..4096 pixels each way")
+    return w, h
+
+
+def stride_for(fps, dt):
+    """Simulated frames per GIF frame: as close to `fps` as possible, never above MAX_GIF_FPS."""
+    return max(1, math.ceil(1.0 / (min(fps, MAX_GIF_FPS) * dt) - 1e-9))
+
+
+def render_task(cfg, frames, fps, size, window, progress=None):
+    """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
+    from sim.run import check
+    from sim.scene import Scene
+
+    from .draw import Drawing, frame_rgb
+    from .view import view_for
+
+    scene = Scene(cfg)
+    drawing = Drawing(scene, view_for(cfg, size))
+    stride = stride_for(fps, cfg.dt)
+    images = []
+    for f in range(frames + 1):
+        if f:
+            scene.advance(1)
+            check(scene)
+        if f % stride == 0:
+            drawing.draw(window)
+            images.append(frame_rgb(window))
+        if progress:
+            progress(1)
+    return images, 1000.0 * stride * cfg.dt
+
+
+def write_gif(path, images, duration_ms):
+    import imageio.v3 as iio
+
+    with atomic_path(path) as tmp:
+        iio.imwrite(tmp, images, extension=".gif", duration=duration_ms, loop=0)
+
+
+def write_pngs(folder, images):
+    """All frames into a temporary folder, then renamed into place: never a partial set."""
+    import imageio.v3 as iio
+
+    parent = os.path.dirname(os.path.abspath(folder))
+    tmp = os.path.join(parent, f".{os.path.basename(folder)}.partial")
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    try:
+        for i, img in enumerate(images):
+            iio.imwrite(os.path.join(tmp, f"frame_{i:04d}.png"), img)
+        shutil.rmtree(folder, ignore_errors=True)
+        os.replace(tmp, folder)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def run(args):
+    from sim.presets import PRESETS
+
+    from .draw import open_window
+
+    if args.frames < 0:
+        raise UsageError(f"--frames: {args.frames} must be >= 0")
+    if not (args.fps > 0 and math.isfinite(args.fps)):
+        raise UsageError(f"--fps: {args.fps} must be > 0 (GIFs are capped at {MAX_GIF_FPS})")
+    size = parse_size(args.size)
+    if args.all == (args.task is not None):
+        raise UsageError("give exactly one of --task N and --all")
+    tasks = list(PRESETS) if args.all else [args.task]
+    configs = []
+    for task in tasks:
+        args.task = task
+        configs.append(scene_config(args))
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise UsageError(f"--out: {args.out!r} is a file, not a folder")
+    try:
+        window = open_window("biyon render", size, show=False)
+    except RuntimeError as exc:
+        raise UsageError(str(exc)) from None
+
+    start = time.perf_counter()
+    results = _render_all(configs, args, size, window)
+    os.makedirs(args.out, exist_ok=True)
+    for cfg, (images, duration) in zip(configs, results, strict=True):
+        write_gif(os.path.join(args.out, f"task{cfg.task}.gif"), images, duration)
+        if args.png:
+            write_pngs(os.path.join(args.out, f"task{cfg.task}"), images)
+    frames = sum(len(images) for images, _ in results)
+    names = ", ".join(f"task{c.task}.gif" for c in configs)
+    print(
+        f"biyon render: {frames} frames of {len(configs)} task(s) in {time.perf_counter() - start:.1f} s "
+        f"-> {args.out}/ ({names})",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _render_all(configs, args, size, window):
+    """Render every config before writing anything, so a divergence leaves nothing half done."""
+    total = len(configs) * (args.frames + 1)
+    results = []
+    if sys.stderr.isatty():
+        from rich.progress import Progress
+
+        with Progress(transient=True) as bar:
+            job = bar.add_task("rendering", total=total)
+            for cfg in configs:
+                bar.update(job, description=f"task {cfg.task}")
+                results.append(render_task(cfg, args.frames, args.fps, size, window, lambda n: bar.advance(job, n)))
+    else:
+        results = [render_task(cfg, args.frames, args.fps, size, window) for cfg in configs]
+    return results

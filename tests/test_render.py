@@ -1,0 +1,169 @@
+"""The drawing layer and `biyon render`: pixels where the helpers' mappings put them, frames that move when
+the task moves, GIFs written whole."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import biyon, scene
+
+from sim.settings import STAR
+
+
+@pytest.fixture(scope="module")
+def window():
+    from app.draw import open_window
+
+    try:
+        return open_window("test", (640, 480), show=False)
+    except RuntimeError as exc:  # the suite's set-up installs lavapipe; without it say why
+        pytest.skip(f"no Vulkan for GGUI here: {exc}")
+
+
+def draw(window, sc, view=None):
+    from app.draw import Drawing, frame_rgb
+    from app.view import view_for
+
+    Drawing(sc, view or view_for(sc.cfg)).draw(window)
+    return frame_rgb(window)
+
+
+def colour_mask(img, colour):
+    r, g, b = (img[..., i].astype(int) for i in range(3))
+    if colour == "red":
+        return (r > 180) & (g < 90) & (b < 90)
+    return (b > 180) & (r < 90) & (g < 120)
+
+
+def blob_centre(img, pixel, colour, radius=6):
+    """Centroid (x, y up) of `colour` pixels within `radius` of `pixel`, or None."""
+    h = img.shape[0]
+    mask = colour_mask(img, colour)
+    rows, cols = np.nonzero(mask)
+    ys = h - 1 - rows
+    near = (np.abs(cols - pixel[0]) <= radius) & (np.abs(ys - pixel[1]) <= radius)
+    if near.sum() < 9:
+        return None
+    return np.array([cols[near].mean(), ys[near].mean()])
+
+
+def test_star_tips_land_on_mapped_pixels(window):
+    from app.view import View2D
+
+    sc = scene(1, fixed="0")
+    img = draw(window, sc)
+    pixels = View2D().project(STAR[:5])
+    for i, p in enumerate(pixels):
+        colour = "blue" if i == 0 else "red"
+        centre = blob_centre(img, p, colour)
+        assert centre is not None, (i, p, colour)
+        assert np.abs(centre - p).max() <= 2.0, (i, centre, p)
+    assert blob_centre(img, pixels[0], "red") is None  # the fixed tip is not red
+    assert (img.sum(axis=2) < 200).sum() > 400  # black lines are drawn
+
+
+def test_task2_frame15_is_a_quarter_turn_clockwise(window):
+    from app.view import View2D
+
+    sc = scene(2)
+    sc.advance(15)
+    img = draw(window, sc)
+    top = View2D().project([(80.0, 0.0)])[0]  # (0, 80) turned clockwise by 90°
+    centre = blob_centre(img, top, "red")
+    assert centre is not None and np.abs(centre - top).max() <= 2.0
+    assert blob_centre(img, View2D().project([(0.0, 80.0)])[0], "red") is None
+
+
+def test_net_corners_land_where_the_camera_projects(window):
+    from app.view import View3D
+
+    sc = scene(8)
+    x = sc.state()[0]
+    corners = [0, 9, 90, 99]
+    for view in (View3D(), _turned(View3D(), 120, -60)):
+        img = draw(window, sc, view)
+        for p in view.project(x[corners]):
+            centre = blob_centre(img, p, "blue", radius=8)
+            assert centre is not None and np.abs(centre - p).max() <= 3.0, (centre, p)
+
+
+def _turned(view, dx, dy):
+    view.turn(dx, dy)
+    return view
+
+
+def test_trackball_full_window_drag_is_one_turn():
+    from app.view import View3D
+
+    view = View3D()
+    view.turn(640, 0)
+    np.testing.assert_allclose(view.rot, np.eye(3), atol=1e-12)
+    view.turn(160, 0)  # a quarter of the width: a quarter turn about the screen's up axis
+    _, _, up, _ = view.basis()
+    np.testing.assert_allclose(view.rot @ up, up, atol=1e-12)
+    assert math.isclose(np.trace(view.rot), 1 + 2 * math.cos(math.pi / 2), abs_tol=1e-12)
+
+
+def test_render_all_tasks(tmp_path):
+    """CI renders all eight tasks into a temporary folder and checks them (not the committed media)."""
+    import imageio.v3 as iio
+
+    r = biyon("render", "--all", "--frames", "30", "--fps", "30", "--png", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    for task in range(1, 9):
+        gif = tmp_path / f"task{task}.gif"
+        frames = iio.imread(gif, index=None)
+        # Pillow merges identical consecutive GIF frames: the still star is one frame shown for the whole time
+        assert frames.shape[0] == (1 if task == 1 else 16) and frames.shape[1:3] == (480, 640), frames.shape
+        assert gif.stat().st_size < 2_000_000
+        pngs = sorted((tmp_path / f"task{task}").glob("frame_*.png"))
+        assert len(pngs) == 16
+        first = iio.imread(pngs[0])[..., :3].astype(int)
+        last = iio.imread(pngs[-1])[..., :3].astype(int)
+        assert (first.sum(axis=2) < 600).sum() > 50, task  # not blank: lines and knots drawn
+        moved = np.abs(first - last).sum() > 0
+        assert moved == (task != 1), task
+    assert not list(tmp_path.glob(".*partial*"))
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (["--task", "1", "--all"], "exactly one of --task N and --all"),
+        (["--task", "1", "--size", "big"], "--size: 'big' must be WxH"),
+        (["--task", "1", "--fps", "0"], "--fps: 0.0 must be > 0"),
+        (["--task", "1", "--frames", "-3"], "--frames: -3 must be >= 0"),
+        (["--task", "1", "--set", "k=-1"], "setting k: -1.0 must be >= 0"),
+    ],
+)
+def test_render_bad_input(tmp_path, args, message):
+    out = tmp_path / "o"
+    r = biyon("render", *args, "--out", str(out))
+    assert r.returncode == 2 and message in r.stderr and r.stderr.strip().count("\n") == 0, r.stderr
+    assert not out.exists()
+
+
+def test_render_divergence_writes_nothing(tmp_path):
+    r = biyon("render", "--task", "8", "--set", "k=1e6", "--frames", "60", "--out", str(tmp_path / "o"))
+    assert r.returncode == 3 and "diverged" in r.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_render_without_vulkan_says_what_to_install(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    env = dict(os.environ, VK_ICD_FILENAMES="/nonexistent.json", VK_DRIVER_FILES="/nonexistent.json")
+    r = subprocess.run(
+        [sys.executable, "-m", "app", "render", "--task", "1", "--out", str(tmp_path / "o")],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 2 and "mesa-vulkan-drivers libvulkan1" in r.stderr
+    assert r.stderr.strip().count("\n") == 0, r.stderr
