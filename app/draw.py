@@ -72,7 +72,6 @@ class Drawing:
         else:
             self.verts = ti.Vector.field(3, ti.f32, n)  # rotated world positions
             self.colors = ti.Vector.field(3, ti.f32, n)
-            self.camera = ti.ui.Camera()
 
     @ti.kernel
     def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
@@ -96,8 +95,10 @@ class Drawing:
             self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
 
     def draw(self, window):
-        canvas = window.get_canvas()
-        canvas.set_background_color(WHITE)
+        draw_all(window, [self])
+
+    def add(self, canvas, scene):
+        """Queue this drawing's lines and knots (scene: the GGUI 3D scene, for a net)."""
         v = self.view
         if self.dim == 2:
             w, h = v.width, v.height
@@ -108,16 +109,32 @@ class Drawing:
             return
         self.rot[None] = v.rot.astype(np.float32)
         self._fill3d()
-        scene = window.get_scene()
-        self.camera.position(*v.eye)
-        self.camera.lookat(*v.target)
-        self.camera.up(*v.up)
-        self.camera.fov(v.fov)
-        scene.set_camera(self.camera)
-        scene.ambient_light(WHITE)  # flat colours, as the helper's unlit GL points and lines
         scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)
         depth = float(np.linalg.norm(np.asarray(v.eye) - np.asarray(v.target)))
         scene.particles(self.verts, radius=_radius_for_pixels(v, KNOT_PX, depth), per_vertex_color=self.colors)
+
+
+_camera = {}
+
+
+def draw_all(window, drawings):
+    """One frame: white background, then every drawing (a duel draws two) with the first one's view."""
+    canvas = window.get_canvas()
+    canvas.set_background_color(WHITE)
+    view = drawings[0].view
+    scene = None
+    if drawings[0].dim == 3:
+        scene = window.get_scene()
+        cam = _camera.setdefault("camera", ti.ui.Camera())
+        cam.position(*view.eye)
+        cam.lookat(*view.target)
+        cam.up(*view.up)
+        cam.fov(view.fov)
+        scene.set_camera(cam)
+        scene.ambient_light(WHITE)  # flat colours, as the helper's unlit GL points and lines
+    for d in drawings:
+        d.add(canvas, scene)
+    if scene is not None:
         canvas.scene(scene)
 
 

@@ -52,13 +52,19 @@ class Scene:
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
         on_cpu = runtime.current()["arch"] == "cpu"
         self.fused = (on_cpu and self.n <= FUSE_MAX_KNOTS) if fused is None else fused
-        self.substeps = stability.auto_substeps(cfg) if cfg.substeps == "auto" else cfg.substeps
         self.time = 0.0
         self.frame = 0
-        self.set_params()
+        self.retune(cfg)
         self.reset()
 
     # ---- host-side API -------------------------------------------------------------------------------
+    def retune(self, cfg):
+        """New constants (k, c, m, g, l0, dt, substeps) for the same compiled structure; no recompile."""
+        self.cfg = cfg
+        self.substeps = stability.auto_substeps(cfg) if cfg.substeps == "auto" else cfg.substeps
+        self.dt = cfg.dt  # time per frame
+        self.set_params()
+
     def set_params(self, k=None, c=None, m=None, g=None, l0=None):
         cfg = self.cfg
         self.k[None] = cfg.k if k is None else k
@@ -91,9 +97,25 @@ class Scene:
         if value:
             self.v[i] = [0.0] * self.cfg.dim
 
+    def save(self):
+        """Keep a copy of the state on the device (the window restores it after a divergence)."""
+        if not hasattr(self, "_saved_x"):
+            self._saved_x = ti.Vector.field(self.cfg.dim, runtime.real(), self.n)
+            self._saved_v = ti.Vector.field(self.cfg.dim, runtime.real(), self.n)
+        self._copy(self.x, self.v, self._saved_x, self._saved_v)
+
+    def restore(self):
+        self._copy(self._saved_x, self._saved_v, self.x, self.v)
+
+    @ti.kernel
+    def _copy(self, sx: ti.template(), sv: ti.template(), dx: ti.template(), dv: ti.template()):
+        for i in range(self.n):
+            dx[i] = sx[i]
+            dv[i] = sv[i]
+
     @property
     def h(self):
-        return self.cfg.dt / self.substeps
+        return self.dt / self.substeps
 
     def advance(self, frames=1):
         """Advance whole frames of dt (each `substeps` steps of h)."""
@@ -109,7 +131,7 @@ class Scene:
                 angle = 2.0 * math.pi * self.cfg.turns * self.h
                 self._rotate(self.substeps, math.cos(angle), math.sin(angle))
             self.frame += 1
-            self.time = self.frame * self.cfg.dt
+            self.time += self.dt
 
     def accel(self):
         """Acceleration of every active knot at the current state (pinned knots: 0)."""

@@ -1,0 +1,274 @@
+"""What the live window's controls do, separate from the window: keys, mouse, the panel's settings, the duel.
+
+The window (demo.py) turns GGUI events into these calls; tests call them directly.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from sim import INTEGRATORS, PRESETS, build
+from sim.run import Diverged, check
+from sim.stability import margin
+
+from .grab import Grabber, pick, toggle_fixed
+from .view import view_for
+
+TASKS = list(PRESETS)  # the handout's 1..8, then any scenes beyond it
+CLICK_PX = 3.0  # a right press and release closer than this is a click (toggle), further a drag (turn)
+
+CONTROLS = (
+    ("Left drag", "move a knot (held still while dragged)"),
+    ("Right click", "toggle a knot fixed (blue) / free (red)"),
+    ("Right drag", "turn the 3D net (trackball)"),
+    ("Right / Left", "next / previous task"),
+    ("Tab / Shift+Tab", "next / previous integrator"),
+    ("c", "integrator duel on/off (this method against the next)"),
+    ("space", "pause / run"),
+    ("s", "one frame while paused"),
+    ("r", "reset the task"),
+    ("g", "gravity on/off"),
+    ("d", "damper on/off"),
+    ("h", "this help"),
+    ("Esc / q", "quit"),
+)
+
+
+def _structure(cfg):
+    """What a compiled scene depends on: the config with its runtime constants blanked out."""
+    return dataclasses.replace(
+        cfg,
+        k=0.0,
+        c=float(cfg.c > 0),
+        m=1.0,
+        g=tuple(float(v != 0) for v in cfg.g),
+        dt=1.0,
+        substeps=1,
+        l0=1.0,
+        stretch_limit=2.0,
+    )
+
+
+class Controller:
+    def __init__(self, task="1", integrator=None, file=None, settings=None, compare=None, size=(640, 480)):
+        self.file, self.settings, self.size = file, dict(settings or {}), size
+        self.task_index = TASKS.index(str(task)) if str(task) in TASKS else 0
+        self.integrator, self.compare = integrator, compare
+        self.paused, self.help, self.banner = False, False, None
+        self.grabber = Grabber()
+        self._cache = {}
+        self._right = None  # (press pixel, knot under it or None, last pixel)
+        self.load_task()
+
+    # ---- configs and scenes --------------------------------------------------------------------------
+    @property
+    def task(self):
+        return TASKS[self.task_index]
+
+    def base_config(self):
+        settings = dict(self.settings)
+        if self.integrator:
+            settings["integrator"] = self.integrator
+        return build(self.task, file=self.file, settings=settings, task_wins=True)
+
+    def config(self, integrator=None):
+        cfg = self.base
+        p = self.params
+        g = tuple(p["gmag"] * d for d in self.gdir) if p["gravity"] else (0.0,) * cfg.dim
+        return dataclasses.replace(
+            cfg,
+            k=p["k"],
+            c=p["c"] if p["damper"] else 0.0,
+            m=p["m"],
+            g=g,
+            dt=p["dt"],
+            substeps=p["substeps"],
+            integrator=integrator or cfg.integrator,
+        )
+
+    def load_task(self):
+        """Fresh scenes of the current task with its preset's constants."""
+        self.base = self.base_config()
+        self.integrator = self.base.integrator
+        cfg = self.base
+        gmag = math.sqrt(sum(v * v for v in cfg.g))
+        down = (0.0, -1.0) if cfg.dim == 2 else (0.0, -1.0, 0.0)
+        self.gdir = tuple(v / gmag for v in cfg.g) if gmag else down
+        self.params = dict(
+            k=cfg.k,
+            c=cfg.c if cfg.c > 0 else 5.0,
+            m=cfg.m,
+            dt=cfg.dt,
+            substeps=cfg.substeps,
+            gmag=gmag if gmag else (980.0 if cfg.dim == 2 else 9.8),
+            gravity=gmag > 0,
+            damper=cfg.c > 0,
+        )
+        self.view = view_for(cfg, self.size)
+        self.scenes = []
+        self.rebuild(carry=False)
+        self.banner = None
+
+    def _scene(self, cfg):
+        from sim.scene import Scene
+
+        key = _structure(cfg)
+        sc = self._cache.get(key)
+        if sc is None or any(sc is other for other in self.scenes):
+            sc = Scene(cfg)
+            if key not in self._cache:
+                self._cache[key] = sc
+        sc.retune(cfg)
+        return sc
+
+    def rebuild(self, carry=True):
+        """Scenes for the current settings; with carry, the motion goes on from the current state."""
+        methods = [self.integrator] + ([self.compare] if self.compare else [])
+        old = [(sc.state(), sc.pin.to_numpy(), sc.time, sc.frame) for sc in self.scenes] if carry else []
+        self.grabber.release(self.scenes)
+        self.scenes = []
+        for n, method in enumerate(methods):
+            sc = self._scene(self.config(method))
+            self.scenes.append(sc)
+            if carry and old:
+                (x, v), pin, t, f = old[min(n, len(old) - 1)]
+                sc.set_state(x, v)
+                sc.pin.from_numpy(pin)
+                sc.time, sc.frame = t, f
+            else:
+                sc.reset()
+
+    # ---- keys ----------------------------------------------------------------------------------------
+    def key(self, name, shift=False):
+        """Handle a key by GGUI's name ('Right', 'Tab', ' ', 'r', ...). Returns False to quit."""
+        if name in ("Escape", "q"):
+            return False
+        if name in ("Right", "Left"):
+            self.task_index = (self.task_index + (1 if name == "Right" else -1)) % len(TASKS)
+            self.integrator = None
+            self.load_task()
+        elif name == "Tab":
+            self.cycle_integrator(-1 if shift else 1)
+        elif name == " ":
+            self.paused = not self.paused
+        elif name == "s":
+            self.step(force=True)
+        elif name == "r":
+            self.reset()
+        elif name == "g":
+            self.set("gravity", not self.params["gravity"])
+        elif name == "d":
+            self.set("damper", not self.params["damper"])
+        elif name == "h":
+            self.help = not self.help
+        elif name == "c":
+            self.set_compare(None if self.compare else self.next_integrator(1))
+        return True
+
+    def next_integrator(self, step):
+        return INTEGRATORS[(INTEGRATORS.index(self.integrator) + step) % len(INTEGRATORS)]
+
+    def cycle_integrator(self, step):
+        self.set_integrator(self.next_integrator(step))
+
+    def set_integrator(self, name):
+        if name != self.integrator:
+            self.integrator = name
+            if self.compare == name:
+                self.compare = self.next_integrator(1)
+            self.rebuild()
+
+    def set_compare(self, name):
+        self.compare = name
+        self.rebuild()
+
+    def set_task(self, task):
+        self.task_index = TASKS.index(str(task))
+        self.integrator = None
+        self.load_task()
+
+    def set(self, name, value):
+        """A panel setting (k, c, m, gmag, dt, substeps, gravity, damper); recompiles only when needed."""
+        old = self.params.get(name)
+        if isinstance(value, float) and isinstance(old, float) and abs(value - old) <= 1e-6 * max(1.0, abs(old)):
+            return  # a slider hands back its own value rounded to f32: not a change
+        if old != value:
+            self.params[name] = value
+            self.rebuild()
+
+    def reset(self):
+        self.grabber.release(self.scenes)
+        for sc in self.scenes:
+            sc.reset()
+        self.banner, self.paused = None, False
+
+    # ---- time ----------------------------------------------------------------------------------------
+    def step(self, force=False):
+        """One frame, unless paused (force: the `s` key). A divergence pauses with a banner, never NaN."""
+        if (self.paused and not force) or self.banner:
+            return
+        if self.grabber.active:  # a held knot follows the cursor even when the mouse stays still
+            self.grabber.move(self.scenes, self.view, self._cursor)
+        for sc in self.scenes:
+            sc.save()
+            sc.advance(1)
+        for sc in self.scenes:
+            try:
+                check(sc)
+            except Diverged as exc:
+                for other in self.scenes:
+                    other.restore()
+                self.paused = True
+                self.banner = f"{sc.cfg.integrator} failed at dt={sc.dt:.4g} s — press r to reset. {exc}"
+                return
+
+    # ---- mouse (pixels, y up) ------------------------------------------------------------------------
+    _cursor = (0.0, 0.0)
+
+    def left_press(self, px):
+        self._cursor = px
+        self.grabber.press(self.scenes, self.view, px)
+
+    def left_move(self, px):
+        self._cursor = px
+        self.grabber.move(self.scenes, self.view, px)
+
+    def left_release(self):
+        self.grabber.release(self.scenes)
+
+    def right_press(self, px):
+        on_knot = pick(self.view, self.scenes[0].x.to_numpy(), px)
+        self._right = (px, on_knot, px)
+
+    def right_move(self, px):
+        if self._right is None:
+            return
+        start, on_knot, last = self._right
+        if on_knot is None and self.scenes[0].cfg.dim == 3 and hasattr(self.view, "turn"):
+            self.view.turn(px[0] - last[0], px[1] - last[1])
+        self._right = (start, on_knot, px)
+
+    def right_release(self, px):
+        if self._right is None:
+            return
+        start, on_knot, _ = self._right
+        self._right = None
+        if on_knot is not None and max(abs(px[0] - start[0]), abs(px[1] - start[1])) <= CLICK_PX:
+            toggle_fixed(self.scenes, self.view, start)
+
+    # ---- read-outs -----------------------------------------------------------------------------------
+    def energy(self):
+        return self.scenes[0].energy()
+
+    def margin(self):
+        """(h·ω_max, the method's limit) of the main scene."""
+        sc = self.scenes[0]
+        return margin(sc.cfg, sc.substeps)
+
+    def distance(self):
+        """Largest distance between the duel's two knots of the same index."""
+        if len(self.scenes) < 2:
+            return 0.0
+        a, b = (sc.x.to_numpy() for sc in self.scenes[:2])
+        return float(np.max(np.linalg.norm(a - b, axis=1)))

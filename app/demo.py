@@ -1,0 +1,234 @@
+"""`biyon demo`: the live classroom window (Taichi GGUI). Controls: see controls.CONTROLS, or press h.
+
+With no display it says so and renders the demo headless instead.
+"""
+
+import argparse
+import json
+import os
+import sys
+import time
+
+from sim import INTEGRATORS, TASK_TITLES
+
+from .cli import SETTINGS_EPILOG, UsageError, add_scene_args
+from .controls import CONTROLS, TASKS, Controller
+
+PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
+OK, WARN, FAIL = (0.2, 0.8, 0.3), (1.0, 0.75, 0.1), (1.0, 0.25, 0.2)
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "demo",
+        help="the live window: drag, pin, turn, switch tasks and integrators",
+        description="Open the live classroom window.\n\ncontrols:\n" + "\n".join(f"  {k:<16}{v}" for k, v in CONTROLS),
+        epilog=SETTINGS_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_scene_args(p)
+    p.add_argument("--compare", metavar="A,B", help="integrator duel: two methods side by side")
+    p.add_argument("--size", default="960x540", help="window size WxH (default 960x540)")
+    p.add_argument("--paused", action="store_true", help="start paused (space runs)")
+    p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
+    p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
+    p.add_argument("--out", default="out/demo", help="where the headless fallback renders (default out/demo)")
+    p.set_defaults(run=run)
+
+
+def has_display():
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def run(args):
+    from .render import parse_size
+
+    size = parse_size(args.size)
+    task = args.task or "1"
+    if task not in TASKS:
+        raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")
+    compare = None
+    if args.compare:
+        names = [s.strip() for s in args.compare.split(",")]
+        bad = [n for n in names if n not in INTEGRATORS]
+        if len(names) != 2 or bad:
+            raise UsageError(f"--compare: {args.compare!r} must be two of {', '.join(INTEGRATORS)}, e.g. A,B")
+        args.integrator, compare = names
+    if not has_display():
+        return headless_fallback(args)
+    from .cli import scene_config
+    from .draw import open_window
+
+    scene_config(args, default_task=task)  # bad settings fail here, before a window opens
+    from sim.presets import parse_sets
+
+    settings = parse_sets(args.set)
+    for flag in ("dt", "substeps", "precision", "arch"):
+        if getattr(args, flag) is not None:
+            settings[flag] = getattr(args, flag)
+    try:
+        window = open_window("Biyooooooooon!", size, show=True)
+    except RuntimeError as exc:
+        raise UsageError(str(exc)) from None
+    ctl = Controller(task, args.integrator, args.config, settings, compare, size)
+    ctl.paused = args.paused
+    return Window(window, ctl, size).loop(args.frames, args.stats)
+
+
+def headless_fallback(args):
+    from . import render
+
+    print(
+        f"biyon demo: no display (DISPLAY is not set): rendering the demo headless to {args.out}/ instead",
+        file=sys.stderr,
+    )
+    args.all, args.task = args.task is None, args.task
+    args.frames, args.fps, args.size, args.png = 180, 30.0, "640x480", False
+    return render.run(args)
+
+
+class Window:
+    """GGUI events in, controller calls out; draws the scene, the panel, the banner and the help."""
+
+    def __init__(self, window, ctl, size):
+        import taichi as ti
+
+        self.ti, self.window, self.ctl, self.size = ti, window, ctl, size
+        self.fps, self._last = 0.0, time.perf_counter()
+        self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": []}
+        self._drawings_for = None
+
+    def cursor_px(self):
+        x, y = self.window.get_cursor_pos()
+        return (x * self.size[0], y * self.size[1])
+
+    def over_panel(self, px):
+        x0, _, w, _ = PANEL
+        return px[0] <= (x0 + w) * self.size[0]
+
+    def events(self):
+        ti, ctl = self.ti, self.ctl
+        shift = self.window.is_pressed(ti.ui.SHIFT)
+        for e in self.window.get_events(ti.ui.PRESS):  # GGUI events carry only their key, in order
+            px = self.cursor_px()
+            if e.key == ti.ui.SHIFT:
+                shift = True  # Shift+Tab can arrive as Shift then Tab within one frame
+            elif e.key == ti.ui.LMB and not self.over_panel(px):
+                ctl.left_press(px)
+            elif e.key == ti.ui.RMB and not self.over_panel(px):
+                ctl.right_press(px)
+            elif e.key not in (ti.ui.LMB, ti.ui.RMB, ti.ui.MMB):
+                before = (ctl.task, ctl.integrator, ctl.compare)
+                start = time.perf_counter()
+                if not ctl.key(e.key, shift):
+                    return False
+                if (ctl.task, ctl.integrator, ctl.compare) != before:
+                    self.stats["switch_s"].append(
+                        {"to": f"task {ctl.task} {ctl.integrator}", "s": time.perf_counter() - start}
+                    )
+        for e in self.window.get_events(ti.ui.RELEASE):
+            if e.key == ti.ui.LMB:
+                ctl.left_release()
+            elif e.key == ti.ui.RMB:
+                ctl.right_release(self.cursor_px())
+        px = self.cursor_px()
+        if self.window.is_pressed(ti.ui.LMB):
+            ctl.left_move(px)
+        if self.window.is_pressed(ti.ui.RMB):
+            ctl.right_move(px)
+        return True
+
+    def drawings(self):
+        from .draw import BLACK, Drawing
+
+        key = (tuple(id(sc) for sc in self.ctl.scenes), id(self.ctl.view))
+        if self._drawings_for != key:
+            colours = (BLACK, (0.95, 0.5, 0.0))
+            self._drawings = [Drawing(sc, self.ctl.view, c) for sc, c in zip(self.ctl.scenes, colours, strict=False)]
+            self._drawings_for = key
+        return self._drawings
+
+    def panel(self):
+        ctl, gui = self.ctl, self.window.get_gui()
+        p = ctl.params
+        with gui.sub_window("biyon", *PANEL) as w:
+            w.text(f"task {ctl.task}: {TASK_TITLES.get(ctl.task, ctl.task)}")
+            if w.button("previous task"):
+                ctl.key("Left")
+            if w.button("next task"):
+                ctl.key("Right")
+            w.text(f"integrator: {ctl.integrator}")
+            if w.button("next integrator"):
+                ctl.key("Tab")
+            sc = ctl.scenes[0]
+            w.text(f"t = {sc.time:.2f} s   {self.fps:.0f} fps")
+            w.text(f"energy {ctl.energy():.5g}")
+            hw, lim = ctl.margin()
+            colour = OK if hw <= 0.8 * lim else WARN if hw <= lim else FAIL
+            lim_text = "never stable undamped" if lim == 0 else f"limit {lim:.3g}"
+            w.text(f"h*w_max {hw:.3g} / {lim_text}", color=colour)
+            ctl.set("k", w.slider_float("k", p["k"], 0.0, 3000.0))
+            ctl.set("c", w.slider_float("c", p["c"], 0.0, 50.0))
+            ctl.set("m", max(1e-3, w.slider_float("m", p["m"], 0.01, 10.0)))
+            gmax = 3000.0 if sc.cfg.dim == 2 else 30.0
+            ctl.set("gmag", w.slider_float("|g|", p["gmag"], 0.0, gmax))
+            ctl.set("dt", max(1e-4, w.slider_float("dt", p["dt"], 0.001, 0.05)))
+            auto = w.checkbox("auto substeps", p["substeps"] == "auto")
+            if auto:
+                ctl.set("substeps", "auto")
+                w.text(f"substeps {sc.substeps} (auto)")
+            else:
+                n = p["substeps"] if p["substeps"] != "auto" else sc.substeps
+                ctl.set("substeps", w.slider_int("substeps", n, 1, 64))
+            ctl.set("gravity", w.checkbox("gravity (g)", p["gravity"]))
+            ctl.set("damper", w.checkbox("damper (d)", p["damper"]))
+            duel = w.checkbox("duel (c)", ctl.compare is not None)
+            if duel != (ctl.compare is not None):
+                ctl.key("c")
+            if ctl.compare:
+                w.text(f"black {ctl.integrator}", color=(0.8, 0.8, 0.8))
+                w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
+                w.text(f"max distance {ctl.distance():.4g}")
+            ctl.paused = w.checkbox("paused (space)", ctl.paused)
+            w.text("h: help")
+        if ctl.banner:
+            with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
+                b.text(ctl.banner[:110], color=FAIL)
+                b.text(ctl.banner[110:220], color=FAIL)
+        if ctl.help:
+            with gui.sub_window("controls", 0.3, 0.2, 0.5, 0.6) as h:
+                for k, v in CONTROLS:
+                    h.text(f"{k:<16} {v}")
+
+    def loop(self, max_frames=0, stats_path=None):
+        from .draw import draw_all
+
+        frames, durations = 0, {}
+        while self.window.running:
+            if not self.events():
+                break
+            self.ctl.step()
+            draw_all(self.window, self.drawings())
+            self.panel()
+            self.window.show()
+            now = time.perf_counter()
+            dt, self._last = now - self._last, now
+            self.fps = 1 / dt if not self.fps else 0.9 * self.fps + 0.1 / max(dt, 1e-6)
+            durations.setdefault(self.ctl.task, []).append(dt)
+            frames += 1
+            if max_frames and frames >= max_frames:
+                break
+        self.stats["frames"] = frames
+        self.stats["fixed_at_exit"] = [int(i) for i in self.ctl.scenes[0].pinned().nonzero()[0]]
+        self.stats["task_at_exit"], self.stats["integrator_at_exit"] = self.ctl.task, self.ctl.integrator
+        if self.ctl.scenes[0].n <= 1000:
+            self.stats["x_at_exit"] = self.ctl.scenes[0].x.to_numpy().tolist()
+        # median frame time per task: compile and switch hiccups do not count
+        self.stats["fps_by_task"] = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
+        if stats_path:
+            from .files import atomic_path
+
+            with atomic_path(stats_path) as tmp, open(tmp, "w") as fh:
+                json.dump(self.stats, fh, indent=1)
+        self.window.destroy()
+        return 0

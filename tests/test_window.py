@@ -1,0 +1,97 @@
+"""One real window under Xvfb: every task runs a few frames, keys switch task and integrator, the mouse toggles
+and drags knots, and the window closes cleanly on q."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import pytest
+from conftest import ROOT
+
+NEEDS = [tool for tool in ("Xvfb", "xdotool") if shutil.which(tool) is None]
+pytestmark = pytest.mark.skipif(bool(NEEDS), reason=f"needs {', '.join(NEEDS)} (scripts/setup.sh installs them)")
+
+
+@pytest.fixture(scope="module")
+def display():
+    """A private Xvfb screen (so a desktop's real DISPLAY is never touched)."""
+    for number in range(90, 110):
+        if not os.path.exists(f"/tmp/.X11-unix/X{number}") and not os.path.exists(f"/tmp/.X{number}-lock"):
+            break
+    proc = subprocess.Popen(
+        ["Xvfb", f":{number}", "-screen", "0", "1280x800x24"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    time.sleep(1.0)
+    if proc.poll() is not None:
+        pytest.skip("Xvfb did not start")
+    yield f":{number}"
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+def xdo(env, *args):
+    subprocess.run(["xdotool", *args], env=env, check=True, timeout=30, capture_output=True)
+
+
+def start_demo(display, tmp_path, *args):
+    env = dict(os.environ, DISPLAY=display, ENABLE_TAICHI_HEADER_PRINT="0")
+    stats = tmp_path / "stats.json"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app", "demo", *args, "--stats", str(stats)],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    found = subprocess.run(
+        ["xdotool", "search", "--sync", "--name", "Biyooooooooon"], env=env, timeout=120, capture_output=True, text=True
+    )
+    wid = found.stdout.split()[0]
+    time.sleep(1.0)
+    return proc, env, wid, stats
+
+
+def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "1")
+    for key in ["Right"] * 7 + ["Tab", "Tab", "shift+Tab", "c", "space", "s", "g", "d", "h", "r"]:
+        xdo(env, "key", "--window", wid, key)
+        time.sleep(0.4)
+    time.sleep(2.0)
+    xdo(env, "key", "--window", wid, "q")
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    visited = [s["to"] for s in data["switch_s"]]
+    assert [v.split()[1] for v in visited[:7]] == ["2", "3", "4", "5", "6", "7", "8"], visited
+    assert visited[7:10] == ["task 8 heun-seed", "task 8 heun", "task 8 heun-seed"], visited
+    assert data["task_at_exit"] == "8" and data["integrator_at_exit"] == "heun-seed"
+    assert "1" in data["fps_by_task"] and data["frames"] > 20, data  # key bursts may queue behind compiles
+
+
+def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
+    # window 960x540, origin at its centre, 2.4 px per unit, xdotool's y runs down
+    def pixel(x, y):
+        return str(round(480 + 2.4 * x)), str(round(270 - 2.4 * y))
+
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "4", "--paused")
+    xdo(env, "mousemove", "--window", wid, *pixel(-76.08, 24.72))  # star point 2
+    xdo(env, "click", "--window", wid, "3")
+    time.sleep(0.3)
+    xdo(env, "mousemove", "--window", wid, *pixel(76.08, 24.72))  # star point 3
+    xdo(env, "mousedown", "--window", wid, "1")
+    time.sleep(0.3)
+    xdo(env, "mousemove", "--window", wid, *pixel(90.0, 70.0))
+    time.sleep(0.3)
+    xdo(env, "mouseup", "--window", wid, "1")
+    time.sleep(0.5)
+    xdo(env, "key", "--window", wid, "Escape")
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    assert data["fixed_at_exit"] == [0, 2]
+    x3 = data["x_at_exit"][3]
+    assert abs(x3[0] - 90.0) < 0.5 and abs(x3[1] - 70.0) < 0.5, x3
