@@ -44,3 +44,48 @@ def step(method, x, v, accel, h, pinned=None):
         xn, vn = np.array(xn), np.array(vn)
         xn[pinned], vn[pinned] = x[pinned], 0.0
     return xn, vn
+
+
+class SpringModel:
+    """The scene's forces in NumPy from an explicit spring list: the checker's answer key and the NumPy baseline.
+
+    springs: (S, 3) rows (a, b, rest); damper: 'relative', 'axial', or None; g: gravity vector.
+    """
+
+    def __init__(self, springs, k, c, m, g, damper="relative"):
+        self.a = springs[:, 0].astype(int)
+        self.b = springs[:, 1].astype(int)
+        self.rest = springs[:, 2].astype(float)
+        self.k, self.c, self.m = k, c, m
+        self.g = np.asarray(g, dtype=float)
+        self.damper = damper if c > 0 else None
+
+    @classmethod
+    def of(cls, cfg):
+        from . import topology
+
+        return cls(topology.springs(cfg), cfg.k, cfg.c, cfg.m, cfg.g, cfg.damper)
+
+    def spring_forces(self, x, v):
+        """Force on knot b of each spring (knot a feels the opposite)."""
+        d = x[self.b] - x[self.a]
+        length = np.linalg.norm(d, axis=1)
+        e = d / np.maximum(length, 1e-30)[:, None]
+        f = (-self.k * (length - self.rest))[:, None] * e
+        if self.damper:
+            dv = v[self.b] - v[self.a]
+            f -= self.c * (np.sum(dv * e, axis=1)[:, None] * e if self.damper == "axial" else dv)
+        return f
+
+    def accel(self, x, v, pinned=None):
+        f = self.spring_forces(x, v)
+        total = np.zeros_like(x)
+        np.add.at(total, self.b, f)
+        np.add.at(total, self.a, -f)
+        a = total / self.m + self.g
+        if pinned is not None:
+            a[pinned] = 0.0
+        return a
+
+    def step(self, method, x, v, h, pinned=None):
+        return step(method, x, v, lambda xx, vv: self.accel(xx, vv, pinned), h, pinned)

@@ -182,3 +182,23 @@ def test_semi_implicit_limit_in_practice(hw, stable):
         worst = max(worst, abs(sc.state()[0][1, 1] - 30.0))
     # bounded: the numerical orbit is an ellipse stretched ~1/sqrt(1 - (hω/2)²) ≈ 7 times; unstable: explodes
     assert (worst < 20.0) == stable, worst
+
+
+@pytest.mark.parametrize("task,method", [(6, "semi-implicit-euler"), (8, "rk4"), (8, "heun"), (7, "heun-seed")])
+def test_numpy_reference_equals_the_kernels(task, method):
+    """The NumPy SpringModel (the checker's answer key) and the Taichi scene agree."""
+    from sim.reference import SpringModel
+
+    sc = scene(task, integrator=method)
+    x, v = sc.state()
+    x = x + RNG.normal(0, 0.1 if task == 8 else 3, x.shape)
+    v = RNG.normal(0, 1, x.shape)
+    pinned = sc.pinned()
+    v[pinned] = 0
+    sc.set_state(x, v)
+    model = SpringModel.of(sc.cfg)
+    for _ in range(5):
+        x, v = model.step(method, x, v, sc.h, pinned)
+    sc.advance(5)
+    np.testing.assert_allclose(sc.state()[0], x, atol=1e-9)
+    np.testing.assert_allclose(sc.state()[1], v, atol=1e-7)
