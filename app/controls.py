@@ -51,9 +51,13 @@ def _structure(cfg):
 
 
 class Controller:
-    def __init__(self, task="1", integrator=None, file=None, settings=None, compare=None, size=(640, 480)):
+    def __init__(
+        self, task="1", integrator=None, file=None, settings=None, compare=None, size=(640, 480), solution=None
+    ):
         self.file, self.settings, self.size = file, dict(settings or {}), size
-        self.task_index = TASKS.index(str(task)) if str(task) in TASKS else 0
+        self.solution = solution  # a student's module: its update() drives the main scene, on its task only
+        self.tasks = [str(task)] if solution else TASKS
+        self.task_index = self.tasks.index(str(task)) if str(task) in self.tasks else 0
         self.integrator, self.compare = integrator, compare
         self.paused, self.help, self.banner = False, False, None
         self.grabber = Grabber()
@@ -64,13 +68,18 @@ class Controller:
     # ---- configs and scenes --------------------------------------------------------------------------
     @property
     def task(self):
-        return TASKS[self.task_index]
+        return self.tasks[self.task_index]
 
     def base_config(self):
         settings = dict(self.settings)
         if self.integrator:
             settings["integrator"] = self.integrator
-        return build(self.task, file=self.file, settings=settings, task_wins=True)
+        cfg = build(self.task, file=self.file, settings=settings, task_wins=True)
+        if self.solution:
+            from exercises.student import configure
+
+            cfg = configure(cfg, self.solution)
+        return cfg
 
     def config(self, integrator=None):
         cfg = self.base
@@ -110,9 +119,16 @@ class Controller:
         self.rebuild(carry=False)
         self.banner = None
 
-    def _scene(self, cfg):
+    def _scene(self, cfg, student=False):
         from sim.scene import Scene
 
+        if student:
+            from exercises.student import StudentScene
+
+            sc = self._cache.get("student") or StudentScene(cfg, self.solution)
+            self._cache["student"] = sc
+            sc.retune(cfg)
+            return sc
         key = _structure(cfg)
         sc = self._cache.get(key)
         if sc is None or any(sc is other for other in self.scenes):
@@ -129,7 +145,7 @@ class Controller:
         self.grabber.release(self.scenes)
         self.scenes = []
         for n, method in enumerate(methods):
-            sc = self._scene(self.config(method))
+            sc = self._scene(self.config(method), student=self.solution is not None and n == 0)
             self.scenes.append(sc)
             if carry and old:
                 (x, v), pin, t, f = old[min(n, len(old) - 1)]
@@ -145,7 +161,7 @@ class Controller:
         if name in ("Escape", "q"):
             return False
         if name in ("Right", "Left"):
-            self.task_index = (self.task_index + (1 if name == "Right" else -1)) % len(TASKS)
+            self.task_index = (self.task_index + (1 if name == "Right" else -1)) % len(self.tasks)
             self.integrator = None
             self.load_task()
         elif name == "Tab":
@@ -162,8 +178,8 @@ class Controller:
             self.set("damper", not self.params["damper"])
         elif name == "h":
             self.help = not self.help
-        elif name == "c":
-            self.set_compare(None if self.compare else self.next_integrator(1))
+        elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
+            self.set_compare(None if self.compare else self.integrator if self.solution else self.next_integrator(1))
         return True
 
     def next_integrator(self, step):
@@ -173,7 +189,7 @@ class Controller:
         self.set_integrator(self.next_integrator(step))
 
     def set_integrator(self, name):
-        if name != self.integrator:
+        if name != self.integrator and not self.solution:
             self.integrator = name
             if self.compare == name:
                 self.compare = self.next_integrator(1)
@@ -184,7 +200,7 @@ class Controller:
         self.rebuild()
 
     def set_task(self, task):
-        self.task_index = TASKS.index(str(task))
+        self.task_index = self.tasks.index(str(task))
         self.integrator = None
         self.load_task()
 
@@ -212,7 +228,12 @@ class Controller:
             self.grabber.move(self.scenes, self.view, self._cursor)
         for sc in self.scenes:
             sc.save()
-            sc.advance(1)
+            try:
+                sc.advance(1)
+            except Exception as exc:  # a student's update() that raises pauses the view, it does not crash it
+                self.paused = True
+                self.banner = f"update() raised {type(exc).__name__}: {exc} — fix it and restart; r resets"
+                return
         for sc in self.scenes:
             try:
                 check(sc)

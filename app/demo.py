@@ -29,6 +29,7 @@ def add_parser(sub):
     add_scene_args(p)
     p.add_argument("--compare", metavar="A,B", help="integrator duel: two methods side by side")
     p.add_argument("--size", default="960x540", help="window size WxH (default 960x540)")
+    p.add_argument("--solution", metavar="FILE.py", help="run a student's exercise file (its update()) live")
     p.add_argument("--paused", action="store_true", help="start paused (space runs)")
     p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
     p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
@@ -70,7 +71,14 @@ def run(args):
         window = open_window("Biyooooooooon!", size, show=True)
     except RuntimeError as exc:
         raise UsageError(str(exc)) from None
-    ctl = Controller(task, args.integrator, args.config, settings, compare, size)
+    solution = None
+    if args.solution:
+        from exercises.student import load
+        from sim import runtime
+
+        runtime.init(settings.get("arch", "auto"), settings.get("precision", "f32"))
+        solution = load(args.solution)
+    ctl = Controller(task, args.integrator, args.config, settings, compare, size, solution=solution)
     ctl.paused = args.paused
     return Window(window, ctl, size).loop(args.frames, args.stats)
 
@@ -157,9 +165,12 @@ class Window:
                 ctl.key("Left")
             if w.button("next task"):
                 ctl.key("Right")
-            w.text(f"integrator: {ctl.integrator}")
-            if w.button("next integrator"):
-                ctl.key("Tab")
+            if ctl.solution:
+                w.text("update(): your file")
+            else:
+                w.text(f"integrator: {ctl.integrator}")
+                if w.button("next integrator"):
+                    ctl.key("Tab")
             sc = ctl.scenes[0]
             w.text(f"t = {sc.time:.2f} s   {self.fps:.0f} fps")
             w.text(f"energy {ctl.energy():.5g}")
@@ -186,7 +197,7 @@ class Window:
             if duel != (ctl.compare is not None):
                 ctl.key("c")
             if ctl.compare:
-                w.text(f"black {ctl.integrator}", color=(0.8, 0.8, 0.8))
+                w.text(f"black {'your update()' if ctl.solution else ctl.integrator}", color=(0.8, 0.8, 0.8))
                 w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)

@@ -31,6 +31,7 @@ def add_parser(sub):
     p.add_argument("--fps", type=float, default=30.0, help="GIF frame rate, at most 50 (default 30)")
     p.add_argument("--size", default="640x480", help="image size WxH (default 640x480)")
     p.add_argument("--png", action="store_true", help="also write every GIF frame as PNG")
+    p.add_argument("--solution", metavar="FILE.py", help="render a student's exercise file (with --task)")
     p.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
     p.set_defaults(run=run)
 
@@ -50,7 +51,7 @@ def stride_for(fps, dt):
     return max(1, math.ceil(1.0 / (min(fps, MAX_GIF_FPS) * dt) - 1e-9))
 
 
-def render_task(cfg, frames, fps, size, window, progress=None):
+def render_task(cfg, frames, fps, size, window, progress=None, solution=None):
     """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
     from sim.run import check
     from sim.scene import Scene
@@ -58,7 +59,13 @@ def render_task(cfg, frames, fps, size, window, progress=None):
     from .draw import Drawing, frame_rgb
     from .view import view_for
 
-    scene = Scene(cfg)
+    if solution:
+        from exercises.student import StudentScene, configure
+
+        cfg = configure(cfg, solution)
+        scene = StudentScene(cfg, solution)
+    else:
+        scene = Scene(cfg)
     drawing = Drawing(scene, view_for(cfg, size))
     stride = stride_for(fps, cfg.dt)
     images = []
@@ -111,6 +118,8 @@ def run(args):
     size = parse_size(args.size)
     if args.all == (args.task is not None):
         raise UsageError("give exactly one of --task N and --all")
+    if args.solution and args.all:
+        raise UsageError("--solution renders one task: give --task N")
     tasks = list(PRESETS) if args.all else [args.task]
     configs = []
     for task in tasks:
@@ -124,7 +133,14 @@ def run(args):
         raise UsageError(str(exc)) from None
 
     start = time.perf_counter()
-    results = _render_all(configs, args, size, window)
+    solution = None
+    if getattr(args, "solution", None):
+        from exercises.student import load
+        from sim import runtime
+
+        runtime.init(configs[0].arch, configs[0].precision)
+        solution = load(args.solution)
+    results = _render_all(configs, args, size, window, solution)
     os.makedirs(args.out, exist_ok=True)
     for cfg, (images, duration) in zip(configs, results, strict=True):
         write_gif(os.path.join(args.out, f"task{cfg.task}.gif"), images, duration)
@@ -140,7 +156,7 @@ def run(args):
     return 0
 
 
-def _render_all(configs, args, size, window):
+def _render_all(configs, args, size, window, solution=None):
     """Render every config before writing anything, so a divergence leaves nothing half done."""
     total = len(configs) * (args.frames + 1)
     results = []
@@ -151,7 +167,9 @@ def _render_all(configs, args, size, window):
             job = bar.add_task("rendering", total=total)
             for cfg in configs:
                 bar.update(job, description=f"task {cfg.task}")
-                results.append(render_task(cfg, args.frames, args.fps, size, window, lambda n: bar.advance(job, n)))
+                results.append(
+                    render_task(cfg, args.frames, args.fps, size, window, lambda n: bar.advance(job, n), solution)
+                )
     else:
-        results = [render_task(cfg, args.frames, args.fps, size, window) for cfg in configs]
+        results = [render_task(cfg, args.frames, args.fps, size, window, solution=solution) for cfg in configs]
     return results
