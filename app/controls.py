@@ -35,21 +35,6 @@ CONTROLS = (
 )
 
 
-def _structure(cfg):
-    """What a compiled scene depends on: the config with its runtime constants blanked out."""
-    return dataclasses.replace(
-        cfg,
-        k=0.0,
-        c=float(cfg.c > 0),
-        m=1.0,
-        g=tuple(float(v != 0) for v in cfg.g),
-        dt=1.0,
-        substeps=1,
-        l0=1.0,
-        stretch_limit=2.0,
-    )
-
-
 class Controller:
     def __init__(
         self, task="1", integrator=None, file=None, settings=None, compare=None, size=(640, 480), solution=None
@@ -129,7 +114,7 @@ class Controller:
             self._cache["student"] = sc
             sc.retune(cfg)
             return sc
-        key = _structure(cfg)
+        key = cfg.structure()
         sc = self._cache.get(key)
         if sc is None or any(sc is other for other in self.scenes):
             sc = Scene(cfg)

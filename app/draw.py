@@ -57,6 +57,7 @@ class Drawing:
         self.knots, self.view, self.cfg = knots, view, knots.cfg
         n, self.dim = self.cfg.knots, self.cfg.dim
         self.line_color = line_color
+        self.small = n <= 4096
         pairs = topology.structural_lines(self.cfg).astype(np.int32).ravel()
         self.indices = ti.field(ti.i32, max(len(pairs), 2))
         if len(pairs):
@@ -75,6 +76,7 @@ class Drawing:
 
     @ti.kernel
     def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
+        ti.loop_config(serialize=self.small)  # a parallel loop's thread wake-up costs more than a small scene
         for i in self.verts:
             p = self.knots.x[i]
             c = ti.Vector([p[0] * sx + ox, p[1] * sy + oy], ti.f32)
@@ -90,6 +92,7 @@ class Drawing:
 
     @ti.kernel
     def _fill3d(self):
+        ti.loop_config(serialize=self.small)
         for i in self.verts:
             self.verts[i] = self.rot[None] @ ti.cast(self.knots.x[i], ti.f32)
             self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)

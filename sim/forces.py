@@ -2,6 +2,8 @@
 
 import taichi as ti
 
+FORCE, STIFF, MATVEC = 0, 1, 2  # which per-spring term a sum over a knot's springs gathers
+
 
 @ti.func
 def spring(d, dv, k, rest, c, damped: ti.template(), axial: ti.template()):
@@ -19,3 +21,24 @@ def spring(d, dv, k, rest, c, damped: ti.template(), axial: ti.template()):
         else:
             f -= c * dv  # the handout's damper on the full relative velocity
     return f
+
+
+@ti.func
+def stiffness_times(d, rest, k, w):
+    """S·w, S = -∂f/∂x of one spring (d = p1 - p0), with the transverse part clamped at zero when compressed
+    so that the implicit step's matrix stays positive definite (the usual Baraff–Witkin practice)."""
+    length = d.norm()
+    e = d / ti.max(length, 1e-30)
+    along = e.dot(w) * e
+    transverse = ti.max(0.0, 1.0 - rest / ti.max(length, 1e-30))
+    return k * (along + transverse * (w - along))
+
+
+@ti.func
+def damping_times(d, c, w, axial: ti.template()):
+    """C·w, C = -∂f/∂v of one damper: c·I (relative) or c·e·eᵀ (axial)."""
+    out = c * w
+    if ti.static(axial):
+        e = d / ti.max(d.norm(), 1e-30)
+        out = c * e.dot(w) * e
+    return out

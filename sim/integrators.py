@@ -15,6 +15,7 @@ STAGES = {
     "heun": 2,
     "midpoint": 2,
     "rk4": 4,
+    "backward-euler": 1,  # implicit: its own solver (implicit.py), not these stage updates
 }
 
 DESCRIPTION = {
@@ -24,6 +25,7 @@ DESCRIPTION = {
     "heun": "two-stage Heun (trapezoid RK2, second force evaluation at the predicted state, order 2)",
     "midpoint": "two-stage midpoint RK2 (force evaluated at t + dt/2, order 2)",
     "rk4": "classical fourth-order Runge–Kutta (order 4)",
+    "backward-euler": "linearised backward Euler (Baraff–Witkin), matrix-free CG: stable at any dt, damps (order 1)",
 }
 
 # rk4 stage offsets and weights (slopes summed into xa, va with weights 1, 2, 2, 1, divided by 6 at the end)

@@ -22,6 +22,35 @@ def _rk(x, v, accel, h, offsets, weights):
     return x + h * dx, v + h * dv
 
 
+def jacobians(accel, x, v):
+    """∂a/∂x and ∂a/∂v by central differences (dense: for small systems and the linear theory)."""
+    n = x.size
+    jx, jv = np.zeros((n, n)), np.zeros((n, n))
+    flat_x, flat_v = x.reshape(-1), v.reshape(-1)
+    for col in range(n):
+        for flat, jac, scale in ((flat_x, jx, np.abs(flat_x).max()), (flat_v, jv, np.abs(flat_v).max())):
+            eps = 1e-6 * max(scale, 1.0)
+            plus, minus = flat.copy(), flat.copy()
+            plus[col] += eps
+            minus[col] -= eps
+            if flat is flat_x:
+                diff = accel(plus.reshape(x.shape), v) - accel(minus.reshape(x.shape), v)
+            else:
+                diff = accel(x, plus.reshape(v.shape)) - accel(x, minus.reshape(v.shape))
+            jac[:, col] = diff.reshape(-1) / (2 * eps)
+    return jx, jv
+
+
+def _backward_euler(x, v, accel, h):
+    """One linearised backward Euler step: (I − h·∂a/∂v − h²·∂a/∂x)Δv = h·(a + h·∂a/∂x·v)."""
+    jx, jv = jacobians(accel, x, v)
+    a0 = accel(x, v).reshape(-1)
+    lhs = np.eye(x.size) - h * jv - h * h * jx
+    dv = np.linalg.solve(lhs, h * (a0 + h * jx @ v.reshape(-1))).reshape(v.shape)
+    vn = v + dv
+    return x + h * vn, vn
+
+
 def step(method, x, v, accel, h, pinned=None):
     if method == "explicit-euler":
         a = accel(x, v)
@@ -38,6 +67,8 @@ def step(method, x, v, accel, h, pinned=None):
         xn, vn = _rk(x, v, accel, h, (0.5,), (0.0, 1.0))
     elif method == "rk4":
         xn, vn = _rk(x, v, accel, h, (0.5, 0.5, 1.0), (1 / 6, 1 / 3, 1 / 3, 1 / 6))
+    elif method == "backward-euler":
+        xn, vn = _backward_euler(x, v, accel, h)
     else:
         raise ValueError(f"unknown integrator {method!r}")
     if pinned is not None and np.any(pinned):

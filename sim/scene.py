@@ -42,6 +42,11 @@ class Scene:
         self.m = ti.field(real, ())  # knot mass
         self.l0 = ti.field(real, ())  # polyline rest length
         self.g = ti.Vector.field(dim, real, ())  # gravity
+        self.h_now = ti.field(real, ())  # the step of the running substep (the implicit solver reads it)
+        if self.method == "backward-euler":
+            from .implicit import Solver
+
+            self.solver = Solver(self)
         self.sums = ti.field(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
         self.bad = ti.field(ti.i32, ())  # a non-finite coordinate was seen
 
@@ -109,6 +114,7 @@ class Scene:
 
     @ti.kernel
     def _copy(self, sx: ti.template(), sv: ti.template(), dx: ti.template(), dv: ti.template()):
+        ti.loop_config(serialize=self.fused)
         for i in range(self.n):
             dx[i] = sx[i]
             dv[i] = sv[i]
@@ -121,7 +127,9 @@ class Scene:
         """Advance whole frames of dt (each `substeps` steps of h)."""
         motion = self.cfg.motion
         for _ in range(frames):
-            if motion == "physics":
+            if motion == "physics" and self.method == "backward-euler":
+                self.solver.frame(self.substeps, self.h, self.fused)
+            elif motion == "physics":
                 if self.fused:
                     self._frame_fused(self.substeps, self.h)
                 else:
@@ -140,36 +148,58 @@ class Scene:
 
     def energy(self):
         """Kinetic + spring + gravity potential energy of the active knots."""
-        self._measure()
-        s = self.sums.to_numpy()
-        return float(s[0] + s[1] + s[2])
+        return self.measure()[2]
 
     def health(self):
         """(all coordinates finite, largest spring length / rest length)."""
-        self._measure()
-        return self.bad[None] == 0, float(self.sums[3])
+        return self.measure()[:2]
+
+    def measure(self):
+        """(all coordinates finite, largest stretch, energy) from one launch."""
+        s = self._measure()  # one launch that returns its sums: reading fields back costs a launch each
+        return s[4] == 0, float(s[3]), float(s[0] + s[1] + s[2])
 
     # ---- kernels -------------------------------------------------------------------------------------
     @ti.func
     def _force(self, i, s: ti.template()):
         """Sum of spring forces on knot i at stage s's state, gathered from its own neighbours."""
         X, V = ti.static(self.X[s], self.V[s])
-        k, c = self.k[None], self.c[None]
-        f = X[i] * 0
+        return self._spring_sum(i, X, V, X, forces.FORCE)
+
+    @ti.func
+    def _spring_sum(self, i, X, V, W, what: ti.template()):
+        """Σ over knot i's springs of one per-spring term (forces.FORCE, .STIFF, .MATVEC), from its neighbours j:
+        d = X_i - X_j, dv = V_i - V_j, dw = W_i - W_j. The one place that knows a knot's springs."""
+        total = X[i] * 0
         if ti.static(self.net):
             r, q = i // self.nj, i % self.nj
             for o in ti.static(self.stencil):
                 rr, qq = r + o[0], q + o[1]
                 if 0 <= rr < self.ni and 0 <= qq < self.nj:
                     j = rr * self.nj + qq
-                    f += forces.spring(X[i] - X[j], V[i] - V[j], k, o[2], c, self.damped, self.axial)
+                    total += self._term(X[i] - X[j], V[i] - V[j], W[i] - W[j], o[2], what)
         else:
             rest = self.l0[None]
             if i >= 1:
-                f += forces.spring(X[i] - X[i - 1], V[i] - V[i - 1], k, rest, c, self.damped, self.axial)
+                total += self._term(X[i] - X[i - 1], V[i] - V[i - 1], W[i] - W[i - 1], rest, what)
             if i + 1 < self.active:
-                f += forces.spring(X[i] - X[i + 1], V[i] - V[i + 1], k, rest, c, self.damped, self.axial)
-        return f
+                total += self._term(X[i] - X[i + 1], V[i] - V[i + 1], W[i] - W[i + 1], rest, what)
+        return total
+
+    @ti.func
+    def _term(self, d, dv, dw, rest, what: ti.template()):
+        k, c = self.k[None], self.c[None]
+        out = d * 0
+        if ti.static(what == forces.FORCE):
+            out = forces.spring(d, dv, k, rest, c, self.damped, self.axial)
+        elif ti.static(what == forces.STIFF):
+            out = forces.stiffness_times(d, rest, k, dw)
+        else:  # MATVEC: (h·c·C + h²·S)·dw, the implicit step's matrix without the mass
+            h = self.h_now[None]
+            out = h * h * forces.stiffness_times(d, rest, k, dw)
+            if ti.static(self.damped):
+                out += h * forces.damping_times(d, c, dw, self.axial)
+        return out
 
     @ti.func
     def _eval(self, i, s: ti.template()):
@@ -182,6 +212,7 @@ class Scene:
 
     @ti.kernel
     def _eval_all(self):
+        ti.loop_config(serialize=self.fused)  # small scenes: a parallel loop's thread wake-up costs ~0.1 ms
         for i in range(self.active):
             self._eval(i, 0)
 
@@ -221,25 +252,27 @@ class Scene:
         ti.atomic_max(self.sums[3], length / rest)
 
     @ti.kernel
-    def _measure(self):
-        for q in range(4):
+    def _measure(self) -> ti.types.vector(5, float):
+        for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
         self.bad[None] = 0
+        ti.loop_config(serialize=self.fused)
         for i in range(self.n):
             for d in ti.static(range(self.cfg.dim)):
                 if not (ti.abs(self.x[i][d]) < ti.math.inf and ti.abs(self.v[i][d]) < ti.math.inf):
                     self.bad[None] = 1
-        for i in range(self.active):
-            m = self.m[None]
-            ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
-            if ti.static(self.gravity):
-                ti.atomic_add(self.sums[2], -m * self.g[None].dot(self.x[i]))
-            if ti.static(self.net):
-                r, q = i // self.nj, i % self.nj
-                for o in ti.static(self.half):
-                    rr, qq = r + o[0], q + o[1]
-                    if 0 <= rr < self.ni and 0 <= qq < self.nj:
-                        self._spring_energy(i, rr * self.nj + qq, o[2])
-            else:
-                if i + 1 < self.active:
-                    self._spring_energy(i, i + 1, self.l0[None])
+            if i < self.active:
+                m = self.m[None]
+                ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
+                if ti.static(self.gravity):
+                    ti.atomic_add(self.sums[2], -m * self.g[None].dot(self.x[i]))
+                if ti.static(self.net):
+                    r, q = i // self.nj, i % self.nj
+                    for o in ti.static(self.half):
+                        rr, qq = r + o[0], q + o[1]
+                        if 0 <= rr < self.ni and 0 <= qq < self.nj:
+                            self._spring_energy(i, rr * self.nj + qq, o[2])
+                else:
+                    if i + 1 < self.active:
+                        self._spring_energy(i, i + 1, self.l0[None])
+        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], float)

@@ -10,7 +10,7 @@ import dataclasses
 import math
 from dataclasses import dataclass
 
-INTEGRATORS = ("explicit-euler", "semi-implicit-euler", "heun-seed", "heun", "midpoint", "rk4")
+INTEGRATORS = ("explicit-euler", "semi-implicit-euler", "heun-seed", "heun", "midpoint", "rk4", "backward-euler")
 SPRING_KINDS = ("structural", "shear", "bending")
 
 
@@ -275,6 +275,20 @@ class Config:
         for i in self.fixed_indices:
             if not 0 <= i < self.knots:
                 raise ConfigError(f"setting fixed: knot {i} does not exist; allowed: 0..{self.knots - 1}")
+
+    def structure(self):
+        """What a compiled scene depends on: this config with its runtime constants blanked out."""
+        return dataclasses.replace(
+            self,
+            k=0.0,
+            c=float(self.c > 0),
+            m=1.0,
+            g=tuple(float(v != 0) for v in self.g),
+            dt=1.0,
+            substeps=1,
+            l0=1.0,
+            stretch_limit=2.0,
+        )
 
     def summary(self):
         return f"task {self.task}: {self.scene} of {self.knots} knots, {self.integrator}, dt={self.dt:g} s"

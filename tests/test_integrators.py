@@ -10,6 +10,7 @@ from sim import INTEGRATORS
 from sim import stability as st
 
 RNG = np.random.default_rng(7)
+EXPLICIT = [m for m in INTEGRATORS if m != "backward-euler"]
 
 
 def accel_by_loops(x, v, pairs, k, c, m, g, pinned, axial=False):
@@ -72,7 +73,7 @@ def formula_step(method, x, v, acc, h):
     raise AssertionError(method)
 
 
-@pytest.mark.parametrize("method", INTEGRATORS)
+@pytest.mark.parametrize("method", EXPLICIT)
 @pytest.mark.parametrize("damper", ["relative", "axial"])
 def test_single_step_matches_formula_on_net(method, damper):
     h = 0.01
@@ -97,7 +98,7 @@ def test_single_step_matches_formula_on_net(method, damper):
     np.testing.assert_allclose(got_v, want_v, rtol=0, atol=1e-10)
 
 
-@pytest.mark.parametrize("method", INTEGRATORS)
+@pytest.mark.parametrize("method", EXPLICIT)
 def test_single_step_matches_formula_on_chain(method):
     h = 1 / 60
     sc = scene(6, integrator=method)
@@ -120,7 +121,15 @@ def test_single_step_matches_formula_on_chain(method):
     np.testing.assert_allclose(got_v, want_v, rtol=0, atol=1e-8)
 
 
-EXPECTED_ORDER = {"explicit-euler": 1, "semi-implicit-euler": 1, "heun-seed": 1, "heun": 2, "midpoint": 2, "rk4": 4}
+EXPECTED_ORDER = {
+    "explicit-euler": 1,
+    "semi-implicit-euler": 1,
+    "heun-seed": 1,
+    "heun": 2,
+    "midpoint": 2,
+    "rk4": 4,
+    "backward-euler": 1,
+}
 
 
 def max_error_damped_spring(method, substeps):
@@ -202,3 +211,45 @@ def test_numpy_reference_equals_the_kernels(task, method):
     sc.advance(5)
     np.testing.assert_allclose(sc.state()[0], x, atol=1e-9)
     np.testing.assert_allclose(sc.state()[1], v, atol=1e-7)
+
+
+@pytest.mark.parametrize("damper", ["relative", "axial"])
+def test_backward_euler_step_solves_the_linearised_system(damper):
+    """Against a dense solve with finite-difference Jacobians, from a state where every spring is stretched
+    (so the CG's clamped transverse stiffness is the exact Jacobian). The axial dashpot's dependence on x is
+    left out of the linearisation (as Baraff and Witkin do), so it starts from rest there."""
+    from sim.reference import SpringModel
+
+    sc = scene(8, integrator="backward-euler", size="4x5", damper=damper, fixed="0,3")
+    x, _ = sc.state()
+    x = 1.1 * x + RNG.normal(0, 0.01, x.shape)
+    v = RNG.normal(0, 1, x.shape) * (damper == "relative")
+    pinned = sc.pinned()
+    v[pinned] = 0
+    sc.set_state(x, v)
+    sc.advance(1)
+    want_x, want_v = SpringModel.of(sc.cfg).step("backward-euler", x, v, sc.h, pinned)
+    np.testing.assert_allclose(sc.state()[0], want_x, atol=1e-7)
+    np.testing.assert_allclose(sc.state()[1], want_v, atol=1e-5)
+
+
+@pytest.mark.parametrize("fused", [True, False])
+def test_backward_euler_stays_bounded_where_explicit_methods_fail(fused):
+    """The net at dt = 1/30 with k = 1e5: h·ω_max ≈ 52, far past every explicit method's limit."""
+    sc = scene(8, integrator="backward-euler", k=1e5, dt=1 / 30)
+    sc.fused = fused
+    e0 = None
+    for _ in range(60 if fused else 15):
+        sc.advance(1)
+        finite, stretch = sc.health()
+        assert finite and stretch < 1.1
+        e0 = e0 or abs(sc.energy())
+    assert abs(sc.energy()) < 10 * e0
+    for method in ("semi-implicit-euler", "rk4"):
+        assert st.margin(sc.cfg.__class__(**{**sc.cfg.__dict__, "integrator": method}), 1)[0] > 10 * st.limit(method)
+
+
+def test_backward_euler_is_stable_at_any_step_in_theory():
+    for zeta in (0.0, 0.1443, 2.0):
+        assert st.limit("backward-euler", zeta) == math.inf
+        assert st.radius("backward-euler", 50.0, zeta) < 1.0

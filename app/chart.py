@@ -1,0 +1,202 @@
+"""`biyon chart work-precision | stability`: the studies of sim/study.py drawn as PNG, with the numbers as CSV.
+
+Both run in f64 on the CPU (the charts say so) with a progress bar; --quick is the coarse version CI runs.
+"""
+
+import csv
+import math
+import os
+import platform
+import sys
+import time
+
+from .cli import UsageError
+from .files import atomic_path
+
+QUICK = {
+    "work-precision": dict(ladder=(8, 16, 32, 64), repeats=2),
+    "stability": dict(ks=(300,), cs=(2.5,)),
+}
+FULL = {
+    "work-precision": dict(ladder=(1, 2, 4, 8, 16, 32, 64), repeats=5),
+    "stability": dict(ks=(100, 300, 1000, 3000), cs=(1.0, 2.5, 5.0, 10.0)),
+}
+SCENES = ("spring", "chain", "net")
+MARKERS = dict(
+    zip(
+        ("explicit-euler", "semi-implicit-euler", "heun-seed", "heun", "midpoint", "rk4", "backward-euler"),
+        "o^sDv*P",
+        strict=True,
+    )
+)
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "chart",
+        help="work-precision and stability charts (PNG + CSV)",
+        description="Speed against accuracy, and where each method fails. f64 on the CPU.",
+    )
+    p.add_argument("kind", choices=("work-precision", "stability"))
+    p.add_argument("--quick", action="store_true", help="a coarse version (CI): fewer steps, points and runs")
+    p.add_argument("--scene", action="append", choices=SCENES, help="only these scenes (repeatable)")
+    p.add_argument("--out", default="media", metavar="DIR", help="output folder (default media/)")
+    p.set_defaults(run=run)
+
+
+def machine():
+    name = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as fh:
+            name = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return f"{name}, {os.cpu_count()} cores, taichi cpu, f64"
+
+
+def run(args):
+    from sim import runtime
+
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        raise UsageError(f"--out: {args.out!r} is a file, not a folder")
+    runtime.init("cpu", "f64")
+    from sim import study
+
+    scenes = tuple(args.scene or SCENES)
+    opts = (QUICK if args.quick else FULL)[args.kind]
+    start = time.perf_counter()
+    if args.kind == "work-precision":
+        total = len(scenes) * len(MARKERS) * len(opts["ladder"])
+        rows = _with_progress(total, lambda tick: study.work_precision(scenes, progress=tick, **opts))
+        stem = "work_precision"
+        fig = _draw_work_precision(rows, scenes, study, opts["repeats"])
+    else:
+        total = len(scenes) * len(MARKERS) * (len(opts["ks"]) + len(opts["cs"]))
+        rows = _with_progress(total, lambda tick: study.stability_rows(scenes, progress=tick, **opts))
+        stem = "stability"
+        fig = _draw_stability(rows, scenes)
+    os.makedirs(args.out, exist_ok=True)
+    _write_csv(os.path.join(args.out, f"{stem}.csv"), rows)
+    with atomic_path(os.path.join(args.out, f"{stem}.png")) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    print(
+        f"biyon chart: {args.kind} in {time.perf_counter() - start:.0f} s -> {args.out}/{stem}.png, {stem}.csv",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _with_progress(total, work):
+    if not sys.stderr.isatty():
+        return work(None)
+    from rich.progress import Progress
+
+    with Progress(transient=True) as bar:
+        job = bar.add_task("measuring", total=total)
+        return work(lambda: bar.advance(job))
+
+
+def _write_csv(path, rows):
+    with atomic_path(path) as tmp, open(tmp, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def _figure(ncols, nrows, title):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 4.3 * nrows), squeeze=False)
+    fig.suptitle(f"{title}\n{machine()}", fontsize=10)
+    return fig, axes
+
+
+def _draw_work_precision(rows, scenes, study, repeats):
+    fig, axes = _figure(
+        len(scenes),
+        2,
+        "Work against precision: error at t = 1 s, max over knots of |(Δx, Δv/ω)|, "
+        f"ω = √(k/m); cost: min of {repeats} timed runs; orders fitted over the three "
+        "smallest dt above the reference floor",
+    )
+    for col, name in enumerate(scenes):
+        mine = [r for r in rows if r["scene"] == name]
+        top = max((r["error"] for r in mine if r["status"] == "ok"), default=1.0)
+        ref = mine[0]["reference_error"]
+        for method, marker in MARKERS.items():
+            pts = [r for r in mine if r["method"] == method]
+            ok = [r for r in pts if r["status"] != "diverged"]
+            order = study.fitted_order(rows, name, method)
+            line = axes[0][col].loglog(
+                [r["error"] for r in ok], [r["wall_s_per_sim_s"] for r in ok], marker=marker, label=method
+            )[0]
+            axes[1][col].loglog(
+                [r["dt"] for r in ok],
+                [r["error"] for r in ok],
+                marker=marker,
+                color=line.get_color(),
+                label=f"{method} (order {order:.2f})",
+            )
+            floor = [r for r in pts if r["status"] == "floor"]  # within 10× of the reference's own error
+            axes[1][col].loglog(
+                [r["dt"] for r in floor],
+                [r["error"] for r in floor],
+                "o",
+                markersize=12,
+                markerfacecolor="none",
+                color="grey",
+            )
+            failed = [r for r in pts if r["status"] == "diverged"]
+            for r in failed:  # diverged: drawn at the top edge, marked, not dropped
+                axes[1][col].loglog([r["dt"]], [top * 10], marker="x", color=line.get_color(), markersize=9)
+        knots = mine[0]["knots"]
+        truth = "exact" if name == "spring" else f"RK4 ref. (own err {ref:.0e})"
+        axes[0][col].set(title=f"{name}, {knots} knots, vs {truth}", xlabel="error", ylabel="wall s per simulated s")
+        axes[1][col].set(xlabel="dt per step (s)", ylabel="error  (x: diverged, ring: reference floor)")
+        axes[1][col].legend(fontsize=7)
+        axes[0][col].legend(fontsize=7)
+        for ax in (axes[0][col], axes[1][col]):
+            ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def _draw_stability(rows, scenes):
+    fig, axes = _figure(
+        len(scenes),
+        2,
+        "Largest stable dt: measured by bisection (markers) against linear theory "
+        "(lines); stable = finite, no spring past 1.5× rest, energy not growing",
+    )
+    for col, name in enumerate(scenes):
+        for row, swept in enumerate(("k", "c")):
+            ax = axes[row][col]
+            for method, marker in MARKERS.items():
+                pts = sorted(
+                    (r for r in rows if r["scene"] == name and r["method"] == method and r["swept"] == swept),
+                    key=lambda r: r[swept],
+                )
+                if not pts:
+                    continue
+                xs = [r[swept] for r in pts]
+                finite = [(x, r) for x, r in zip(xs, pts, strict=True) if math.isfinite(r["theory_dt"])]
+                line = ax.loglog([x for x, _ in finite], [r["theory_dt"] for _, r in finite], "-", alpha=0.6)[0]
+                measured = [(x, r["measured_dt"]) for x, r in zip(xs, pts, strict=True)]
+                shown = [(x, m if math.isfinite(m) else 1.0) for x, m in measured]
+                ax.loglog(
+                    [x for x, _ in shown],
+                    [m for _, m in shown],
+                    marker,
+                    color=line.get_color(),
+                    label=method + (" (stable at every dt tried, ≤ 1 s)" if not finite else ""),
+                )
+            fixed = "c = 5" if swept == "k" else "k = 300"
+            knots = next(r["knots"] for r in rows if r["scene"] == name)
+            ax.set(title=f"{name} ({knots} knots), {fixed}", xlabel=swept, ylabel="largest stable dt (s)")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig

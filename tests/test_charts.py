@@ -1,0 +1,81 @@
+"""The quick charts, as CI runs them: the numbers (orders, limits), not the pictures."""
+
+import csv
+import math
+
+import pytest
+from conftest import biyon
+
+ORDER = {
+    "explicit-euler": 1,
+    "semi-implicit-euler": 1,
+    "heun-seed": 1,
+    "heun": 2,
+    "midpoint": 2,
+    "rk4": 4,
+    "backward-euler": 1,
+}
+TOLERANCE = {"spring": 0.02, "chain": 0.05, "net": 0.05}
+
+
+def rows(path):
+    with open(path) as fh:
+        return list(csv.DictReader(fh))
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory):
+    out = tmp_path_factory.mktemp("wp")
+    r = biyon("chart", "work-precision", "--quick", "--out", str(out), timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (out / "work_precision.png").stat().st_size > 10_000
+    return rows(out / "work_precision.csv")
+
+
+@pytest.fixture(scope="module")
+def stab(tmp_path_factory):
+    out = tmp_path_factory.mktemp("st")
+    r = biyon("chart", "stability", "--quick", "--out", str(out), timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (out / "stability.png").stat().st_size > 10_000
+    return rows(out / "stability.csv")
+
+
+@pytest.mark.parametrize("scene", ["spring", "chain", "net"])
+def test_observed_orders(work, scene):
+    from sim.study import fitted_order
+
+    mine = [dict(r, dt=float(r["dt"]), error=float(r["error"])) for r in work if r["scene"] == scene]
+    for method, order in ORDER.items():
+        got = fitted_order(mine, scene, method)
+        assert got == pytest.approx(order, abs=0.2), (scene, method, got)
+
+
+def test_reference_is_ten_times_below_every_plotted_point(work):
+    for r in work:
+        if r["status"] == "ok" and r["scene"] != "spring":
+            assert float(r["reference_error"]) * 10 <= float(r["error"]), r
+
+
+def test_costs_are_measured(work):
+    for r in work:
+        if r["status"] != "diverged":
+            assert float(r["wall_s_per_sim_s"]) > 0 and float(r["force_evals_per_sim_s"]) >= 60 * int(r["substeps"])
+
+
+def test_measured_limits_agree_with_linear_theory(stab):
+    for r in stab:
+        if r["method"] == "backward-euler":
+            assert math.isinf(float(r["measured_dt"])) and math.isinf(float(r["theory_dt"]))
+            continue
+        ratio = float(r["measured_dt"]) / float(r["theory_dt"])
+        assert abs(ratio - 1) <= TOLERANCE[r["scene"]], r
+
+
+def test_single_spring_theory_is_the_spec_formulas(stab):
+    zeta = 5 / (2 * math.sqrt(300))
+    omega = math.sqrt(300)
+    want = {"explicit-euler": 2 * zeta, "semi-implicit-euler": 2 * (math.sqrt(1 + zeta**2) - zeta)}
+    for r in stab:
+        if r["scene"] == "spring" and r["method"] in want and float(r["k"]) == 300 and float(r["c"]) == 5:
+            assert float(r["theory_dt"]) * omega == pytest.approx(want[r["method"]], rel=2e-3)
