@@ -69,11 +69,11 @@ def scene_config(args, default_task=None):
 
 
 def build_parser():
-    from . import chart, check, demo, render, trace
+    from . import bench, chart, check, demo, render, trace
 
     parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
-    for module in (demo, render, trace, check, chart):
+    for module in (demo, render, trace, check, chart, bench):
         module.add_parser(sub)
     return parser
 

@@ -16,6 +16,7 @@ from .grab import Grabber, pick, toggle_fixed
 from .view import view_for
 
 TASKS = list(PRESETS)  # the handout's 1..8, then any scenes beyond it
+CACHE_SCENES = 24  # compiled scenes kept for instant switching
 CLICK_PX = 3.0  # a right press and release closer than this is a click (toggle), further a drag (turn)
 
 CONTROLS = (
@@ -120,8 +121,16 @@ class Controller:
             sc = Scene(cfg)
             if key not in self._cache:
                 self._cache[key] = sc
+                self._evict()
+        self._cache[key] = self._cache.pop(key)  # most recently used last
         sc.retune(cfg)
         return sc
+
+    def _evict(self, keep=CACHE_SCENES):
+        """Free the least recently used compiled scenes beyond `keep` (their fields, not their kernels)."""
+        while len(self._cache) > keep:
+            key = next(k for k, sc in self._cache.items() if all(sc is not s for s in self.scenes))
+            self._cache.pop(key).destroy()
 
     def rebuild(self, carry=True):
         """Scenes for the current settings; with carry, the motion goes on from the current state."""

@@ -151,6 +151,8 @@ class Window:
 
         key = (tuple(id(sc) for sc in self.ctl.scenes), id(self.ctl.view))
         if self._drawings_for != key:
+            for old in getattr(self, "_drawings", []):
+                old.destroy()  # free its fields: a lesson switches scenes many times
             colours = (BLACK, (0.95, 0.5, 0.0))
             self._drawings = [Drawing(sc, self.ctl.view, c) for sc, c in zip(self.ctl.scenes, colours, strict=False)]
             self._drawings_for = key

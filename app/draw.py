@@ -12,13 +12,16 @@ import sys
 import numpy as np
 import taichi as ti
 
-from sim import topology
+from sim import runtime, topology
 
 from .view import View3D
 
 WHITE, BLACK = (1.0, 1.0, 1.0), (0.0, 0.0, 0.0)
 RED, BLUE = (0.9, 0.05, 0.05), (0.05, 0.2, 0.95)
 KNOT_PX = 7.0
+SURFACE_KNOTS = 1024
+CLOTH = ((0.22, 0.72, 0.52), (1.0, 0.33, 0.52))
+BALL = (0.5, 0.42, 0.8)
 
 
 def open_window(title, size, show=True):
@@ -58,21 +61,34 @@ class Drawing:
         n, self.dim = self.cfg.knots, self.cfg.dim
         self.line_color = line_color
         self.small = n <= 4096
+        self.surface = self.dim == 3 and n > SURFACE_KNOTS  # a large cloth is drawn as a shaded surface
         pairs = topology.structural_lines(self.cfg).astype(np.int32).ravel()
-        self.indices = ti.field(ti.i32, max(len(pairs), 2))
-        if len(pairs):
-            self.indices.from_numpy(pairs)
+        fs = self.fields = runtime.FieldSet()  # one SNode tree, freed by destroy()
+        self.indices = fs.scalar(ti.i32, max(len(pairs), 2))
         self.has_lines = len(pairs) > 0
-        self.rot = ti.Matrix.field(3, 3, ti.f32, ())  # the 3D view's rotation
+        self.rot = fs.matrix(3, 3, ti.f32)  # the 3D view's rotation
         if self.dim == 2:
-            self.verts = ti.Vector.field(2, ti.f32, n)  # canvas coordinates [0, 1]²
+            self.verts = fs.vector(2, ti.f32, n)  # canvas coordinates [0, 1]²
             # Two triangles per knot, free knots first, then fixed ones on top (the star's closing point lies
             # on point 0): each pass collapses the other kind's squares to a point.
-            self.squares = ti.Vector.field(2, ti.f32, 12 * n)
-            self.square_colors = ti.Vector.field(3, ti.f32, 12 * n)
+            self.squares = fs.vector(2, ti.f32, 12 * n)
+            self.square_colors = fs.vector(3, ti.f32, 12 * n)
         else:
-            self.verts = ti.Vector.field(3, ti.f32, n)  # rotated world positions
-            self.colors = ti.Vector.field(3, ti.f32, n)
+            self.verts = fs.vector(3, ti.f32, n)  # rotated world positions
+            self.colors = fs.vector(3, ti.f32, n)
+            if self.surface:
+                ni, nj = self.cfg.size
+                self.triangles = fs.scalar(ti.i32, 6 * (ni - 1) * (nj - 1))
+                self.ball = fs.vector(3, ti.f32, 1)
+        fs.finalize()
+        if len(pairs):
+            self.indices.from_numpy(pairs)
+        if self.dim == 3 and self.surface:
+            self.triangles.from_numpy(_triangles(*self.cfg.size))
+            self.colors.from_numpy(_checker(*self.cfg.size))
+
+    def destroy(self):
+        self.fields.destroy()
 
     @ti.kernel
     def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
@@ -95,7 +111,8 @@ class Drawing:
         ti.loop_config(serialize=self.small)
         for i in self.verts:
             self.verts[i] = self.rot[None] @ ti.cast(self.knots.x[i], ti.f32)
-            self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
+            if ti.static(not self.surface):
+                self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
 
     def draw(self, window):
         draw_all(window, [self])
@@ -112,6 +129,13 @@ class Drawing:
             return
         self.rot[None] = v.rot.astype(np.float32)
         self._fill3d()
+        if self.surface:
+            scene.mesh(self.verts, indices=self.triangles, per_vertex_color=self.colors, two_sided=True)
+            if self.cfg.sphere:
+                cx, cy, cz, r = self.cfg.sphere
+                self.ball[0] = (v.rot @ np.array([cx, cy, cz])).astype(np.float32)
+                scene.particles(self.ball, radius=0.95 * r, color=BALL)  # a shade smaller: no visible overlap
+            return
         scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)
         depth = float(np.linalg.norm(np.asarray(v.eye) - np.asarray(v.target)))
         scene.particles(self.verts, radius=_radius_for_pixels(v, KNOT_PX, depth), per_vertex_color=self.colors)
@@ -134,11 +158,28 @@ def draw_all(window, drawings):
         cam.up(*view.up)
         cam.fov(view.fov)
         scene.set_camera(cam)
-        scene.ambient_light(WHITE)  # flat colours, as the helper's unlit GL points and lines
+        if drawings[0].surface:
+            scene.point_light(pos=(0, 1, 2), color=WHITE)
+            scene.ambient_light((0.5, 0.5, 0.5))
+        else:
+            scene.ambient_light(WHITE)  # flat colours, as the helper's unlit GL points and lines
     for d in drawings:
         d.add(canvas, scene)
     if scene is not None:
         canvas.scene(scene)
+
+
+def _triangles(ni, nj):
+    """Two triangles per quad of the net, as knot indices."""
+    i, j = np.meshgrid(np.arange(ni - 1), np.arange(nj - 1), indexing="ij")
+    a, b, c, d = i * nj + j, (i + 1) * nj + j, i * nj + j + 1, (i + 1) * nj + j + 1
+    return np.stack([a, b, c, d, c, b], axis=-1).astype(np.int32).ravel()
+
+
+def _checker(ni, nj):
+    i, j = np.meshgrid(np.arange(ni), np.arange(nj), indexing="ij")
+    pick = ((i // 4 + j // 4) % 2).ravel()
+    return np.asarray(CLOTH, np.float32)[pick]
 
 
 def _radius_for_pixels(view: View3D, px, depth):

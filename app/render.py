@@ -107,7 +107,7 @@ def write_pngs(folder, images):
 
 
 def run(args):
-    from sim.presets import PRESETS
+    from sim.presets import HANDOUT
 
     from .draw import open_window
 
@@ -120,7 +120,7 @@ def run(args):
         raise UsageError("give exactly one of --task N and --all")
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
-    tasks = list(PRESETS) if args.all else [args.task]
+    tasks = list(HANDOUT) if args.all else [args.task]
     configs = []
     for task in tasks:
         args.task = task

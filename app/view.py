@@ -99,5 +99,10 @@ class View3D:
         self.rot = rotation(axis, 2 * math.pi * length) @ self.rot
 
 
+EYES = {"drape": (0.0, 0.6, 2.6)}  # scenes beyond the handout, framed for their size
+
+
 def view_for(cfg, size=(640, 480)):
-    return View3D(*size) if cfg.dim == 3 else View2D(*size)
+    if cfg.dim == 2:
+        return View2D(*size)
+    return View3D(*size, eye=EYES.get(cfg.task, View3D.eye))

@@ -5,7 +5,17 @@ import os
 # Taichi prints a banner to stdout on import; machine-readable output never goes to stdout anyway.
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 
-from .presets import PRESETS, TASK_TITLES, build, parse_sets, preset
-from .settings import INTEGRATORS, Config, ConfigError
+from .presets import HANDOUT, PRESETS, TASK_TITLES, build, parse_sets, preset  # noqa: E402
+from .settings import INTEGRATORS, Config, ConfigError  # noqa: E402
 
-__all__ = ["PRESETS", "TASK_TITLES", "build", "parse_sets", "preset", "INTEGRATORS", "Config", "ConfigError"]
+__all__ = [
+    "HANDOUT",
+    "PRESETS",
+    "TASK_TITLES",
+    "build",
+    "parse_sets",
+    "preset",
+    "INTEGRATORS",
+    "Config",
+    "ConfigError",
+]

@@ -12,8 +12,9 @@ def spring(d, dv, k, rest, c, damped: ti.template(), axial: ti.template()):
     Hooke: fs = -k (l - rest) along e = d / l. l = 0 (two knots on top of each other) has no direction:
     the force is then zero instead of NaN.
     """
-    length = d.norm()
-    e = d / ti.max(length, 1e-30)
+    inv = ti.rsqrt(ti.max(d.dot(d), 1e-30))  # one reciprocal square root: length and direction from it
+    e = d * inv
+    length = d.dot(d) * inv
     f = -k * (length - rest) * e
     if ti.static(damped):
         if ti.static(axial):
@@ -42,3 +43,17 @@ def damping_times(d, c, w, axial: ti.template()):
         e = d / ti.max(d.norm(), 1e-30)
         out = c * e.dot(w) * e
     return out
+
+
+@ti.func
+def sphere_contact(x, v, ball):
+    """A knot inside the sphere ball = (cx, cy, cz, r) goes back to its surface and loses its inward velocity."""
+    centre = ti.Vector([ball[0], ball[1], ball[2]])
+    off = x - centre
+    dist = off.norm()
+    xn, vn = x, v
+    if dist < ball[3]:
+        n = off / ti.max(dist, 1e-12)
+        xn = centre + ball[3] * n
+        vn = v - ti.min(v.dot(n), 0.0) * n
+    return xn, vn

@@ -19,16 +19,17 @@ TOLERANCE = {"f64": 1e-10, "f32": 1e-5}  # relative residual of the linear solve
 
 @ti.data_oriented
 class Solver:
-    def __init__(self, scene):
+    def __init__(self, scene, fs):
+        """Declares its fields in the scene's FieldSet `fs`."""
         self.sc = scene
         n, dim, real = scene.n, scene.cfg.dim, runtime.real()
-        self.b = ti.Vector.field(dim, real, n)  # right-hand side
-        self.r = ti.Vector.field(dim, real, n)  # residual
-        self.p = ti.Vector.field(dim, real, n)  # search direction
-        self.Ap = ti.Vector.field(dim, real, n)  # A·p
-        self.dv = ti.Vector.field(dim, real, n)  # the velocity change being solved for
-        self.dots = ti.field(real, 3)  # reductions: r·r, p·Ap, b·b
-        self.iterations = ti.field(ti.i32, ())  # CG iterations so far (a force-evaluation count for charts)
+        self.b = fs.vector(dim, real, n)  # right-hand side
+        self.r = fs.vector(dim, real, n)  # residual
+        self.p = fs.vector(dim, real, n)  # search direction
+        self.Ap = fs.vector(dim, real, n)  # A·p
+        self.dv = fs.vector(dim, real, n)  # the velocity change being solved for
+        self.dots = fs.scalar(real, 3)  # reductions: r·r, p·Ap, b·b
+        self.iterations = fs.scalar(ti.i32)  # CG iterations so far (a force-evaluation count for charts)
         self.tol = TOLERANCE[runtime.current()["precision"]]
 
     def frame(self, substeps, h, fused):
@@ -58,7 +59,9 @@ class Solver:
         if sc.pin[i] == 0:
             f = sc._spring_sum(i, sc.x, sc.v, sc.x, forces.FORCE)
             if ti.static(sc.gravity):
-                f += sc.m[None] * sc.g[None]
+                f += sc.m[None] * sc.g[0]
+            if ti.static(sc.dragged):
+                f -= sc.m[None] * sc.drag[None] * sc.v[i]
             b = h * f - h * h * sc._spring_sum(i, sc.x, sc.v, sc.v, forces.STIFF)
         self.b[i] = b
         self.r[i] = b
@@ -71,6 +74,8 @@ class Solver:
         out = self.p[i] * 0
         if sc.pin[i] == 0:  # the filter: pinned rows stay zero
             out = sc.m[None] * self.p[i] + sc._spring_sum(i, sc.x, sc.v, self.p, forces.MATVEC)
+            if ti.static(sc.dragged):
+                out += sc.h_now[None] * sc.m[None] * sc.drag[None] * self.p[i]
         self.Ap[i] = out
 
     @ti.func
@@ -79,6 +84,7 @@ class Solver:
         if sc.pin[i] == 0:
             sc.v[i] += self.dv[i]
             sc.x[i] += h * sc.v[i]
+            sc._contact(i)
         else:
             sc.v[i] = sc.v[i] * 0
 

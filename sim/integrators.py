@@ -34,6 +34,21 @@ _RK4_WEIGHT = (1.0, 2.0, 2.0, 1.0)
 
 
 @ti.func
+def one_stage(method: ti.template(), x, v, a, h):
+    """The one-stage methods' step of one knot: (x, v) at t and a(t) to (x, v) at t + h."""
+    xn, vn = x, v
+    if ti.static(method == "explicit-euler"):
+        xn, vn = x + h * v, v + h * a
+    elif ti.static(method == "semi-implicit-euler"):
+        vn = v + h * a
+        xn = x + h * vn
+    elif ti.static(method == "heun-seed"):
+        vn = v + h * a
+        xn = x + 0.5 * h * (v + vn)
+    return xn, vn
+
+
+@ti.func
 def update(sc: ti.template(), i, s: ti.template(), h):
     if sc.pin[i] != 0:
         # Pinned (fixed or held by the mouse): still, zero velocity, and so is its stage state.
@@ -43,19 +58,8 @@ def update(sc: ti.template(), i, s: ti.template(), h):
             sc.vs[i] = sc.v[i]
     else:
         a = sc.a[i]
-        if ti.static(sc.method == "explicit-euler"):
-            v = sc.v[i]
-            sc.x[i] += h * v
-            sc.v[i] = v + h * a
-        elif ti.static(sc.method == "semi-implicit-euler"):
-            v = sc.v[i] + h * a
-            sc.v[i] = v
-            sc.x[i] += h * v
-        elif ti.static(sc.method == "heun-seed"):
-            v0 = sc.v[i]
-            v1 = v0 + h * a
-            sc.x[i] += 0.5 * h * (v0 + v1)
-            sc.v[i] = v1
+        if ti.static(STAGES[sc.method] == 1):
+            sc.x[i], sc.v[i] = one_stage(sc.method, sc.x[i], sc.v[i], a, h)
         elif ti.static(sc.method == "heun"):
             if ti.static(s == 0):
                 sc.xa[i] = sc.v[i]

@@ -28,7 +28,24 @@ PRESETS = {
     "7": dict(integrator="heun-seed"),
     # Task 8: the handout gives no constants; the spec's defaults (g scaled to a unit-spaced net).
     "8": dict(scene="net", size=(10, 10), spacing=1.0, height=5.0, fixed="corners", g=(0.0, -9.8, 0.0)),
+    # Beyond the handout: Taichi's cloth demo, a 128² cloth dropped on a sphere. Its constants, in ours:
+    # k = Y/h (Y = 3e4), an axial dashpot c = 1e4·h, air drag 1/s, unit masses; auto substeps.
+    "drape": dict(
+        scene="net",
+        size=(128, 128),
+        spacing=1 / 128,
+        height=0.6,
+        fixed=(),
+        g=(0.0, -9.8, 0.0),
+        k=3e4 * 128,
+        c=1e4 / 128,
+        damper="axial",
+        drag=1.0,
+        sphere=(0.0, 0.0, 0.0, 0.3),
+        substeps="auto",
+    ),
 }
+HANDOUT = ("1", "2", "3", "4", "5", "6", "7", "8")
 
 TASK_TITLES = {
     "1": "Polyline and star",
@@ -39,6 +56,7 @@ TASK_TITLES = {
     "6": "Damper",
     "7": "Heun (the handout's form)",
     "8": "Cloth",
+    "drape": "Drape (a large cloth on a sphere)",
 }
 
 

@@ -58,3 +58,41 @@ def np_real():
 
 def current():
     return dict(_state)
+
+
+class FieldSet:
+    """An object's fields placed in one SNode tree, which `destroy()` frees.
+
+    Taichi gives every field created after the first kernel launch a tree of its own and allows about 512 per
+    process; a window that switches scenes all lesson long, or a study that builds dozens of scenes, would run
+    out. Declare with vector()/scalar(), then finalize() once."""
+
+    def __init__(self):
+        self.builder = ti.FieldsBuilder()
+        self.tree = None
+
+    def vector(self, dim, dtype, n):
+        f = ti.Vector.field(dim, dtype)
+        self.builder.dense(ti.i, n).place(f)
+        return f
+
+    def matrix(self, rows, cols, dtype):
+        f = ti.Matrix.field(rows, cols, dtype)
+        self.builder.place(f)
+        return f
+
+    def scalar(self, dtype, n=None):
+        f = ti.field(dtype)
+        if n is None:
+            self.builder.place(f)
+        else:
+            self.builder.dense(ti.i, n).place(f)
+        return f
+
+    def finalize(self):
+        self.tree = self.builder.finalize()
+
+    def destroy(self):
+        if self.tree is not None:
+            self.tree.destroy()
+            self.tree = None

@@ -12,7 +12,7 @@ import numpy as np
 import taichi as ti
 
 from . import forces, runtime, stability, topology
-from .integrators import STAGES, update
+from .integrators import STAGES, one_stage, update
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
 
@@ -25,36 +25,47 @@ class Scene:
         self.method = cfg.integrator
         self.n, self.active, dim = cfg.knots, cfg.active, cfg.dim
         real = runtime.real()
-        self.x = ti.Vector.field(dim, real, self.n)  # position (world units)
-        self.v = ti.Vector.field(dim, real, self.n)  # velocity (units/s)
-        self.a = ti.Vector.field(dim, real, self.n)  # acceleration at the current stage state
-        self.pin = ti.field(ti.i32, self.n)  # 1 fixed, 2 held by the mouse: either keeps the knot still
-        if STAGES[self.method] > 1:
-            self.xs = ti.Vector.field(dim, real, self.n)  # stage state: position
-            self.vs = ti.Vector.field(dim, real, self.n)  # stage state: velocity
-            self.xa = ti.Vector.field(dim, real, self.n)  # weighted sum of stage slopes of x
-            self.va = ti.Vector.field(dim, real, self.n)  # weighted sum of stage slopes of v
+        fs = self.fields = runtime.FieldSet()  # one SNode tree for the whole scene (see FieldSet)
+        self.x = fs.vector(dim, real, self.n)  # position (world units)
+        self.v = fs.vector(dim, real, self.n)  # velocity (units/s)
+        self.a = fs.vector(dim, real, self.n)  # acceleration at the current stage state
+        self.pin = fs.scalar(ti.i32, self.n)  # 1 fixed, 2 held by the mouse: either keeps the knot still
+        self._saved_x = fs.vector(dim, real, self.n)  # a copy of the state (the window restores it after
+        self._saved_v = fs.vector(dim, real, self.n)  # a divergence)
         later = STAGES[self.method] - 1
+        if later:
+            self.xs = fs.vector(dim, real, self.n)  # stage state: position
+            self.vs = fs.vector(dim, real, self.n)  # stage state: velocity
+            self.xa = fs.vector(dim, real, self.n)  # weighted sum of stage slopes of x
+            self.va = fs.vector(dim, real, self.n)  # weighted sum of stage slopes of v
+        self.pingpong = not later and self.method != "backward-euler"  # see _pingpong
+        if self.pingpong:
+            self.x2 = fs.vector(dim, real, self.n)  # the other copy of the state, for large scenes
+            self.v2 = fs.vector(dim, real, self.n)
         self.X = (self.x,) + (self.xs,) * later if later else (self.x,)  # what stage s reads, by s
         self.V = (self.v,) + (self.vs,) * later if later else (self.v,)
-        self.k = ti.field(real, ())  # stiffness
-        self.c = ti.field(real, ())  # damper coefficient
-        self.m = ti.field(real, ())  # knot mass
-        self.l0 = ti.field(real, ())  # polyline rest length
-        self.g = ti.Vector.field(dim, real, ())  # gravity
-        self.h_now = ti.field(real, ())  # the step of the running substep (the implicit solver reads it)
+        self.k = fs.scalar(real)  # stiffness
+        self.c = fs.scalar(real)  # damper coefficient
+        self.m = fs.scalar(real)  # knot mass
+        self.l0 = fs.scalar(real)  # polyline rest length
+        self.g = fs.vector(dim, real, 1)  # gravity (g[0])
+        self.drag = fs.scalar(real)  # air drag rate
+        self.ball = fs.vector(4, real, 1)  # sphere centre and radius (ball[0])
+        self.h_now = fs.scalar(real)  # the step of the running substep (the implicit solver reads it)
+        self.sums = fs.scalar(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
+        self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
         if self.method == "backward-euler":
             from .implicit import Solver
 
-            self.solver = Solver(self)
-        self.sums = ti.field(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
-        self.bad = ti.field(ti.i32, ())  # a non-finite coordinate was seen
+            self.solver = Solver(self, fs)
+        fs.finalize()
 
         self.net = cfg.scene == "net"
         self.ni, self.nj = cfg.size if self.net else (1, self.n)
         self.stencil = topology.full_stencil(cfg) if self.net else []
         self.half = topology.half_stencil(cfg) if self.net else []
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
+        self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)  # compiled only when modelled
         on_cpu = runtime.current()["arch"] == "cpu"
         self.fused = (on_cpu and self.n <= FUSE_MAX_KNOTS) if fused is None else fused
         self.time = 0.0
@@ -76,7 +87,9 @@ class Scene:
         self.c[None] = cfg.c if c is None else c
         self.m[None] = cfg.m if m is None else m
         self.l0[None] = cfg.l0 if l0 is None else l0
-        self.g[None] = list(cfg.g if g is None else g)
+        self.g[0] = list(cfg.g if g is None else g)
+        self.drag[None] = cfg.drag
+        self.ball[0] = list(cfg.sphere) if cfg.sphere else [0.0] * 4
 
     def reset(self):
         self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)))
@@ -104,10 +117,11 @@ class Scene:
 
     def save(self):
         """Keep a copy of the state on the device (the window restores it after a divergence)."""
-        if not hasattr(self, "_saved_x"):
-            self._saved_x = ti.Vector.field(self.cfg.dim, runtime.real(), self.n)
-            self._saved_v = ti.Vector.field(self.cfg.dim, runtime.real(), self.n)
         self._copy(self.x, self.v, self._saved_x, self._saved_v)
+
+    def destroy(self):
+        """Free the scene's fields (its kernels must not run again)."""
+        self.fields.destroy()
 
     def restore(self):
         self._copy(self._saved_x, self._saved_v, self.x, self.v)
@@ -132,6 +146,12 @@ class Scene:
             elif motion == "physics":
                 if self.fused:
                     self._frame_fused(self.substeps, self.h)
+                elif self.pingpong:
+                    for _ in range(self.substeps // 2):
+                        self._pingpong(self.x, self.v, self.x2, self.v2, self.h)
+                        self._pingpong(self.x2, self.v2, self.x, self.v, self.h)
+                    if self.substeps % 2:
+                        self._substep(self.h)
                 else:
                     for _ in range(self.substeps):
                         self._substep(self.h)
@@ -207,8 +227,17 @@ class Scene:
         if self.pin[i] == 0:
             a = self._force(i, s) / self.m[None]
             if ti.static(self.gravity):
-                a += self.g[None]
+                a += self.g[0]
+            if ti.static(self.dragged):
+                a -= self.drag[None] * ti.static(self.V[s])[i]
         self.a[i] = a
+
+    @ti.func
+    def _contact(self, i):
+        """A knot inside the sphere goes back to its surface and loses its inward velocity."""
+        if ti.static(self.contact):
+            if self.pin[i] == 0:
+                self.x[i], self.v[i] = forces.sphere_contact(self.x[i], self.v[i], self.ball[0])
 
     @ti.kernel
     def _eval_all(self):
@@ -225,6 +254,8 @@ class Scene:
                     self._eval(i, s)
                 for i in range(self.active):
                     update(self, i, s, h)
+                    if ti.static(s == STAGES[self.method] - 1):
+                        self._contact(i)
 
     @ti.kernel
     def _substep(self, h: float):
@@ -233,6 +264,28 @@ class Scene:
                 self._eval(i, s)
             for i in range(self.active):
                 update(self, i, s, h)
+                if ti.static(s == STAGES[self.method] - 1):
+                    self._contact(i)
+
+    @ti.kernel
+    def _pingpong(self, sx: ti.template(), sv: ti.template(), dx: ti.template(), dv: ti.template(), h: float):
+        """One substep of a one-stage method from one copy of the state into the other: a single parallel loop,
+        race-free because nothing reads what it writes (large scenes; substeps run in pairs back to x, v)."""
+        for i in range(self.n):
+            x, v = sx[i], sv[i]
+            if i < self.active and self.pin[i] == 0:
+                a = self._spring_sum(i, sx, sv, sx, forces.FORCE) / self.m[None]
+                if ti.static(self.gravity):
+                    a += self.g[0]
+                if ti.static(self.dragged):
+                    a -= self.drag[None] * v
+                x, v = one_stage(self.method, x, v, a, h)
+                if ti.static(self.contact):
+                    x, v = forces.sphere_contact(x, v, self.ball[0])
+            elif self.pin[i] != 0:
+                v = v * 0
+            dx[i] = x
+            dv[i] = v
 
     @ti.kernel
     def _rotate(self, nsub: ti.i32, cs: float, sn: float):
@@ -252,7 +305,7 @@ class Scene:
         ti.atomic_max(self.sums[3], length / rest)
 
     @ti.kernel
-    def _measure(self) -> ti.types.vector(5, float):
+    def _measure(self) -> ti.types.vector(5, ti.f64):  # f64 whatever the fields: a sum read back whole
         for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
         self.bad[None] = 0
@@ -265,7 +318,7 @@ class Scene:
                 m = self.m[None]
                 ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
                 if ti.static(self.gravity):
-                    ti.atomic_add(self.sums[2], -m * self.g[None].dot(self.x[i]))
+                    ti.atomic_add(self.sums[2], -m * self.g[0].dot(self.x[i]))
                 if ti.static(self.net):
                     r, q = i // self.nj, i % self.nj
                     for o in ti.static(self.half):
@@ -275,4 +328,4 @@ class Scene:
                 else:
                     if i + 1 < self.active:
                         self._spring_energy(i, i + 1, self.l0[None])
-        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], float)
+        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)

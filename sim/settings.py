@@ -81,6 +81,15 @@ def _size(name, raw):
     return dims
 
 
+def _sphere(name, raw):
+    if isinstance(raw, str) and raw.strip().lower() in ("none", ""):
+        return ()
+    vals = _vec(name, raw)
+    if len(vals) != 4 or vals[3] <= 0:
+        raise ConfigError(f"setting {name}: {raw!r} must be cx,cy,cz,r with r > 0, or none")
+    return vals
+
+
 def _substeps(name, raw):
     if isinstance(raw, str) and raw.strip().lower() == "auto":
         return "auto"
@@ -152,6 +161,8 @@ SETTINGS = {
         _s("l0", _float, "world units", "polyline rest length (> 0)"),
         _s("g", _vec, "units/s²", "gravity vector, comma-separated (all zero compiles no gravity)"),
         _s("springs", _springs, "", "net spring kinds: structural,shear,bending | none"),
+        _s("drag", _float, "1/s", "air drag a = -drag·v (>= 0; 0 compiles none)"),
+        _s("sphere", _sphere, "world units", "a sphere the net rests on: cx,cy,cz,r | none (compiles none)"),
         _s("integrator", _str, "", "time-stepping method", INTEGRATORS),
         _s("dt", _float, "s", "time per frame (> 0)"),
         _s("substeps", _substeps, "", "steps per frame, 1..10000 or auto (fewest inside the method's stability limit)"),
@@ -185,6 +196,8 @@ class Config:
     l0: float = 30.0
     g: tuple = (0.0, -980.0)
     springs: tuple = SPRING_KINDS
+    drag: float = 0.0
+    sphere: tuple = ()
     integrator: str = "semi-implicit-euler"
     dt: float = 1.0 / 60.0
     substeps: object = 1
@@ -256,6 +269,10 @@ class Config:
             bad("l0", "must be > 0")
         if self.spacing <= 0:
             bad("spacing", "must be > 0")
+        if self.drag < 0:
+            bad("drag", "must be >= 0")
+        if self.sphere and self.scene != "net":
+            bad("sphere", "is for a net (3D)")
         if self.stretch_limit <= 1:
             bad("stretch_limit", "must be > 1")
         if self.substeps != "auto" and not 1 <= self.substeps <= 10000:

@@ -93,3 +93,22 @@ def test_auto_substeps_stay_inside_the_limit():
         n = stability.auto_substeps(cfg)
         hw, lim = stability.margin(cfg, n)
         assert hw <= lim and (n == 1 or stability.margin(cfg, n - 1)[0] > 0.9 * lim)
+
+
+def test_field_sets_are_freed():
+    """Taichi allows about 512 SNode trees per process; a scene's fields share one, and destroy() frees it, so a
+    lesson of many switches (or a study of many scenes) never runs out."""
+    import taichi as ti
+
+    from sim import runtime
+
+    for _ in range(600):
+        fs = runtime.FieldSet()
+        f = fs.vector(3, runtime.real(), 10)
+        fs.finalize()
+        f.fill(1.0)
+        fs.destroy()
+    sc = scene(6)
+    sc.advance(1)
+    sc.destroy()
+    assert ti.lang.impl.get_runtime() is not None
