@@ -14,11 +14,11 @@ from .cli import UsageError
 from .files import atomic_path
 
 QUICK = {
-    "work-precision": dict(ladder=(8, 16, 32, 64), repeats=2),
+    "work-precision": dict(ladder=(16, 32, 64, 128), repeats=2),
     "stability": dict(ks=(300,), cs=(2.5,)),
 }
 FULL = {
-    "work-precision": dict(ladder=(1, 2, 4, 8, 16, 32, 64), repeats=5),
+    "work-precision": dict(ladder=(1, 2, 4, 8, 16, 32, 64, 128), repeats=5),
     "stability": dict(ks=(100, 300, 1000, 3000), cs=(1.0, 2.5, 5.0, 10.0)),
 }
 SCENES = ("spring", "chain", "net")

@@ -15,8 +15,8 @@ from .scene import Scene
 from .settings import INTEGRATORS
 
 T_END = 1.0  # simulated seconds at which errors are measured
-DT = 1.0 / 60.0
-COST_FRAMES = 60  # simulated frames per timed run (wall time is reported per simulated second)
+DT = 1.0 / 30.0  # a frame of the studies: its substeps make the dt ladder, from 1/30 s (where methods fail) down
+COST_FRAMES = 30  # simulated frames per timed run (wall time is reported per simulated second)
 FLOOR = 10.0  # a point within 10× of the reference's own error is marked "floor" (not used in fits)
 
 
@@ -25,7 +25,7 @@ FLOOR = 10.0  # a point within 10× of the reference's own error is marked "floo
 
 def work_scene(name):
     """The three scenes of the work-precision chart (f64, CPU)."""
-    common = {"precision": "f64", "arch": "cpu"}
+    common = {"precision": "f64", "arch": "cpu", "dt": DT}
     if name == "spring":  # task 6's damper, no gravity: the exact solution is known
         return build("6", settings={**common, "points": "0,0;0,50", "g": "0,0"})
     if name == "chain":  # task 6's chain released straight and level: a smooth swing, no violent start
@@ -128,7 +128,7 @@ def cost(sc, frames, repeats=5):
     return best / simulated, evals * sc.substeps * frames / simulated
 
 
-def work_precision(scenes, methods=INTEGRATORS, ladder=(1, 2, 4, 8, 16, 32, 64), repeats=5, progress=None):
+def work_precision(scenes, methods=INTEGRATORS, ladder=(1, 2, 4, 8, 16, 32, 64, 128), repeats=5, progress=None):
     """Rows: scene, method, substeps, dt, error, wall_s_per_sim_s, force_evals_per_sim_s, status, reference_error."""
     frames = round(T_END / DT)
     cache, rows = {}, []
