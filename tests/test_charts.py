@@ -59,8 +59,8 @@ def test_reference_is_ten_times_below_every_plotted_point(work):
 
 def test_costs_are_measured(work):
     for r in work:
-        if r["status"] != "diverged":
-            assert float(r["wall_s_per_sim_s"]) > 0 and float(r["force_evals_per_sim_s"]) >= 60 * int(r["substeps"])
+        if r["status"] != "diverged":  # at least one force evaluation per step
+            assert float(r["wall_s_per_sim_s"]) > 0 and float(r["force_evals_per_sim_s"]) >= 1 / float(r["dt"]) - 1e-6
 
 
 def test_measured_limits_agree_with_linear_theory(stab):
