@@ -167,3 +167,31 @@ def test_render_without_vulkan_says_what_to_install(tmp_path):
     )
     assert r.returncode == 2 and "mesa-vulkan-drivers libvulkan1" in r.stderr
     assert r.stderr.strip().count("\n") == 0, r.stderr
+
+
+@pytest.mark.parametrize("sig,code", [("SIGTERM", 143), ("SIGINT", 130)])
+def test_interrupted_render_leaves_nothing_partial(tmp_path, sig, code):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from conftest import ROOT
+
+    out = tmp_path / "o"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app", "render", "--all", "--png", "--frames", "600", "--out", str(out)],
+        cwd=ROOT,
+        env=dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0"),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(6.0)  # well into the rendering, before anything is written
+    proc.send_signal(getattr(signal, sig))
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == code, err
+    assert "interrupted" in err
+    leftovers = list(out.rglob("*")) if out.exists() else []
+    assert leftovers == [], leftovers
