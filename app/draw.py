@@ -93,7 +93,7 @@ class Drawing:
     @ti.kernel
     def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
         ti.loop_config(serialize=self.small)  # a parallel loop's thread wake-up costs more than a small scene
-        for i in self.verts:
+        for i in range(self.cfg.knots):
             p = self.knots.x[i]
             c = ti.Vector([p[0] * sx + ox, p[1] * sy + oy], ti.f32)
             self.verts[i] = c
@@ -109,7 +109,7 @@ class Drawing:
     @ti.kernel
     def _fill3d(self):
         ti.loop_config(serialize=self.small)
-        for i in self.verts:
+        for i in range(self.cfg.knots):
             self.verts[i] = self.rot[None] @ ti.cast(self.knots.x[i], ti.f32)
             if ti.static(not self.surface):
                 self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
