@@ -8,6 +8,7 @@ import argparse
 import signal
 import sys
 
+from sim.integrators import DESCRIPTION
 from sim.settings import INTEGRATORS, ConfigError, help_table
 
 EXIT_BAD_INPUT = 2
@@ -36,6 +37,8 @@ class Parser(argparse.ArgumentParser):
 SETTINGS_EPILOG = (
     "settings (--set key=value; a TOML --config file takes the same keys; CLI beats file beats task preset):\n"
     + help_table()
+    + "\n\nintegrators:\n"
+    + "\n".join(f"  {name:<20}{text}" for name, text in DESCRIPTION.items())
 )
 
 

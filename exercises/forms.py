@@ -16,7 +16,6 @@ METHODS = ("semi-implicit-euler", "explicit-euler", "heun-seed", "heun", "midpoi
 class Form:
     force: str  # "handout" or the name of a mistake in the forces
     method: str  # an integrator name, or "moved-in-loop"
-    fixed_velocity: bool = False  # fixed knots' velocity keeps integrating (their position stays)
 
 
 class Forces:
@@ -79,11 +78,6 @@ def one_step(forces, form, x, v, h, pinned):
     accel = forces.model(form.force)
     if form.method == "moved-in-loop":
         return _moved_in_loop(accel, x, v, h, pinned)
-    if form.fixed_velocity:
-        # fixed knots stay, but their velocity integrates as if they were free
-        xn, vn = step(form.method, x, v, lambda xx, vv: accel(xx, vv, None), h, None)
-        xn[pinned] = x[pinned]
-        return xn, vn
     return step(form.method, x, v, lambda xx, vv: accel(xx, vv, pinned), h, pinned)
 
 

@@ -33,13 +33,12 @@ def check(scene):
         )
 
 
-def simulate(scene, frames, on_frame=None, check_every=1):
+def simulate(scene, frames, on_frame=None):
     """Advance `frames` frames; on_frame(scene) is called after the start state and after every frame."""
     if on_frame:
         on_frame(scene)
-    for f in range(frames):
+    for _ in range(frames):
         scene.advance(1)
-        if (f + 1) % check_every == 0 or f + 1 == frames:
-            check(scene)
+        check(scene)
         if on_frame:
             on_frame(scene)

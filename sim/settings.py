@@ -307,9 +307,6 @@ class Config:
             stretch_limit=2.0,
         )
 
-    def summary(self):
-        return f"task {self.task}: {self.scene} of {self.knots} knots, {self.integrator}, dt={self.dt:g} s"
-
 
 def help_table():
     """Lines for --help and the README: name, unit, default, meaning."""

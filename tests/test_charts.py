@@ -4,17 +4,8 @@ import csv
 import math
 
 import pytest
-from conftest import biyon
+from conftest import EXPECTED_ORDER, biyon
 
-ORDER = {
-    "explicit-euler": 1,
-    "semi-implicit-euler": 1,
-    "heun-seed": 1,
-    "heun": 2,
-    "midpoint": 2,
-    "rk4": 4,
-    "backward-euler": 1,
-}
 TOLERANCE = {"spring": 0.02, "chain": 0.05, "net": 0.05}
 
 
@@ -46,7 +37,7 @@ def test_observed_orders(work, scene):
     from sim.study import fitted_order
 
     mine = [dict(r, dt=float(r["dt"]), error=float(r["error"])) for r in work if r["scene"] == scene]
-    for method, order in ORDER.items():
+    for method, order in EXPECTED_ORDER.items():
         got = fitted_order(mine, scene, method)
         assert got == pytest.approx(order, abs=0.2), (scene, method, got)
 

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import scene
+from conftest import EXPECTED_ORDER, scene
 
 from sim import INTEGRATORS
 from sim import stability as st
@@ -119,17 +119,6 @@ def test_single_step_matches_formula_on_chain(method):
     got_x, got_v = sc.state()
     np.testing.assert_allclose(got_x, want_x, rtol=0, atol=1e-9)
     np.testing.assert_allclose(got_v, want_v, rtol=0, atol=1e-8)
-
-
-EXPECTED_ORDER = {
-    "explicit-euler": 1,
-    "semi-implicit-euler": 1,
-    "heun-seed": 1,
-    "heun": 2,
-    "midpoint": 2,
-    "rk4": 4,
-    "backward-euler": 1,
-}
 
 
 def max_error_damped_spring(method, substeps):
