@@ -123,7 +123,8 @@ def worker(impl, scene, n, arch):
     cfg = build("8" if scene == "net" else "drape", settings={"size": n, "precision": "f32", "arch": arch})
     if scene == "drape":
         cfg = cfg.with_settings({"spacing": 1 / n, "k": 3e4 * n, "c": 1e4 / n})
-    h = 1 / 60 / (cfg.substeps if cfg.substeps != "auto" else 100)
+    frame = cfg.substeps if cfg.substeps != "auto" else 100  # substeps per 1/60 s frame
+    h = 1 / 60 / frame
     compile_s = 0.0
     if impl == "numpy":
         from sim.numpy_net import NumpyNet
@@ -136,7 +137,7 @@ def worker(impl, scene, n, arch):
         from sim.scene import Scene
 
         sc = Scene(cfg)
-        per_call = max(1, min(1000, 20000 // (n * n)))  # small scenes: many substeps in one launch
+        per_call = max(frame, min(1000, 20000 // (n * n)))  # at least a whole frame, as the window runs it
         sc.substeps, sc.dt = per_call, h * per_call
         start = time.perf_counter()
         sc.advance(1)

@@ -57,3 +57,34 @@ def sphere_contact(x, v, ball):
         xn = centre + ball[3] * n
         vn = v - ti.min(v.dot(n), 0.0) * n
     return xn, vn
+
+
+@ti.func
+def spring_lanes(d: ti.template(), dv: ti.template(), ok, k, rest, c, damped: ti.template(), axial: ti.template()):
+    """spring() for L knots at once: d, dv are [x, y, z] lists of L-lane vectors (one lane per knot), and so
+    is the result; lanes where ok is false get no force. Along-the-spring terms are gathered into one
+    coefficient of d (fewer operations per lane); the sums agree with spring() to rounding (tests/test_lanes.py)."""
+    dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+    inv = ti.rsqrt(ti.max(dd, 1e-30))
+    along = -k * (dd * inv - rest)  # Hooke: -k (l - rest), along e = d / l
+    if ti.static(damped and axial):
+        along -= c * (dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2]) * inv  # the dashpot: -c (dv·e)
+    coef = ti.select(ok, along * inv, 0.0)
+    f = [coef * d[0], coef * d[1], coef * d[2]]
+    if ti.static(damped and not axial):
+        for a in ti.static(range(3)):
+            f[a] -= ti.select(ok, c * dv[a], 0.0)  # the handout's damper on the full relative velocity
+    return f
+
+
+@ti.func
+def sphere_contact_lanes(x: ti.template(), v: ti.template(), ball):
+    """sphere_contact() for L knots at once ([x, y, z] lists of L-lane vectors), masked instead of branched."""
+    off = [x[0] - ball[0], x[1] - ball[1], x[2] - ball[2]]
+    dist = ti.sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2])
+    inside = dist < ball[3]
+    n = [off[a] / ti.max(dist, 1e-12) for a in ti.static(range(3))]
+    inward = ti.min(v[0] * n[0] + v[1] * n[1] + v[2] * n[2], 0.0)
+    xn = [ti.select(inside, ball[a] + ball[3] * n[a], x[a]) for a in ti.static(range(3))]
+    vn = [ti.select(inside, v[a] - inward * n[a], v[a]) for a in ti.static(range(3))]
+    return xn, vn

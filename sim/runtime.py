@@ -40,7 +40,8 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
             )
         return _state["arch"]
     fp = ti.f64 if precision == "f64" else ti.f32
-    ti.init(arch=getattr(ti, arch), default_fp=fp, log_level=ti.WARN, offline_cache=True)
+    # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise
+    ti.init(arch=getattr(ti, arch), default_fp=fp, log_level=ti.WARN, offline_cache=True, fast_math=False)
     _state.update(arch=arch, precision=precision)
     return arch
 
@@ -72,8 +73,9 @@ class FieldSet:
         self.tree = None
 
     def vector(self, dim, dtype, n):
+        """n knots, or a shape (rows, columns)."""
         f = ti.Vector.field(dim, dtype)
-        self.builder.dense(ti.i, n).place(f)
+        self.builder.dense(ti.ij if isinstance(n, tuple) else ti.i, n).place(f)
         return f
 
     def matrix(self, rows, cols, dtype):

@@ -13,13 +13,15 @@ import taichi as ti
 
 from . import forces, runtime, stability, topology
 from .integrators import STAGES, one_stage, update
+from .lanes import Lanes
+from .lanes import fits as lanes_fit
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
 
 
 @ti.data_oriented
 class Scene:
-    def __init__(self, cfg, fused=None):
+    def __init__(self, cfg, fused=None, lanes=None):
         runtime.init(cfg.arch, cfg.precision)
         self.cfg = cfg
         self.method = cfg.integrator
@@ -54,12 +56,6 @@ class Scene:
         self.h_now = fs.scalar(real)  # the step of the running substep (the implicit solver reads it)
         self.sums = fs.scalar(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
         self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
-        if self.method == "backward-euler":
-            from .implicit import Solver
-
-            self.solver = Solver(self, fs)
-        fs.finalize()
-
         self.net = cfg.scene == "net"
         self.ni, self.nj = cfg.size if self.net else (1, self.n)
         self.stencil = topology.full_stencil(cfg) if self.net else []
@@ -68,6 +64,14 @@ class Scene:
         self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)  # compiled only when modelled
         on_cpu = runtime.current()["arch"] == "cpu"
         self.fused = (on_cpu and self.n <= FUSE_MAX_KNOTS) if fused is None else fused
+        if lanes is None:  # large nets of one-stage methods on the CPU: L knots per iteration (see lanes.py)
+            lanes = on_cpu and self.net and self.pingpong and not self.fused and lanes_fit(self.ni, self.nj)
+        self.lanes = Lanes(self, fs) if lanes else None
+        if self.method == "backward-euler":
+            from .implicit import Solver
+
+            self.solver = Solver(self, fs)
+        fs.finalize()
         self.time = 0.0
         self.frame = 0
         self.retune(cfg)
@@ -146,6 +150,8 @@ class Scene:
             elif motion == "physics":
                 if self.fused:
                     self._frame_fused(self.substeps, self.h)
+                elif self.lanes:
+                    self.lanes.substeps(self.substeps, self.h)
                 elif self.pingpong:
                     for _ in range(self.substeps // 2):
                         self._pingpong(self.x, self.v, self.x2, self.v2, self.h)

@@ -1,0 +1,143 @@
+"""A large net's one-stage substeps on the CPU, L knots per loop iteration so that they run as SIMD.
+
+Taichi's CPU backend runs one loop iteration per knot as scalar code. Here a net row of nj knots is cut into
+L segments of S = ceil(nj / L) columns, and lane l of block b holds column l·S + b: each coordinate is a field
+of L-lane vectors. A neighbour dj columns over is then the same lanes of block b + dj, so every neighbour
+is one aligned vector load, and one iteration does the same arithmetic on L lanes, which LLVM's SLP
+vectoriser turns into AVX instructions (see `biyon bench`). Two halo blocks at each end of a row hold the
+neighbouring segments' columns (copies, a lane over), and two pad rows above and below keep row neighbours
+inside the field; out-of-range neighbours are masked.
+
+The physics is Scene._pingpong's, component by component: the same spring (forces.spring_lanes), damper,
+gravity, drag, sphere contact and one_stage update. The scene's x, v stay the state of record: pack() copies
+them in before a frame's substeps, unpack() out after. Two copies of the lane state are ping-ponged, and each
+block (halo copies included) has one writer, so no iteration reads what another writes.
+"""
+
+import taichi as ti
+
+from . import forces
+from .integrators import one_stage
+
+LANES = 8  # f32 × 8 = one AVX register
+HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
+
+
+def fits(ni, nj):
+    """Whether a net can be laid out in lanes: segments at least HALO columns long."""
+    return nj >= HALO * LANES
+
+
+@ti.data_oriented
+class Lanes:
+    def __init__(self, scene, fs):
+        self.sc = scene
+        self.ni, self.nj = scene.ni, scene.nj
+        self.seg = -(-self.nj // LANES)  # S: columns per segment = data blocks per row
+        shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
+        real = scene.x.dtype
+
+        def coords():
+            return [fs.vector(LANES, real, shape) for _ in range(3)]
+
+        # copy s: X[s][c][r + HALO, b + HALO][l] is coordinate c of knot (r, l·S + b), b in -HALO .. S + HALO - 1
+        self.X = (coords(), coords())
+        self.V = (coords(), coords())
+        self.P = fs.vector(LANES, ti.i32, shape)  # pin; 1 for lanes past the row's end (they never move)
+        # 1 where a lane holds a knot (0 in pad rows, past the row's end and beyond the net's sides): a
+        # neighbour's mask is a load, like its position, so LLVM cannot fold it differently lane by lane
+        self.E = fs.vector(LANES, ti.i32, shape)
+
+    @ti.func
+    def _store(self, F: ti.template(), R, b, values: ti.template()):
+        """Write block b of each field in F, and its copy into the halo of the segment boundary it touches.
+        The copy moves a lane over, rotating: the lane that wraps round lies outside the net, where E masks
+        it, and a rotation keeps every lane's arithmetic alike (see _step)."""
+        for a in ti.static(range(len(F))):
+            F[a][R, b + HALO] = values[a]
+        if b >= self.seg - HALO:  # columns l·S + b are the left halo of segment l + 1
+            for a in ti.static(range(len(F))):
+                F[a][R, b - self.seg + HALO] = ti.Vector([values[a][(l - 1) % LANES] for l in ti.static(range(LANES))])
+        if b < HALO:  # ... and the right halo of segment l - 1
+            for a in ti.static(range(len(F))):
+                F[a][R, b + self.seg + HALO] = ti.Vector([values[a][(l + 1) % LANES] for l in ti.static(range(LANES))])
+
+    @ti.kernel
+    def pack(self):
+        """Scene x, v, pin → copy 0; which lanes hold knots → E."""
+        for r, b in ti.ndrange(self.ni, self.seg):
+            pin = ti.Vector([1] * LANES)
+            there = ti.Vector([0] * LANES)
+            x = [ti.Vector.zero(self.sc.x.dtype, LANES) for _ in ti.static(range(3))]
+            v = [ti.Vector.zero(self.sc.x.dtype, LANES) for _ in ti.static(range(3))]
+            for l in ti.static(range(LANES)):
+                q = l * self.seg + b
+                if q < self.nj:
+                    i = r * self.nj + q
+                    pin[l] = self.sc.pin[i]
+                    there[l] = 1
+                    for c in ti.static(range(3)):
+                        x[c][l] = self.sc.x[i][c]
+                        v[c][l] = self.sc.v[i][c]
+            self.P[r + HALO, b + HALO] = pin
+            self._store(self.X[0] + self.V[0], r + HALO, b, x + v)
+            self.E[r + HALO, b + HALO] = there
+            if b >= self.seg - HALO:  # as _store, but the wrapped lane is outside the net
+                self.E[r + HALO, b - self.seg + HALO] = ti.Vector([0] + [there[l] for l in ti.static(range(LANES - 1))])
+            if b < HALO:
+                self.E[r + HALO, b + self.seg + HALO] = ti.Vector([there[l] for l in ti.static(range(1, LANES))] + [0])
+
+    @ti.kernel
+    def unpack(self, s: ti.template()):
+        """Copy s → scene x, v."""
+        for r, b in ti.ndrange(self.ni, self.seg):
+            for l in ti.static(range(LANES)):
+                q = l * self.seg + b
+                if q < self.nj:
+                    i = r * self.nj + q
+                    for c in ti.static(range(3)):
+                        self.sc.x[i][c] = self.X[s][c][r + HALO, b + HALO][l]
+                        self.sc.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
+
+    def substeps(self, count, h):
+        """count substeps of h from the scene's state back into it."""
+        self.pack()
+        for n in range(count):
+            self._step(n % 2, h)
+        self.unpack(count % 2)
+
+    @ti.kernel
+    def _step(self, s: ti.template(), h: float):
+        """One substep from copy s into the other."""
+        X, V, DX, DV = ti.static(self.X[s], self.V[s], self.X[1 - s], self.V[1 - s])
+        k, c, m, g = self.sc.k[None], self.sc.c[None], self.sc.m[None], self.sc.g[0]
+        drag, ball = self.sc.drag[None], self.sc.ball[0]
+        for r, b in ti.ndrange(self.ni, self.seg):
+            R, B = r + HALO, b + HALO
+            x = [X[a][R, B] for a in ti.static(range(3))]
+            v = [V[a][R, B] for a in ti.static(range(3))]
+            f = [x[0] * 0, x[0] * 0, x[0] * 0]
+            for o in ti.static(self.sc.stencil):  # the order of Scene._spring_sum, so sums round alike
+                ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
+                d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+                w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+                fs = forces.spring_lanes(d, w, ok, k, o[2], c, self.sc.damped, self.sc.axial)
+                for a in ti.static(range(3)):
+                    f[a] += fs[a]
+            free = self.P[R, B] == 0
+            acc = [f[a] / m for a in ti.static(range(3))]
+            if ti.static(self.sc.gravity):
+                for a in ti.static(range(3)):
+                    acc[a] += g[a]
+            if ti.static(self.sc.dragged):
+                for a in ti.static(range(3)):
+                    acc[a] -= drag * v[a]
+            xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
+            for a in ti.static(range(3)):
+                xn[a], vn[a] = one_stage(self.sc.method, x[a], v[a], acc[a], h)
+            if ti.static(self.sc.contact):
+                xc, vc = forces.sphere_contact_lanes(xn, vn, ball)
+                for a in ti.static(range(3)):
+                    xn[a], vn[a] = xc[a], vc[a]
+            still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity
+            self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))])

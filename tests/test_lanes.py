@@ -1,0 +1,70 @@
+"""The large-net path (sim/lanes.py: L knots per iteration, SIMD) is the per-knot path's physics, to rounding."""
+
+import numpy as np
+import pytest
+
+from sim import build
+from sim.scene import Scene
+
+CASES = {
+    # the drape's model: axial dashpot, air drag, sphere contact, all three spring kinds; 19 columns leave
+    # lanes past the row's end
+    "drape": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=30)),
+    # the handout's net: relative damper, gravity, pinned corners; the narrowest net that fits (2 columns a lane)
+    "net-heun-seed": ("8", dict(size="17,16", integrator="heun-seed", substeps=4)),
+    # undamped, weightless, structural springs only, an odd number of substeps (the ping-pong ends on the copy)
+    "undamped-euler": (
+        "8",
+        dict(size="5,33", integrator="explicit-euler", c=0, g="0,0,0", springs="structural", substeps=3),
+    ),
+}
+
+
+def _pair(task, settings):
+    cfg = build(task, settings=dict(settings, precision="f64", arch="cpu"))
+    return Scene(cfg, fused=False, lanes=True), Scene(cfg, fused=False, lanes=False)
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_lanes_match_the_per_knot_step(case):
+    task, settings = CASES[case]
+    lanes, knots = _pair(task, settings)
+    assert lanes.lanes is not None and knots.lanes is None
+    rng = np.random.default_rng(7)
+    x, v = lanes.state()
+    spacing = lanes.cfg.spacing
+    x = x + rng.normal(0.0, 0.05 * spacing, x.shape)  # stretched and sheared springs, not a flat rest state
+    v = rng.normal(0.0, 0.5 * spacing, v.shape)
+    for sc in (lanes, knots):
+        sc.set_state(x, v)
+        sc.set_pin(5, 1)  # fixed
+        sc.set_pin(sc.n - 3, 2)  # held by the mouse
+    for _ in range(3):
+        lanes.advance(1)
+        knots.advance(1)
+    (xl, vl), (xk, vk) = lanes.state(), knots.state()
+    assert np.abs(xl - x).max() > 1e-3 * spacing, "the net should have moved"
+    np.testing.assert_allclose(xl, xk, rtol=0, atol=1e-11 * max(1.0, np.abs(xk).max()))
+    np.testing.assert_allclose(vl, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
+    for i in (5, lanes.n - 3):
+        assert np.array_equal(xl[i], x[i]) and not vl[i].any(), "a pinned knot stays still"
+
+
+def test_pack_then_unpack_is_exact():
+    lanes, _ = _pair(*CASES["drape"])
+    rng = np.random.default_rng(3)
+    x, v = rng.normal(size=(lanes.n, 3)), rng.normal(size=(lanes.n, 3))
+    lanes.set_state(x, v)
+    lanes.lanes.substeps(0, 0.0)
+    xs, vs = lanes.state()
+    assert np.array_equal(xs, x) and np.array_equal(vs, v)
+
+
+def test_which_scenes_take_the_lanes():
+    def chosen(task, **settings):
+        return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
+
+    assert chosen("drape")  # large, one-stage, on the CPU
+    assert not chosen("8")  # 10×10: one fused serial launch per frame instead
+    assert not chosen("drape", integrator="rk4")  # multi-stage methods keep the per-knot stages
+    assert not chosen("drape", size="1000,5")  # too narrow for two columns a lane
