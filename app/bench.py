@@ -1,24 +1,29 @@
 """`biyon bench`: throughput of the net and the drape against a NumPy step and Taichi's own cloth example.
 
-Every measurement runs in a child process of its own (clean compile times and peak memory): f32, the median of
-5 timed runs after a warm-up, Taichi synchronised, compile time reported apart. Taichi's example
+Every implementation runs in a child process of its own (clean compile times and peak memory), in f32, Taichi
+synchronised, compile time reported apart. The implementations of one workload are timed in interleaved rounds
+(each child runs one timed batch in turn, RUNS rounds after a warm-up): this machine's speed drifts by tens of
+percent over seconds, and interleaving lets the drift fall on all of them alike. Rows give the median of the
+rounds; the ratios are the median of the per-round ratios. Taichi's example
 (examples/ggui_examples/mass_spring_3d_ggui.py inside the installed taichi) is imported with its ti.init pointed at
 the same backend and its substep kernel run with the GUI left out; none of its code is in this repository.
 """
 
 import json
 import os
+import select
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 from .cli import UsageError
 from .files import atomic_path
 
 SIZES = (10, 32, 64, 128, 256)
-RUNS = 5
-MIN_RUN_S = 0.2  # each timed run lasts at least this long
+RUNS = 7  # interleaved rounds (at least 5)
+MIN_RUN_S = 0.25  # each timed batch lasts at least this long
 
 
 def add_parser(sub):
@@ -61,11 +66,15 @@ def plan(args):
 
 def run(args):
     jobs = plan(args)
-    rows = []
+    groups = {}  # one workload (scene, n, arch), its implementations timed side by side
     for impl, scene, n, arch in jobs:
-        row = _child(impl, scene, n, arch)
-        rows.append(row)
-        print(_line(row), file=sys.stderr, flush=True)
+        groups.setdefault((scene, n, arch), []).append(impl)
+    rows = []
+    for (scene, n, arch), impls in groups.items():
+        group = _measure_group(scene, n, arch, impls)
+        for row in group:
+            print(_line(row), file=sys.stderr, flush=True)
+        rows += group
     print(_table(rows))
     if args.json:
         with atomic_path(args.json) as tmp, open(tmp, "w") as fh:
@@ -73,29 +82,87 @@ def run(args):
     return 0
 
 
-def _child(impl, scene, n, arch):
-    code = f"from app.bench import worker; worker({impl!r}, {scene!r}, {n}, {arch!r})"
-    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=900)
-    for line in reversed(proc.stdout.splitlines()):
-        if line.startswith("{"):
-            return json.loads(line)
-    tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-    return dict(
-        impl=impl,
-        scene=scene,
-        n=n,
-        arch=arch,
-        substeps_per_s=None,
-        knot_substeps_per_s=None,
-        compile_s=None,
-        peak_mem_mb=None,
-        error=tail[:200],
-    )
+class _Child:
+    """One implementation's worker process: it compiles and calibrates, then times a batch per request."""
+
+    def __init__(self, impl, scene, n, arch):
+        self.row = dict(impl=impl, scene=scene, n=n, arch=arch)
+        code = f"from app.bench import worker; worker({impl!r}, {scene!r}, {n}, {arch!r})"
+        env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+        self.log = tempfile.TemporaryFile("w+")  # a file, not a pipe: a chatty child never blocks on it
+        self.proc = subprocess.Popen(
+            [sys.executable, "-c", code],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=self.log,
+            text=True,
+            env=env,
+        )
+        self.rates = []
+        self.error = None
+        self.row.update(self._ask(None))  # ready: compile_s
+
+    def _ask(self, command, timeout=900):
+        """Send a command (None: just read), return the next JSON line; on failure, remember why."""
+        if self.error:
+            return {}
+        try:
+            if command:
+                self.proc.stdin.write(command + "\n")
+                self.proc.stdin.flush()
+            while True:
+                ready, _, _ = select.select([self.proc.stdout], [], [], timeout)
+                line = self.proc.stdout.readline() if ready else ""
+                if not line:
+                    raise RuntimeError("no answer")
+                if line.startswith("{"):
+                    return json.loads(line)
+        except (OSError, RuntimeError, ValueError):
+            self.proc.kill()
+            self.proc.wait()
+            self.log.seek(0)
+            tail = (self.log.read().strip().splitlines() or ["no output"])[-1]
+            self.error = tail[:200]
+            return {}
+
+    def batch(self):
+        rate = self._ask("run").get("rate")
+        self.rates.append(rate)
+        return rate
+
+    def finish(self):
+        self.row.update(self._ask("done"))
+        self.proc.wait(timeout=60)
+        row = dict(self.row)
+        if self.error:
+            row.update(substeps_per_s=None, knot_substeps_per_s=None, compile_s=None, peak_mem_mb=None)
+            row["error"] = self.error
+        else:
+            rate = statistics.median(self.rates)
+            row.update(substeps_per_s=rate, knot_substeps_per_s=rate * row["n"] ** 2)
+        return row
 
 
-def _timed(step, substeps_per_call, sync):
-    """Median substeps/s over RUNS runs of at least MIN_RUN_S each, after one warm-up call."""
+def _measure_group(scene, n, arch, impls):
+    children = [_Child(impl, scene, n, arch) for impl in impls]  # started one by one: compiles do not overlap
+    for _ in range(RUNS):
+        for child in children:
+            child.batch()
+    rows = [child.finish() for child in children]
+    ours = next((c for c in children if c.row["impl"] == "biyon" and not c.error), None)
+    if ours:
+        rows[children.index(ours)]["ratio_to"] = {
+            c.row["impl"]: statistics.median([a / b for a, b in zip(ours.rates, c.rates, strict=True)])
+            for c in children
+            if c is not ours and not c.error
+        }
+    return rows
+
+
+def _calibrate(step, sync):
+    """Calls per timed batch: enough for MIN_RUN_S (the first call, a warm-up, is not counted)."""
+    step()
+    sync()
     calls, took = 1, 0.0
     while took < MIN_RUN_S:
         calls *= 2
@@ -104,33 +171,41 @@ def _timed(step, substeps_per_call, sync):
             step()
         sync()
         took = time.perf_counter() - start
-    rates = []
-    for _ in range(RUNS):
-        start = time.perf_counter()
-        for _ in range(calls):
-            step()
-        sync()
-        rates.append(calls * substeps_per_call / (time.perf_counter() - start))
-    return statistics.median(rates)
+    return calls
+
+
+def _serve(step, substeps_per_call, sync, compile_s):
+    """Answer the parent: one timed batch per "run", peak memory on "done"."""
+    import resource
+
+    calls = _calibrate(step, sync)
+    print(json.dumps(dict(compile_s=compile_s)), flush=True)
+    for command in sys.stdin:
+        if command.strip() == "run":
+            start = time.perf_counter()
+            for _ in range(calls):
+                step()
+            sync()
+            print(json.dumps(dict(rate=calls * substeps_per_call / (time.perf_counter() - start))), flush=True)
+        else:
+            break
+    print(json.dumps(dict(peak_mem_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)), flush=True)
 
 
 def worker(impl, scene, n, arch):
-    """Measure one row in this (child) process and print it as JSON."""
-    import resource
-
+    """One implementation of one workload, in this (child) process: see _serve."""
     from sim import build
 
     cfg = build("8" if scene == "net" else "drape", settings={"size": n, "precision": "f32", "arch": arch})
     if scene == "drape":
         cfg = cfg.with_settings({"spacing": 1 / n, "k": 3e4 * n, "c": 1e4 / n})
-    frame = cfg.substeps if cfg.substeps != "auto" else 100  # substeps per 1/60 s frame
+    frame = 100  # substeps per 1/60 s frame, for every scene (the drape's auto count is 98)
     h = 1 / 60 / frame
-    compile_s = 0.0
     if impl == "numpy":
         from sim.numpy_net import NumpyNet
 
         net = NumpyNet(cfg)
-        rate = _timed(lambda: net.step(h), 1, lambda: None)
+        _serve(lambda: net.step(h), 1, lambda: None, 0.0)
     elif impl == "biyon":
         import taichi as ti
 
@@ -139,36 +214,28 @@ def worker(impl, scene, n, arch):
         sc = Scene(cfg)
         per_call = max(frame, min(1000, 20000 // (n * n)))  # at least a whole frame, as the window runs it
         sc.substeps, sc.dt = per_call, h * per_call
-        start = time.perf_counter()
-        sc.advance(1)
-        ti.sync()
-        first = time.perf_counter() - start
-        start = time.perf_counter()
-        sc.advance(1)
-        ti.sync()
-        compile_s = max(0.0, first - (time.perf_counter() - start))
-        rate = _timed(lambda: sc.advance(1), per_call, ti.sync)
+        _serve(lambda: sc.advance(1), per_call, ti.sync, _compile_time(lambda: sc.advance(1), ti.sync))
     else:
-        rate, compile_s = _taichi_example(arch)
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(
-        json.dumps(
-            dict(
-                impl=impl,
-                scene=scene,
-                n=n,
-                arch=arch,
-                substeps_per_s=rate,
-                knot_substeps_per_s=rate * n * n,
-                compile_s=compile_s,
-                peak_mem_mb=peak,
-            )
-        )
-    )
+        import taichi as ti
+
+        substep = _taichi_example(arch)
+        _serve(substep, 1, ti.sync, _compile_time(substep, ti.sync))
+
+
+def _compile_time(step, sync):
+    """The first call's time less the second's."""
+    start = time.perf_counter()
+    step()
+    sync()
+    first = time.perf_counter() - start
+    start = time.perf_counter()
+    step()
+    sync()
+    return max(0.0, first - (time.perf_counter() - start))
 
 
 def _taichi_example(arch):
-    """Import Taichi's cloth example with its ti.init pointed at `arch`; time its substep() (GUI left out)."""
+    """Import Taichi's cloth example with its ti.init pointed at `arch`; return its substep() (GUI left out)."""
     import importlib.util
 
     import taichi as ti
@@ -183,15 +250,7 @@ def _taichi_example(arch):
     finally:
         ti.init = real_init
     example.initialize_mass_points()
-    start = time.perf_counter()
-    example.substep()
-    ti.sync()
-    first = time.perf_counter() - start
-    start = time.perf_counter()
-    example.substep()
-    ti.sync()
-    compile_s = max(0.0, first - (time.perf_counter() - start))
-    return _timed(example.substep, 1, ti.sync), compile_s
+    return example.substep
 
 
 def _line(row):
@@ -205,13 +264,14 @@ def _line(row):
 
 
 def _table(rows):
-    lines = ["impl            scene     n   arch      substeps/s   knot-substeps/s  compile_s  peak_MB"]
+    lines = ["impl            scene     n   arch      substeps/s   knot-substeps/s  compile_s  peak_MB  biyon is"]
     for r in rows:
         if r.get("error"):
             lines.append(f"{r['impl']:<15} {r['scene']:<6} {r['n']:>4}  {r['arch']:<5} failed: {r['error']}")
             continue
+        ratios = ", ".join(f"{v:.1f}× {k}" for k, v in r.get("ratio_to", {}).items())
         lines.append(
             f"{r['impl']:<15} {r['scene']:<6} {r['n']:>4}  {r['arch']:<5} {r['substeps_per_s']:>12,.0f} "
-            f"{r['knot_substeps_per_s']:>17,.0f} {r['compile_s']:>10.2f} {r['peak_mem_mb']:>8.0f}"
+            f"{r['knot_substeps_per_s']:>17,.0f} {r['compile_s']:>10.2f} {r['peak_mem_mb']:>8.0f}  {ratios}".rstrip()
         )
     return "\n".join(lines)

@@ -99,45 +99,66 @@ class Lanes:
                         self.sc.x[i][c] = self.X[s][c][r + HALO, b + HALO][l]
                         self.sc.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
 
-    def substeps(self, count, h):
-        """count substeps of h from the scene's state back into it."""
+    def substeps(self, count, h, serial=False):
+        """count substeps of h from the scene's state back into it: one parallel launch per substep, or
+        (serial, for mid-sized nets) all of them in one launch, since a parallel loop's start costs ~0.1 ms."""
         self.pack()
-        for n in range(count):
-            self._step(n % 2, h)
+        if serial:
+            self._frame(count, h)
+        else:
+            for n in range(count):
+                self._step(n % 2, h)
         self.unpack(count % 2)
 
     @ti.kernel
     def _step(self, s: ti.template(), h: float):
-        """One substep from copy s into the other."""
+        """One substep from copy s into the other, in parallel over blocks."""
+        for r, b in ti.ndrange(self.ni, self.seg):
+            self._block(s, r, b, h)
+
+    @ti.kernel
+    def _frame(self, count: ti.i32, h: float):
+        """count substeps in one serial launch, alternating between the copies."""
+        ti.loop_config(serialize=True)
+        for n in range(count):
+            if n % 2 == 0:
+                for r, b in ti.ndrange(self.ni, self.seg):
+                    self._block(0, r, b, h)
+            else:
+                for r, b in ti.ndrange(self.ni, self.seg):
+                    self._block(1, r, b, h)
+
+    @ti.func
+    def _block(self, s: ti.template(), r, b, h):
+        """Advance the L knots of block b of row r from copy s into the other."""
         X, V, DX, DV = ti.static(self.X[s], self.V[s], self.X[1 - s], self.V[1 - s])
         k, c, m, g = self.sc.k[None], self.sc.c[None], self.sc.m[None], self.sc.g[0]
         drag, ball = self.sc.drag[None], self.sc.ball[0]
-        for r, b in ti.ndrange(self.ni, self.seg):
-            R, B = r + HALO, b + HALO
-            x = [X[a][R, B] for a in ti.static(range(3))]
-            v = [V[a][R, B] for a in ti.static(range(3))]
-            f = [x[0] * 0, x[0] * 0, x[0] * 0]
-            for o in ti.static(self.sc.stencil):  # the order of Scene._spring_sum, so sums round alike
-                ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
-                d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-                w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-                fs = forces.spring_lanes(d, w, ok, k, o[2], c, self.sc.damped, self.sc.axial)
-                for a in ti.static(range(3)):
-                    f[a] += fs[a]
-            free = self.P[R, B] == 0
-            acc = [f[a] / m for a in ti.static(range(3))]
-            if ti.static(self.sc.gravity):
-                for a in ti.static(range(3)):
-                    acc[a] += g[a]
-            if ti.static(self.sc.dragged):
-                for a in ti.static(range(3)):
-                    acc[a] -= drag * v[a]
-            xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
+        R, B = r + HALO, b + HALO
+        x = [X[a][R, B] for a in ti.static(range(3))]
+        v = [V[a][R, B] for a in ti.static(range(3))]
+        f = [x[0] * 0, x[0] * 0, x[0] * 0]
+        for o in ti.static(self.sc.stencil):  # the order of Scene._spring_sum, so sums round alike
+            ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
+            d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            fs = forces.spring_lanes(d, w, ok, k, o[2], c, self.sc.damped, self.sc.axial)
             for a in ti.static(range(3)):
-                xn[a], vn[a] = one_stage(self.sc.method, x[a], v[a], acc[a], h)
-            if ti.static(self.sc.contact):
-                xc, vc = forces.sphere_contact_lanes(xn, vn, ball)
-                for a in ti.static(range(3)):
-                    xn[a], vn[a] = xc[a], vc[a]
-            still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity
-            self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))])
+                f[a] += fs[a]
+        free = self.P[R, B] == 0
+        acc = [f[a] / m for a in ti.static(range(3))]
+        if ti.static(self.sc.gravity):
+            for a in ti.static(range(3)):
+                acc[a] += g[a]
+        if ti.static(self.sc.dragged):
+            for a in ti.static(range(3)):
+                acc[a] -= drag * v[a]
+        xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
+        for a in ti.static(range(3)):
+            xn[a], vn[a] = one_stage(self.sc.method, x[a], v[a], acc[a], h)
+        if ti.static(self.sc.contact):
+            xc, vc = forces.sphere_contact_lanes(xn, vn, ball)
+            for a in ti.static(range(3)):
+                xn[a], vn[a] = xc[a], vc[a]
+        still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity
+        self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))])

@@ -17,6 +17,9 @@ from .lanes import Lanes
 from .lanes import fits as lanes_fit
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
+# ... and for the SIMD lanes, whose substep costs ~10 ns a knot on one core. On the 2-core machine serial lanes
+# win up to ~300² (the parallel loop gains little there); with many cores the break-even is nearer 128².
+LANES_SERIAL_MAX_KNOTS = 32768
 
 
 @ti.data_oriented
@@ -63,10 +66,12 @@ class Scene:
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
         self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)  # compiled only when modelled
         on_cpu = runtime.current()["arch"] == "cpu"
-        self.fused = (on_cpu and self.n <= FUSE_MAX_KNOTS) if fused is None else fused
         if lanes is None:  # large nets of one-stage methods on the CPU: L knots per iteration (see lanes.py)
-            lanes = on_cpu and self.net and self.pingpong and not self.fused and lanes_fit(self.ni, self.nj)
+            lanes = on_cpu and self.net and self.pingpong and lanes_fit(self.ni, self.nj)
         self.lanes = Lanes(self, fs) if lanes else None
+        if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
+            fused = on_cpu and self.n <= (LANES_SERIAL_MAX_KNOTS if self.lanes else FUSE_MAX_KNOTS)
+        self.fused = fused
         if self.method == "backward-euler":
             from .implicit import Solver
 
@@ -148,10 +153,10 @@ class Scene:
             if motion == "physics" and self.method == "backward-euler":
                 self.solver.frame(self.substeps, self.h, self.fused)
             elif motion == "physics":
-                if self.fused:
+                if self.lanes:
+                    self.lanes.substeps(self.substeps, self.h, serial=self.fused)
+                elif self.fused:
                     self._frame_fused(self.substeps, self.h)
-                elif self.lanes:
-                    self.lanes.substeps(self.substeps, self.h)
                 elif self.pingpong:
                     for _ in range(self.substeps // 2):
                         self._pingpong(self.x, self.v, self.x2, self.v2, self.h)

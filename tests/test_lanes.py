@@ -20,16 +20,18 @@ CASES = {
 }
 
 
-def _pair(task, settings):
+def _pair(task, settings, serial=False):
+    """(the lanes, the per-knot parallel step) on one config."""
     cfg = build(task, settings=dict(settings, precision="f64", arch="cpu"))
-    return Scene(cfg, fused=False, lanes=True), Scene(cfg, fused=False, lanes=False)
+    return Scene(cfg, fused=serial, lanes=True), Scene(cfg, fused=False, lanes=False)
 
 
+@pytest.mark.parametrize("serial", [False, True], ids=["parallel", "serial"])
 @pytest.mark.parametrize("case", CASES)
-def test_lanes_match_the_per_knot_step(case):
+def test_lanes_match_the_per_knot_step(case, serial):
     task, settings = CASES[case]
-    lanes, knots = _pair(task, settings)
-    assert lanes.lanes is not None and knots.lanes is None
+    lanes, knots = _pair(task, settings, serial)
+    assert lanes.lanes is not None and knots.lanes is None and not knots.fused
     rng = np.random.default_rng(7)
     x, v = lanes.state()
     spacing = lanes.cfg.spacing
@@ -65,6 +67,7 @@ def test_which_scenes_take_the_lanes():
         return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
 
     assert chosen("drape")  # large, one-stage, on the CPU
-    assert not chosen("8")  # 10×10: one fused serial launch per frame instead
+    assert chosen("8", size="16,16")  # the narrowest that fits
+    assert not chosen("8")  # 10×10: too narrow; one fused serial launch per frame of the per-knot step
     assert not chosen("drape", integrator="rk4")  # multi-stage methods keep the per-knot stages
     assert not chosen("drape", size="1000,5")  # too narrow for two columns a lane
