@@ -79,13 +79,19 @@ class Drawing:
             if self.surface:
                 ni, nj = self.cfg.size
                 self.triangles = fs.scalar(ti.i32, 6 * (ni - 1) * (nj - 1))
-                self.ball = fs.vector(3, ti.f32, 1)
+                if self.cfg.sphere:  # a mesh, not a particle: GGUI's particle impostor hides cloth lying on it
+                    self._ball_unit, ball_triangles = _sphere_mesh()
+                    self.ball_verts = fs.vector(3, ti.f32, len(self._ball_unit))
+                    self.ball_normals = fs.vector(3, ti.f32, len(self._ball_unit))
+                    self.ball_triangles = fs.scalar(ti.i32, len(ball_triangles))
         fs.finalize()
         if len(pairs):
             self.indices.from_numpy(pairs)
         if self.dim == 3 and self.surface:
             self.triangles.from_numpy(_triangles(*self.cfg.size))
             self.colors.from_numpy(_checker(*self.cfg.size))
+            if self.cfg.sphere:
+                self.ball_triangles.from_numpy(ball_triangles)
 
     def destroy(self):
         self.fields.destroy()
@@ -133,8 +139,11 @@ class Drawing:
             scene.mesh(self.verts, indices=self.triangles, per_vertex_color=self.colors, two_sided=True)
             if self.cfg.sphere:
                 cx, cy, cz, r = self.cfg.sphere
-                self.ball[0] = (v.rot @ np.array([cx, cy, cz])).astype(np.float32)
-                scene.particles(self.ball, radius=0.95 * r, color=BALL)  # a shade smaller: no visible overlap
+                normals = self._ball_unit @ v.rot.T
+                self.ball_normals.from_numpy(normals.astype(np.float32))
+                # a shade smaller than the contact sphere, so the cloth resting on it stays in front
+                self.ball_verts.from_numpy((0.98 * r * normals + v.rot @ np.array([cx, cy, cz])).astype(np.float32))
+                scene.mesh(self.ball_verts, indices=self.ball_triangles, normals=self.ball_normals, color=BALL)
             return
         scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)
         depth = float(np.linalg.norm(np.asarray(v.eye) - np.asarray(v.target)))
@@ -174,6 +183,16 @@ def _triangles(ni, nj):
     i, j = np.meshgrid(np.arange(ni - 1), np.arange(nj - 1), indexing="ij")
     a, b, c, d = i * nj + j, (i + 1) * nj + j, i * nj + j + 1, (i + 1) * nj + j + 1
     return np.stack([a, b, c, d, c, b], axis=-1).astype(np.int32).ravel()
+
+
+def _sphere_mesh(rings=24, segments=48):
+    """A unit UV sphere: (vertices (V, 3), triangle indices)."""
+    theta = np.linspace(0.0, np.pi, rings + 1)[:, None]
+    phi = np.linspace(0.0, 2.0 * np.pi, segments + 1)[None, :]
+    unit = np.stack(
+        [np.sin(theta) * np.cos(phi), np.cos(theta) * np.ones_like(phi), np.sin(theta) * np.sin(phi)], axis=-1
+    ).reshape(-1, 3)
+    return unit, _triangles(rings + 1, segments + 1)
 
 
 def _checker(ni, nj):

@@ -87,6 +87,28 @@ def test_net_corners_land_where_the_camera_projects(window):
             assert centre is not None and np.abs(centre - p).max() <= 3.0, (centre, p)
 
 
+def test_drape_rests_in_front_of_its_sphere(window):
+    """Cloth between the camera and the sphere is drawn, not hidden by it (GGUI's particle sphere hid it)."""
+    from app.view import view_for
+
+    sc = scene("drape")
+    sc.advance(60)  # one second: fallen 0.3 and resting on the sphere
+    view = view_for(sc.cfg)
+    img = draw(window, sc, view)
+    x = sc.state()[0]
+    eye, centre, radius = np.array(view.eye), np.array(sc.cfg.sphere[:3]), 0.98 * sc.cfg.sphere[3]  # as drawn
+    d = x - eye  # rays from the eye to each knot: the sphere is hit first at t1 (t = 1 at the knot)
+    a, b, c = (d * d).sum(1), 2 * (d * (eye - centre)).sum(1), ((eye - centre) ** 2).sum() - radius**2
+    disc = b * b - 4 * a * c
+    t1 = (-b - np.sqrt(np.maximum(disc, 0))) / (2 * a)
+    in_front = (disc > 0) & (t1 > 1.0)  # the knot's ray crosses the sphere, behind the knot
+    assert in_front.sum() > 1000
+    px = np.round(view.project(x[in_front])).astype(int)
+    rgb = img[img.shape[0] - 1 - px[:, 1], px[:, 0]].astype(int)
+    ball = rgb[:, 2] > np.maximum(rgb[:, 0], rgb[:, 1]) + 20  # the ball's blue-violet, not cloth green or pink
+    assert ball.mean() < 0.02, ball.mean()
+
+
 def _turned(view, dx, dy):
     view.turn(dx, dy)
     return view
