@@ -31,7 +31,8 @@ def add_parser(sub):
         "bench",
         help="throughput against NumPy and Taichi's cloth example",
         description="Substeps per second of the net and the drape (f32), side by side with a NumPy "
-        "step and Taichi's own cloth example on the same machine.",
+        "step and Taichi's own cloth example on the same machine, each in its own process, timed in "
+        f"{RUNS} interleaved rounds (medians; the ratios are medians of per-round ratios).",
     )
     p.add_argument(
         "--sizes",
