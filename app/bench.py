@@ -19,7 +19,7 @@ import tempfile
 import time
 
 from .cli import UsageError
-from .files import atomic_path
+from .files import atomic_path, check_writable_folder
 
 SIZES = (10, 32, 64, 128, 256)
 RUNS = 7  # interleaved rounds (at least 5)
@@ -67,6 +67,9 @@ def plan(args):
 
 def run(args):
     jobs = plan(args)
+    problem = args.json and check_writable_folder(args.json, "--json")
+    if problem:
+        raise UsageError(problem)  # before a minute of measuring, not after
     groups = {}  # one workload (scene, n, arch), its implementations timed side by side
     for impl, scene, n, arch in jobs:
         groups.setdefault((scene, n, arch), []).append(impl)

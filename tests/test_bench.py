@@ -24,11 +24,17 @@ def test_bench_writes_one_row_per_implementation(tmp_path):
     assert "biyon" in run.stdout and "numpy" in run.stdout  # the table
 
 
-def test_bad_sizes_get_one_line_and_no_file(tmp_path):
+def test_bad_input_gets_one_line_and_no_file(tmp_path):
     out = tmp_path / "bench.json"
-    run = biyon("bench", "--sizes", "10,x", "--json", str(out))
-    assert run.returncode == 2
-    assert run.stderr.strip().count("\n") == 0 and "--sizes" in run.stderr
+    for args, what in (
+        (("--sizes", "10,x", "--json", str(out)), "--sizes"),
+        (("--sizes", "1", "--json", str(out)), "--sizes"),
+        (("--sizes", "10", "--json", str(tmp_path / "no" / "bench.json")), "--json"),
+        (("--scene", "cloth"), "--scene"),
+    ):
+        run = biyon("bench", *args)
+        assert run.returncode == 2, args
+        assert run.stderr.strip().count("\n") == 0 and what in run.stderr, run.stderr
     assert not out.exists()
 
 
