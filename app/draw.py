@@ -81,6 +81,7 @@ class Drawing:
                 self.triangles = fs.scalar(ti.i32, 6 * (ni - 1) * (nj - 1))
                 if self.cfg.sphere:  # a mesh, not a particle: GGUI's particle impostor hides cloth lying on it
                     self._ball_unit, ball_triangles = _sphere_mesh()
+                    self._ball_rot = None  # the view rotation the uploaded sphere was turned by
                     self.ball_verts = fs.vector(3, ti.f32, len(self._ball_unit))
                     self.ball_normals = fs.vector(3, ti.f32, len(self._ball_unit))
                     self.ball_triangles = fs.scalar(ti.i32, len(ball_triangles))
@@ -138,11 +139,14 @@ class Drawing:
         if self.surface:
             scene.mesh(self.verts, indices=self.triangles, per_vertex_color=self.colors, two_sided=True)
             if self.cfg.sphere:
-                cx, cy, cz, r = self.cfg.sphere
-                normals = self._ball_unit @ v.rot.T
-                self.ball_normals.from_numpy(normals.astype(np.float32))
-                # a shade smaller than the contact sphere, so the cloth resting on it stays in front
-                self.ball_verts.from_numpy((0.98 * r * normals + v.rot @ np.array([cx, cy, cz])).astype(np.float32))
+                if not np.array_equal(v.rot, self._ball_rot):  # upload only when the view has turned
+                    self._ball_rot = v.rot.copy()
+                    cx, cy, cz, r = self.cfg.sphere
+                    normals = self._ball_unit @ v.rot.T
+                    self.ball_normals.from_numpy(normals.astype(np.float32))
+                    # a shade smaller than the contact sphere, so the cloth resting on it stays in front
+                    centre = v.rot @ np.array([cx, cy, cz])
+                    self.ball_verts.from_numpy((0.98 * r * normals + centre).astype(np.float32))
                 scene.mesh(self.ball_verts, indices=self.ball_triangles, normals=self.ball_normals, color=BALL)
             return
         scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)

@@ -49,18 +49,26 @@ class Lanes:
         self.E = fs.vector(LANES, ti.i32, shape)
 
     @ti.func
-    def _store(self, F: ti.template(), R, b, values: ti.template()):
+    def _store(self, F: ti.template(), R, b, values: ti.template(), wrap: ti.template()):
         """Write block b of each field in F, and its copy into the halo of the segment boundary it touches.
-        The copy moves a lane over, rotating: the lane that wraps round lies outside the net, where E masks
-        it, and a rotation keeps every lane's arithmetic alike (see _step)."""
+        The copy moves a lane over; the lane that wraps round lies outside the net. Positions and velocities
+        keep the wrapped value there (wrap=1: E masks it, and every lane's arithmetic stays alike, see
+        _block); the mask E itself gets 0 (wrap=0)."""
         for a in ti.static(range(len(F))):
             F[a][R, b + HALO] = values[a]
         if b >= self.seg - HALO:  # columns l·S + b are the left halo of segment l + 1
             for a in ti.static(range(len(F))):
-                F[a][R, b - self.seg + HALO] = ti.Vector([values[a][(l - 1) % LANES] for l in ti.static(range(LANES))])
+                F[a][R, b - self.seg + HALO] = ti.Vector(
+                    [values[a][(l - 1) % LANES] * ti.static(wrap if l == 0 else 1) for l in ti.static(range(LANES))]
+                )
         if b < HALO:  # ... and the right halo of segment l - 1
             for a in ti.static(range(len(F))):
-                F[a][R, b + self.seg + HALO] = ti.Vector([values[a][(l + 1) % LANES] for l in ti.static(range(LANES))])
+                F[a][R, b + self.seg + HALO] = ti.Vector(
+                    [
+                        values[a][(l + 1) % LANES] * ti.static(wrap if l == LANES - 1 else 1)
+                        for l in ti.static(range(LANES))
+                    ]
+                )
 
     @ti.kernel
     def pack(self):
@@ -80,12 +88,8 @@ class Lanes:
                         x[c][l] = self.sc.x[i][c]
                         v[c][l] = self.sc.v[i][c]
             self.P[r + HALO, b + HALO] = pin
-            self._store(self.X[0] + self.V[0], r + HALO, b, x + v)
-            self.E[r + HALO, b + HALO] = there
-            if b >= self.seg - HALO:  # as _store, but the wrapped lane is outside the net
-                self.E[r + HALO, b - self.seg + HALO] = ti.Vector([0] + [there[l] for l in ti.static(range(LANES - 1))])
-            if b < HALO:
-                self.E[r + HALO, b + self.seg + HALO] = ti.Vector([there[l] for l in ti.static(range(1, LANES))] + [0])
+            self._store(self.X[0] + self.V[0], r + HALO, b, x + v, 1)
+            self._store([self.E], r + HALO, b, [there], 0)
 
     @ti.kernel
     def unpack(self, s: ti.template()):
@@ -161,4 +165,4 @@ class Lanes:
             for a in ti.static(range(3)):
                 xn[a], vn[a] = xc[a], vc[a]
         still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity
-        self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))])
+        self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))], 1)
