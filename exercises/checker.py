@@ -4,57 +4,70 @@ Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does no
 """
 
 from . import sandbox
-from .tasks import CHECKS, Ctx, probes_for
+from .messages import say
+from .tasks import CHECKS, Ctx, variants
 
 TASKS = tuple(range(1, 9))
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
 
-def check(task, path, timeout=15.0):
+def check(task, path, timeout=15.0, lang="en"):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults."""
-    probes = probes_for(task)
-    run = sandbox.run(path, probes, timeout=timeout)
+    plan = variants(task)
+    run = sandbox.run(path, plan, timeout=timeout)
+    problem = say(run.problem[0], lang, **run.problem[1]) if run.problem else None
+    extra = {"lang": lang, "sandbox": run.sandbox}
     if run.module.get("error"):
-        return _error(f"{path} does not load: {run.module['error']}", run)
-    if run.problem and not run.results:
-        return _error(run.problem, run)
+        return _error(say("error.load", lang, path=path, error=run.module["error"]), run, lang, extra)
+    if problem and not run.results:
+        return _error(problem, run, lang, extra)
     if not run.module:
-        return _error(run.problem or "the check process ended without a word (it crashed?)", run)
+        return _error(problem or say("error.silent", lang), run, lang, extra)
     if task > 1 and not run.module.get("has_update"):
-        return _error("the file has no update(position, velocity, fixed) kernel", run)
-    ctx = Ctx(task, run, {p.name: p for p in probes})
+        return _error(say("error.no_update", lang), run, lang, extra)
+    ctx = Ctx(task, run, plan, lang)
     try:
         CHECKS[task](ctx)
     except Exception as exc:  # a check that cannot read the numbers is an error, not a crash
-        ctx.add("reading the results", "error", f"the results could not be judged: {type(exc).__name__}: {exc}")
-    if run.problem:
-        ctx.add("the whole run", "error", run.problem)
-    tests = [dict(name=c.name, status=c.status, message=c.message, output=c.output, task_id=c.task_id) for c in ctx.out]
+        ctx.add("item.reading", "error", "error.judge", error=f"{type(exc).__name__}: {exc}")
+    if problem:
+        ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
+    tests = [
+        dict(name=c.name, status=c.status, message=c.message, output=c.output, task_id=c.task_id, id=c.id, note=c.note)
+        for c in ctx.out
+    ]
     if tests and run.output:
         tests[0]["output"] = run.output
     statuses = {t["status"] for t in tests}
     status = "error" if "error" in statuses else "fail" if "fail" in statuses else "pass"
-    result = {"version": 3, "status": status, "tests": tests}
+    result = {"version": 3, "status": status, "tests": tests, **extra}
     if status != "pass":
         first = next(t for t in tests if t["status"] == status)
         result["message"] = f"{first['name']}: {first['message']}"
     return result
 
 
-def _error(message, run):
-    result = {"version": 3, "status": "error", "message": message, "tests": []}
+def _plain(id_, name, status, message, task):
+    from .tasks import Check
+
+    return Check(id_, name, status, message, task)
+
+
+def _error(message, run, lang, extra):
+    result = {"version": 3, "status": "error", "message": message, "tests": [], **extra}
     if run.output:
-        result["message"] += f"\noutput: {run.output}"
+        result["message"] += "\n" + say("error.output", lang, output=run.output)
     return result
 
 
-def summary_lines(result, name):
+def summary_lines(result, name, lang="en"):
     """The terminal summary: one line per check, then the verdict."""
-    marks = {"pass": "PASS", "fail": "FAIL", "error": "ERROR"}
+    marks = {s: say(f"status.{s}", lang) for s in EXIT}
+    width = max(len(m) for m in marks.values())
     lines = [f"{name}: {marks[result['status']]}"]
     for t in result["tests"]:
-        lines.append(f"  [{marks[t['status']]:>5}] {t['name']}")
-        if t["status"] != "pass" or "Accepted" in t["message"]:
+        lines.append(f"  [{marks[t['status']]:>{width}}] {t['name']}")
+        if t["status"] != "pass" or t.get("note"):
             lines.append(f"          {t['message']}")
     if not result["tests"]:
         lines.append(f"  {result['message']}")

@@ -1,18 +1,25 @@
 """The checker's child process: runs a student's update() from states the parent chose, and writes the
 trajectories back. It decides nothing: every verdict is computed by the parent from these numbers.
 
-Run as `python -I runner.py job.json` in a temporary folder; it imports only taichi and numpy (biyon's own
-packages are blocked, so a submission cannot borrow the answer key).
+Run as `python -I runner.py job.json` in a temporary folder (inside the sandbox); it imports only taichi and
+numpy, and biyon's own packages are blocked, so a submission cannot borrow the answer key.
+
+A job has variants: the file as written, and the file with some module constants replaced (k = 411.0 instead
+of k = 300.0 ...). A variant is the file's source with those top-level assignments rewritten, imported as a
+module of its own, so that Taichi compiles its kernels afresh with the new values, and everything the file
+derives from them (a spring table built from h, a field sized from position) follows.
 """
 
+import ast
 import importlib.abc
-import importlib.util
 import json
 import os
 import sys
 import traceback
+import types
 
 BLOCKED = ("sim", "app", "exercises")
+CONSTANTS = ("dt", "l0", "k", "m", "g", "c", "h")  # reported as written, when the file defines them
 
 
 class _Block(importlib.abc.MetaPathFinder):
@@ -37,6 +44,41 @@ def write_json(path, data):
     os.replace(path + ".tmp", path)
 
 
+def rewrite(source, overrides):
+    """The source with each top-level `name = ...` in overrides given the new value; and the names replaced."""
+    tree = ast.parse(source, "submission.py")
+    done = set()
+    for node in tree.body:
+        target = node.targets[0] if isinstance(node, ast.Assign) and len(node.targets) == 1 else None
+        if isinstance(node, ast.AnnAssign) and node.value is not None:
+            target = node.target
+        if isinstance(target, ast.Name) and target.id in overrides:
+            node.value = ast.copy_location(ast.parse(repr(overrides[target.id]), mode="eval").body, node.value)
+            ast.fix_missing_locations(node)
+            done.add(target.id)
+    return tree, sorted(done)
+
+
+def load(source, name, overrides):
+    tree, done = rewrite(source, overrides) if overrides else (ast.parse(source, "submission.py"), [])
+    module = types.ModuleType(name)
+    module.__file__ = "submission.py"
+    sys.modules[name] = module  # Taichi's kernels look their module up for globals
+    exec(compile(tree, "submission.py", "exec"), module.__dict__)
+    return module, done
+
+
+def _number(value):
+    """A constant as plain JSON numbers, or None."""
+    try:
+        import numpy as np
+
+        arr = np.asarray(value, dtype=float)
+        return arr.tolist() if arr.ndim <= 1 and np.isfinite(arr).all() else None
+    except (TypeError, ValueError):
+        return None
+
+
 def main(job_path):
     with open(job_path) as fh:
         job = json.load(fh)
@@ -46,48 +88,60 @@ def main(job_path):
     # one thread: a racy update is then at least deterministic, and reads as the serial code it is
     ti.init(arch=ti.cpu, default_fp=ti.f64, cpu_max_num_threads=1, log_level=ti.ERROR)
     sys.meta_path.insert(0, _Block())
-    try:
-        spec = importlib.util.spec_from_file_location("submission", job["module"])
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    except BaseException as exc:  # SyntaxError, ImportError, SystemExit, anything
-        write_json("module.json", {"error": _tail(exc), "kind": type(exc).__name__})
-        return
-    position = getattr(module, "position", None)
-    try:
-        position = np.asarray(position, dtype=float).tolist() if position is not None else None
-    except (TypeError, ValueError):
-        position = "unreadable"
-    update = getattr(module, "update", None)
-    write_json("module.json", {"position": position, "has_update": callable(update)})
-    if not callable(update):
-        return
+    with open("submission.py", encoding="utf-8", errors="replace") as fh:
+        source = fh.read()
+    report = {"variants": {}}
     data = np.load("probes.npz")
     fields = {}
-    for n, probe in enumerate(job["probes"]):
-        x0, v0, fixed = data[f"x{n}"], data[f"v{n}"], data[f"fixed{n}"]
-        key = x0.shape
-        if key not in fields:  # same shape, same fields: the submission's kernels compile once
-            fields[key] = (
-                ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
-                ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
-                ti.field(ti.i32, x0.shape[0]),
-            )
-        x, v, pin = fields[key]
-        x.from_numpy(x0)
-        v.from_numpy(v0)
-        pin.from_numpy(fixed.astype(np.int32))
-        xs, vs = [x0], [v0]
-        status = {"ok": True}
+    for vi, variant in enumerate(job["variants"]):
         try:
-            for _ in range(probe["frames"]):
-                update(x, v, pin)
-                xs.append(x.to_numpy())
-                vs.append(v.to_numpy())
-        except BaseException as exc:
-            status = {"ok": False, "error": _tail(exc), "frame": len(xs) - 1}
-        np.savez(f"result{n}.npz", x=np.stack(xs), v=np.stack(vs))
-        write_json(f"status{n}.json", status)
+            module, done = load(source, f"submission_{vi}", variant["overrides"])
+        except BaseException as exc:  # SyntaxError, ImportError, SystemExit, anything
+            if vi == 0:
+                write_json("module.json", {"error": _tail(exc), "kind": type(exc).__name__})
+                return
+            report["variants"][variant["name"]] = {"error": _tail(exc)}
+            continue
+        update = getattr(module, "update", None)
+        report["variants"][variant["name"]] = {"applied": done}
+        if vi == 0:
+            position = getattr(module, "position", None)
+            try:
+                position = np.asarray(position, dtype=float).tolist() if position is not None else None
+            except (TypeError, ValueError):
+                position = "unreadable"
+            report.update(position=position, has_update=callable(update))
+            report["constants"] = {n: _number(getattr(module, n)) for n in CONSTANTS if hasattr(module, n)}
+        write_json("module.json", report)
+        if not callable(update):
+            if vi == 0:
+                return
+            continue
+        for n, probe in enumerate(variant["probes"]):
+            tag = f"{vi}_{n}"
+            x0, v0, fixed = data[f"x{tag}"], data[f"v{tag}"], data[f"fixed{tag}"]
+            key = x0.shape
+            if key not in fields:  # same shape, same fields: a variant's kernels compile once
+                fields[key] = (
+                    ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
+                    ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
+                    ti.field(ti.i32, x0.shape[0]),
+                )
+            x, v, pin = fields[key]
+            x.from_numpy(x0)
+            v.from_numpy(v0)
+            pin.from_numpy(fixed.astype(np.int32))
+            xs, vs = [x0], [v0]
+            status = {"ok": True}
+            try:
+                for _ in range(probe["frames"]):
+                    update(x, v, pin)
+                    xs.append(x.to_numpy())
+                    vs.append(v.to_numpy())
+            except BaseException as exc:
+                status = {"ok": False, "error": _tail(exc), "frame": len(xs) - 1}
+            np.savez(f"result{tag}.npz", x=np.stack(xs), v=np.stack(vs))
+            write_json(f"status{tag}.json", status)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,17 @@
-"""Running a submission safely: a child process in a temporary folder with a clean environment, a wall-clock
-timeout (a stuck Taichi kernel cannot be interrupted, only killed), a memory limit and captured output."""
+"""Running a submission safely.
 
+With bubblewrap (`bwrap`): a new mount, PID, network, IPC and user namespace; read-only binds of only what Python
+and Taichi need (/usr, /lib, /etc, the interpreter's prefix and the virtual environment), a private /tmp, and
+the submission's temporary folder as the one writable place. The project (and so the answer key) is not there,
+sockets find no network, and when the check ends every process the submission started dies with the PID
+namespace. Without bwrap (or without user namespaces) the same child runs as a plain process, says so, and is
+marked unsandboxed; its process group and every process carrying its token are killed after every run.
+
+Both ways: a clean environment, a wall-clock timeout (a stuck Taichi kernel cannot be interrupted, only killed),
+a memory limit and captured output.
+"""
+
+import importlib.util
 import json
 import os
 import resource
@@ -10,12 +21,14 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 from dataclasses import dataclass, field
 
 import numpy as np
 
 RUNNER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner.py")
 OUTPUT_CHARS = 500
+OWN_PACKAGES = ("sim", "app", "exercises")
 
 
 @dataclass
@@ -30,15 +43,88 @@ class Probe:
 
 
 @dataclass
+class Variant:
+    """The file as written (no overrides) or with module constants replaced, and the probes run on it."""
+
+    name: str
+    overrides: dict
+    probes: list
+
+
+@dataclass
 class Run:
     """What came back: the module's facts, each probe's trajectory or error, and how the child ended."""
 
     module: dict = field(default_factory=dict)
-    results: dict = field(default_factory=dict)  # probe name -> (x (F+1,P,D), v) or None
-    errors: dict = field(default_factory=dict)  # probe name -> message
+    results: dict = field(default_factory=dict)  # (variant, probe) -> (x (F+1,P,D), v) or None
+    errors: dict = field(default_factory=dict)  # (variant, probe) -> message
     output: str = ""
-    problem: str | None = None  # timed out, killed, exited early: why the child did not finish
+    problem: tuple | None = None  # (message key, params): timed out, killed, exited early
     seconds: float = 0.0
+    sandbox: str = "bwrap"  # or "none"
+
+
+_BWRAP = None  # None: not probed yet; then True / False
+
+
+def sandbox_kind():
+    """'bwrap' when bubblewrap runs here (probed once), else 'none'; BIYON_SANDBOX=none forces the fallback."""
+    global _BWRAP
+    if os.environ.get("BIYON_SANDBOX") == "none":
+        return "none"
+    if _BWRAP is None:
+        _BWRAP = False
+        if shutil.which("bwrap"):
+            try:
+                probe = [
+                    "bwrap", "--ro-bind", "/", "/", "--unshare-all", "--die-with-parent", "--new-session", "true",
+                ]  # fmt: skip
+                _BWRAP = subprocess.run(probe, capture_output=True, timeout=10).returncode == 0
+            except (OSError, subprocess.SubprocessError):
+                _BWRAP = False
+    return "bwrap" if _BWRAP else "none"
+
+
+def _roots():
+    """The read-only places a Python + Taichi child needs."""
+    roots = ["/usr", "/lib", "/lib64", "/lib32", "/bin", "/sbin", "/etc", sys.base_prefix, sys.prefix]
+    roots += [os.path.dirname(os.path.realpath(sys.executable))]
+    out = []
+    for r in roots:
+        r = os.path.abspath(r)
+        if os.path.exists(r) and r not in out:
+            out.append(r)
+    return out
+
+
+def _hidden(roots):
+    """biyon's own package folders that lie inside a bound place (a non-editable install): covered by a tmpfs."""
+    hide = []
+    for name in OWN_PACKAGES:
+        spec = importlib.util.find_spec(name)
+        if spec is None or not spec.origin:
+            continue
+        folder = os.path.dirname(os.path.realpath(spec.origin))
+        if any(folder == r or folder.startswith(r.rstrip("/") + "/") for r in roots):
+            hide.append(folder)
+    return hide
+
+
+def _bwrap_argv(work, env):
+    argv = ["bwrap", "--unshare-all", "--die-with-parent", "--new-session", "--clearenv"]
+    roots = _roots()
+    for r in roots:
+        if os.path.islink(r):
+            argv += ["--symlink", os.readlink(r), r]
+        else:
+            argv += ["--ro-bind", r, r]
+    argv += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
+    for folder in _hidden(roots):
+        argv += ["--tmpfs", folder]
+    argv += ["--bind", work, work, "--chdir", work]
+    for key, value in env.items():
+        argv += ["--setenv", key, value]
+    return argv
 
 
 def _limits(memory_mb):
@@ -51,21 +137,58 @@ def _limits(memory_mb):
     return apply
 
 
-def run(path, probes, timeout=15.0, memory_mb=4096):
-    """Run the submission at `path` on `probes` in a child process; never raises for the submission's faults."""
-    work = tempfile.mkdtemp(prefix="biyon-check-")
-    out = Run()
+def kill_tagged(token):
+    """SIGKILL every process whose environment carries the run's token (the unsandboxed fallback's sweep)."""
+    mark = f"BIYON_CHECK_RUN={token}".encode()
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as fh:
+                if mark in fh.read().split(b"\0"):
+                    os.kill(int(pid), signal.SIGKILL)
+        except OSError:
+            continue
+
+
+def _stop(proc, token):
+    """Nothing the submission started outlives its check."""
+    if proc.poll() is None:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except OSError:
+            pass
+    proc.wait()
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)  # what stayed in its group after the leader ended
+    except OSError:
+        pass
+    kill_tagged(token)
+
+
+def _write_job(work, variants):
+    arrays, job = {}, {"variants": []}
+    for vi, var in enumerate(variants):
+        for n, p in enumerate(var.probes):
+            arrays.update({f"x{vi}_{n}": p.x0, f"v{vi}_{n}": p.v0, f"fixed{vi}_{n}": p.fixed})
+        job["variants"].append(
+            {"name": var.name, "overrides": var.overrides, "probes": [{"frames": p.frames} for p in var.probes]}
+        )
+    np.savez(os.path.join(work, "probes.npz"), **arrays)
+    with open(os.path.join(work, "job.json"), "w") as fh:
+        json.dump(job, fh)
+
+
+def run(path, variants, timeout=15.0, memory_mb=4096):
+    """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults."""
+    work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
+    out = Run(sandbox=sandbox_kind())
     start = time.perf_counter()
+    token = uuid.uuid4().hex
     try:
         shutil.copy(path, os.path.join(work, "submission.py"))
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
-        arrays = {}
-        for n, p in enumerate(probes):
-            arrays.update({f"x{n}": p.x0, f"v{n}": p.v0, f"fixed{n}": p.fixed})
-        np.savez(os.path.join(work, "probes.npz"), **arrays)
-        job = {"module": os.path.join(work, "submission.py"), "probes": [{"frames": p.frames} for p in probes]}
-        with open(os.path.join(work, "job.json"), "w") as fh:
-            json.dump(job, fh)
+        _write_job(work, variants)
         env = {
             "PATH": "/usr/bin:/bin",
             "HOME": work,
@@ -73,11 +196,15 @@ def run(path, probes, timeout=15.0, memory_mb=4096):
             "LANG": "C.UTF-8",
             "ENABLE_TAICHI_HEADER_PRINT": "0",
             "TI_OFFLINE_CACHE_FILE_PATH": os.path.join(work, "ticache"),
+            "BIYON_CHECK_RUN": token,
         }
+        argv = [sys.executable, "-I", "runner.py", "job.json"]
+        if out.sandbox == "bwrap":
+            argv = _bwrap_argv(work, env) + argv
         log_path = os.path.join(work, "output.txt")
         with open(log_path, "wb") as log:
             proc = subprocess.Popen(
-                [sys.executable, "-I", "runner.py", "job.json"],
+                argv,
                 cwd=work,
                 env=env,
                 stdin=subprocess.DEVNULL,
@@ -88,35 +215,43 @@ def run(path, probes, timeout=15.0, memory_mb=4096):
             try:
                 code = proc.wait(timeout=timeout)
             except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
                 code = None
-                out.problem = f"timed out after {timeout:g} s (an endless loop, or a kernel that never ends?)"
-        with open(log_path, "rb") as fh:
-            text = fh.read(64 * 1024).decode("utf-8", "replace")
-        text = "\n".join(line for line in text.splitlines() if not line.startswith("[Taichi]"))
-        out.output = text[:OUTPUT_CHARS] + ("…" if len(text) > OUTPUT_CHARS else "")
-        out.module = _read_json(os.path.join(work, "module.json")) or {}
-        for n, p in enumerate(probes):
-            status = _read_json(os.path.join(work, f"status{n}.json"))
-            if status is None:
-                continue
-            if not status.get("ok"):
-                out.errors[p.name] = f"{status.get('error', 'failed')} (frame {status.get('frame', '?')})"
-            out.results[p.name] = _read_arrays(os.path.join(work, f"result{n}.npz"), p)
-        if out.problem is None and code != 0:
-            if code is not None and code < 0:
-                sig = signal.Signals(-code).name
-                out.problem = f"the check process was killed by {sig} (out of memory, or a crash in a kernel?)"
-            else:
-                out.problem = f"the file exited with code {code} before the checks finished (sys.exit or os._exit?)"
-        elif out.problem is None and len(out.results) < len(probes) and "error" not in out.module:
-            if out.module.get("has_update"):
-                out.problem = "the file stopped the checks early (sys.exit or os._exit?)"
+                out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
+            finally:  # also on Ctrl-C or SIGTERM in the parent
+                _stop(proc, token)
+        _collect(out, work, variants, code, log_path)
     finally:
         shutil.rmtree(work, ignore_errors=True)
         out.seconds = time.perf_counter() - start
     return out
+
+
+def _collect(out, work, variants, code, log_path):
+    with open(log_path, "rb") as fh:
+        text = fh.read(64 * 1024).decode("utf-8", "replace")
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("[Taichi]"))
+    out.output = text[:OUTPUT_CHARS] + ("…" if len(text) > OUTPUT_CHARS else "")
+    out.module = _read_json(os.path.join(work, "module.json")) or {}
+    expected = 0
+    for vi, var in enumerate(variants):
+        for n, p in enumerate(var.probes):
+            expected += 1
+            status = _read_json(os.path.join(work, f"status{vi}_{n}.json"))
+            if status is None:
+                continue
+            key = (var.name, p.name)
+            if not status.get("ok"):
+                out.errors[key] = f"{status.get('error', 'failed')} (frame {status.get('frame', '?')})"
+            out.results[key] = _read_arrays(os.path.join(work, f"result{vi}_{n}.npz"), p)
+    if out.problem is None and code != 0:
+        if code is not None and code < 0:
+            sig = signal.Signals(-code).name
+            out.problem = ("problem.killed", {"sig": sig})
+        else:
+            out.problem = ("problem.exit", {"code": code})
+    elif out.problem is None and len(out.results) < expected and "error" not in out.module:
+        if out.module.get("has_update"):
+            out.problem = ("problem.early", {})
 
 
 def _read_json(path):

@@ -1,0 +1,331 @@
+"""Tasks 3–8: the checks, in the handout's order. The forces are measured term by term (exercises/measure.py) on
+the small-dt and changed variants; the update rule, the fixed points, a whole trajectory and l = 0 on the file
+as written. Each item judges its own term, so one mistake fails the items it belongs to and no other."""
+
+import math
+
+import numpy as np
+
+from sim.reference import SpringModel, step
+
+from . import terms
+from .handout import DT0, H, fmt, fmt_dt, key_for, springs_of
+from .measure import drift_tau, fit, one_stage
+
+ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
+MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)
+TRAJECTORY = 1e-6  # a whole trajectory agrees with the answer key (relative)
+ACCEPTED = {  # method -> note key; anything else fails the update item
+    "default": {"semi-implicit-euler", "explicit-euler", "heun-seed", "heun", "midpoint", "rk4"},
+    7: {"heun-seed", "heun", "midpoint", "rk4"},
+}
+MULTI = ("heun", "midpoint", "rk4")
+
+
+def _fit_data(ctx, variant, key):
+    """[(x, v, a)] from a measuring variant's fit probes, its τ, and the knots that never moved; or None."""
+    probes = ctx.variant_probes(variant)
+    trajs = [ctx.traj(p.name, variant) for p in probes]
+    if any(t is None for t in trajs) or not all(np.isfinite(t[0]).all() and np.isfinite(t[1]).all() for t in trajs):
+        return None
+    fitted = key.fitted()
+    moved = np.zeros(len(probes[0].x0), bool)
+    for (x, v), p in zip(trajs, probes, strict=True):
+        moved |= np.any(x[1] != p.x0, axis=1) | np.any(v[1] != p.v0, axis=1)
+    live = fitted[moved[fitted]]
+    if len(live) == 0:
+        return None
+    drift = drift_tau(probes[0].x0, trajs[0][0][1], probes[0].v0, trajs[0][1][1], live)
+    applied = "dt" in ctx.run.module.get("variants", {}).get(variant, {}).get("applied", [])
+    # the variant's dt, unless the drift moved as far as the written dt (a literal) or dt is not a constant
+    literal = not applied or abs(drift - ctx.constant("dt", H)) < 1e-6 * H
+    tau = drift if literal else DT0
+    states = [(p.x0, p.v0, (t[1][1] - p.v0) / tau) for p, t in zip(probes[1:], trajs[1:], strict=True)]
+    stuck = [i for i in fitted if not moved[i]]
+    return states, tau, live, stuck, literal and applied
+
+
+def measure(ctx):
+    """Fits of both measuring variants, the update's one-stage numbers, and the dt power of v += a·dt^p."""
+    key = key_for(ctx.task)
+    st = key.stencil()
+    d0 = _fit_data(ctx, "small-dt", key)
+    d1 = _fit_data(ctx, "changed", key)
+    if d0 is None:
+        return None
+    states, tau0, live, stuck, dt_literal = d0
+    f0 = fit(st, states, live)
+    f1 = fit(st, d1[0], d1[2]) if d1 is not None else None
+    dt_w = ctx.constant("dt", H)
+    m = {"key": key, "fit0": f0, "fit1": f1, "tau0": tau0, "stuck": stuck, "dt_literal": dt_literal}
+    m["dt_w"] = dt_w if isinstance(dt_w, float) and dt_w > 0 else H
+    m["update"] = _update_numbers(ctx, m)
+    m_w = ctx.constant("m", key.m)
+    m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
+    scale = terms.common_scale(m["fit0"], key, m["m_w"])
+    if scale is not None:  # every term off alike: the update's factor, not the forces'
+        m["fit0"] = m["fit0"].scaled(1 / scale)
+        m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
+        m["update"]["tau_v"] *= scale
+    return m
+
+
+def _written_pair(ctx):
+    """The two random probes of the written variant: x0, v0, x1, v1, pinned (stacked)."""
+    out = []
+    for name in ("random", "random2"):
+        p = ctx.probes[name]
+        x, v = ctx.traj(name)
+        out.append((p.x0, p.v0, x[1], v[1], p.fixed.astype(bool)))
+    return out
+
+
+def _update_numbers(ctx, m):
+    """τx, γ, τv of one frame as written, with the small-dt fit's forces; rescales the fits when v += a·dt^p."""
+    f0 = m["fit0"]
+    pairs = _written_pair(ctx)
+    free = [np.isin(np.arange(len(p[0])), f0.knots) & ~p[4] for p in pairs]
+    stack = [np.concatenate(parts) for parts in zip(*[(p[0][f], p[1][f], p[2][f], p[3][f]) for p, f in zip(pairs, free, strict=True)], strict=True)]
+    a = np.concatenate([f0.accel(p[0], p[1])[f] for p, f in zip(pairs, free, strict=True)])
+    every = np.ones(len(a), bool)
+    tau_x, gamma, tau_v, res = one_stage(*stack, a, every)
+    power = 1.0
+    if res < ONE_STAGE and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
+        p = math.log(tau_v / m["tau0"]) / math.log(m["dt_w"] / m["tau0"])
+        if min(abs(p), abs(p - 2)) < 0.02:
+            power = round(p)
+            factor = m["tau0"] ** (1 - power)
+            m["fit0"] = f0.scaled(factor)
+            m["fit1"] = m["fit1"].scaled(factor) if m["fit1"] is not None else None
+            tau_v /= factor
+    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "res": res, "power": power}
+
+
+def identify_method(ctx, m):
+    """The one-stage reading, or the multi-stage / loop-order method that reproduces the frame with the measured
+    forces: (method or None, problem (key, params) or None)."""
+    u, dt = m["update"], m["dt_w"]
+    if u["res"] < ONE_STAGE:
+        problem = _tau_problem(u, dt, ctx.task)
+        if problem:
+            return None, problem
+        ratio = u["gamma"] / u["tau_x"]
+        for method, target in (("semi-implicit-euler", 1.0), ("explicit-euler", 0.0), ("heun-seed", 0.5)):
+            if abs(ratio - target) < 1e-5:
+                return method, None
+        return None, ("update.gamma", {"ratio": fmt(ratio)})
+    f0 = m["fit0"]
+    best, err = None, math.inf
+    for method in [*MULTI, "loop:semi-implicit-euler", "loop:explicit-euler", "loop:heun-seed"]:
+        e = 0.0
+        for x0, v0, x1, v1, pinned in _written_pair(ctx):
+            xs, vs = _candidate(method, f0, x0, v0, dt, pinned)
+            free = ~pinned & np.isin(np.arange(len(x0)), f0.knots)
+            scale = max(np.abs(x1[free] - x0[free]).max(), 1e-300)
+            e = max(e, np.abs(xs[free] - x1[free]).max() / scale)
+        if e < err:
+            best, err = method, e
+    if err < MATCH:
+        return best, None
+    x0, v0, x1, _, pinned = _written_pair(ctx)[0]
+    want = "heun-seed" if ctx.task == 7 else "semi-implicit-euler"
+    xs, _ = _candidate(want, f0, x0, v0, dt, pinned)
+    i = int(np.argmax(np.abs(xs - x1).max(axis=1)))
+    return None, ("update.unknown", {"a": f0.stencil.knot_name(i), "want": fmt(xs[i]), "got": fmt(x1[i])})
+
+
+def _candidate(method, f, x0, v0, dt, pinned):
+    accel = lambda xx, vv: np.where(pinned[:, None], 0.0, f.accel(xx, vv))  # noqa: E731
+    if method.startswith("loop:"):
+        return moved_in_loop(method[5:], accel, x0, v0, dt, pinned)
+    return step(method, x0, v0, accel, dt, pinned)
+
+
+def moved_in_loop(method, accel, x, v, h, pinned):
+    """Each point moved right after its own force, before the next point's (one loop, in index order)."""
+    x, v = x.copy(), v.copy()
+    for i in range(len(x)):
+        if pinned[i]:
+            continue
+        a = accel(x, v)[i]
+        vn = v[i] + h * a
+        x[i] = x[i] + h * {"semi-implicit-euler": vn, "explicit-euler": v[i], "heun-seed": 0.5 * (v[i] + vn)}[method]
+        v[i] = vn
+    return x, v
+
+
+def _tau_problem(u, dt, task):
+    tx, tv, gamma = u["tau_x"], u["tau_v"], u["gamma"]
+    close = lambda a, b: abs(a - b) <= 1e-5 * abs(b)  # noqa: E731
+    if task == 7 and close(tx, 2 * dt) and close(gamma, dt) and close(tv, dt):
+        return "update.half_missing", {}
+    for which, tau in (("x", tx), ("v", tv)):
+        if close(tau, dt):
+            continue
+        if close(tau, 1.0):
+            return f"update.{which}_no_dt", {}
+        if close(tau, -dt):
+            return f"update.{which}_sign", {}
+        if close(tau, dt * dt):
+            return f"update.{which}_dt_twice", {}
+        return f"update.{which}_dt", {"tau": fmt_dt(tau), "dt": fmt_dt(dt)}
+    return None
+
+
+# ---- the items -----------------------------------------------------------------------------------------------
+
+
+def check_physics(ctx):
+    key = key_for(ctx.task)
+    what = "item.moves.net" if key.net else ("item.moves.p1" if ctx.task == 3 else "item.moves.chain")
+    if ctx.probe_missing("random", what) or ctx.not_done("random", what):
+        return
+    ctx.add(what, "pass", "moves.ok")
+    if ctx.task == 3:
+        _others_stay(ctx)
+    m = measure(ctx)
+    if m is None:
+        err = ctx.error("fit0", "small-dt") or ctx.error("drift", "small-dt") or ""
+        ctx.add("item.measure", "error", "measure.failed", error=err)
+    else:
+        _forces(ctx, m)
+    method = _update(ctx, m)
+    _fixed(ctx, m)
+    long_probe = {3: "handout", 8: "net"}.get(ctx.task, "star")
+    _trajectory(ctx, long_probe, method, m)
+    if ctx.task >= 4:
+        _meet(ctx)
+
+
+def _others_stay(ctx):
+    x, _ = ctx.traj("random")
+    p = ctx.probes["random"]
+    still = [0, 2, 3, 4, 5]
+    moved = np.abs(x[:, still] - p.x0[still]).max()
+    ctx.add("item.others_stay", "pass" if moved == 0 else "fail", "stay.ok" if moved == 0 else "stay.moved", d=fmt(moved))
+
+
+def _forces(ctx, m):
+    key, f0, m_w = m["key"], m["fit0"], m["m_w"]
+    defects = terms.slot_defects(f0, key, m_w)
+    missing = {q for q, d in defects.items() if d[0] == "missing"}
+    if key.net:
+        for cls in ("structural", "shear", "bending"):
+            ctx.add(f"item.spring.{cls}", *terms.judge_class(defects, f0, key, cls, "all"))
+    else:
+        ctx.add("item.spring.law", *terms.judge_class(defects, f0, key, "segment", "law"))
+        if ctx.task >= 4:
+            ctx.add("item.spring.segments", *terms.judge_class(defects, f0, key, "segment", "presence"))
+        else:
+            status, msg, params = terms.judge_class(defects, f0, key, "segment", "presence")
+            if status != "pass":
+                ctx.add("item.spring.segments", status, msg, params)
+    for item, verdict in (("item.gravity", terms.judge_gravity(f0, key)), ("item.damper", terms.judge_damper(f0, key, m_w, missing))):
+        if verdict is not None:
+            ctx.add(item, *verdict)
+    _mass_and_constants(ctx, m)
+
+
+def _mass_and_constants(ctx, m):
+    key = m["key"]
+    ratios = terms.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed()) if m["fit1"] is not None else {}
+    ctx.add("item.mass", *terms.mass_verdict(ratios))
+    problems = []
+    changed = ctx.run.module.get("variants", {}).get("changed", {})
+    applied = set(changed.get("applied", []))
+    wants = {"dt": H, "k": key.k, "m": key.m, "l0": key.rest, "h": key.rest, "g": key.g, "c": key.c}
+    for name in key.names:
+        value = ctx.run.module.get("constants", {}).get(name)
+        if name not in applied or value is None:
+            problems.append(("constants.missing", {"name": name}))
+        elif not np.allclose(np.asarray(value, float), np.asarray(wants[name], float), rtol=1e-9, atol=1e-12):
+            problems.append(("constants.value", {"name": name, "value": fmt(value), "want": fmt(wants[name])}))
+    for name, value in terms.literal_verdicts(ratios, key):
+        if name in applied:
+            problems.append(("constants.literal", {"name": name, "value": fmt(value)}))
+    if m["dt_literal"]:
+        problems.append(("constants.literal", {"name": "dt", "value": fmt_dt(m["tau0"])}))
+    if problems:
+        ctx.add("item.constants", "fail", problems[0][0], **problems[0][1])
+    else:
+        ctx.add("item.constants", "pass", "constants.ok", names=", ".join(key.names))
+
+
+def _update(ctx, m):
+    """The update item (and the forces-first item); returns the accepted method or None."""
+    if m is None:
+        ctx.add("item.update", "error", "measure.failed", error="")
+        return None
+    method, problem = identify_method(ctx, m)
+    if ctx.task >= 4:
+        looped = method is not None and method.startswith("loop:")
+        ctx.add("item.forces_first", "fail" if looped else "pass", "loop.moved" if looped else "loop.ok")
+    name = "item.update.heun" if ctx.task == 7 else ("item.update.net" if ctx.task == 8 else "item.update")
+    if problem:
+        ctx.add(name, "fail", problem[0], **problem[1])
+        return None
+    if method.startswith("loop:"):
+        ctx.add(name, "pass", "update.looped")
+        return None
+    accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
+    dt_w = m["dt_w"]
+    if abs(dt_w - H) > 1e-9 * H:
+        ctx.add(name, "fail", "update.dt_value", dt=fmt_dt(dt_w), want=fmt_dt(H))
+        return None
+    if method not in accepted:
+        ctx.add(name, "fail", f"update.not.{ctx.task if ctx.task == 7 else 'default'}.{method}")
+        return None
+    ctx.add(name, "pass", f"method.{method}")
+    return method
+
+
+def _fixed(ctx, m):
+    p = ctx.probes["random"]
+    x, v = ctx.traj("random")
+    pinned = p.fixed.astype(bool)
+    moved = np.abs(x[:, pinned] - p.x0[pinned]).max()
+    speed = np.abs(v[:, pinned]).max()
+    if moved > 0:
+        ctx.add("item.fixed", "fail", "fixed.moved", d=fmt(moved))
+    elif speed > 0:
+        ctx.add("item.fixed", "fail", "fixed.velocity", s=fmt(speed))
+    elif m is not None and m["stuck"]:
+        ctx.add("item.fixed", "fail", "fixed.stuck", a=m["key"].stencil().knot_name(m["stuck"][0]))
+    else:
+        ctx.add("item.fixed", "pass", "fixed.ok")
+
+
+def _trajectory(ctx, probe, method, m):
+    p = ctx.probes[probe]
+    name = f"item.trajectory.{probe}"
+    if ctx.probe_missing(probe, name, frames=p.frames):
+        return
+    x, _ = ctx.traj(probe)
+    key = key_for(ctx.task)
+    method = method or ("heun-seed" if ctx.task == 7 else "semi-implicit-euler")
+    axial = m is not None and key.net and terms.judge_damper(m["fit0"], key, 1.0)[1] == "damper.axial_ok"
+    model = SpringModel(springs_of(key, key.stencil()), key.k, key.c, key.m, key.g, "axial" if axial else "relative")
+    pinned = p.fixed.astype(bool)
+    xr, vr = p.x0, p.v0
+    scale = max(np.abs(p.x0).max(), 1.0)
+    for f in range(1, p.frames + 1):
+        xr, vr = model.step(method, xr, vr, H, pinned)
+        err = np.abs(xr - x[f]).max() / scale
+        if not np.isfinite(err) or err > TRAJECTORY:
+            i = int(np.nanargmax(np.abs(xr - x[f]).max(axis=1))) if np.isfinite(x[f]).all() else 0
+            ctx.add(name, "fail", "trajectory.off", frames=p.frames, f=f, a=key.stencil().knot_name(i),
+                    want=fmt(xr[i]), got=fmt(x[f][i]))  # fmt: skip
+            return
+    extra = {}
+    if probe == "handout":
+        ys = x[:, 1, 1]
+        extra = {"lo": f"{ys.min():.3f}", "hi": f"{ys.max():.3f}"}
+    ctx.add(name, "pass", "trajectory.ok.handout" if extra else "trajectory.ok", frames=p.frames, method=method, tol=f"{TRAJECTORY:g}", **extra)
+
+
+def _meet(ctx):
+    if ctx.probe_missing("meet", "item.meet"):
+        return
+    x, v = ctx.traj("meet")
+    ok = np.isfinite(x).all() and np.isfinite(v).all()
+    ctx.add("item.meet", "pass" if ok else "fail", "meet.ok" if ok else "meet.nan")
