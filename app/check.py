@@ -1,77 +1,139 @@
 """`biyon check TASK FILE.py|DIR`: the exercise checker (exercises/checker.py) on the command line.
 
-A folder checks every .py file in it: one results file each and one summary table (summary.csv).
-Exit codes: 0 pass, 1 fail, 2 error (also for bad arguments).
+A folder checks every .py file in it: one results file each and one summary table (summary.csv), moved into
+place together when the class is done; an interrupt writes the summary of the files checked so far, and says so.
+Exit codes: 0 pass, 1 fail, 2 error (also for bad arguments), 130 / 143 interrupted.
 """
 
 import csv
 import json
+import math
 import os
+import re
 import sys
 
-from .cli import UsageError
-from .files import atomic_path
+from sim.settings import ConfigError
+
+from .files import Staged, atomic_path, check_file, check_folder
+
+TIMEOUT_MAX = 600.0
 
 
 def add_parser(sub):
     p = sub.add_parser(
         "check",
         help="check a student's exercise file (or a folder of them)",
-        description="Run a submission's update() in a sandbox from states the checker chooses and "
-        "judge the trajectories. Exit 0 pass, 1 fail, 2 error.",
+        description="Run a submission's update() in a sandbox from states the checker chooses, measure each "
+        "physics term, and say what is right and what is wrong. Exit 0 pass, 1 fail, 2 error.",
     )
     p.add_argument("task", help="handout task 1..8")
     p.add_argument("file", metavar="FILE.py|DIR", help="the submission, or a folder of submissions")
-    p.add_argument("--json", metavar="FILE", help="results in the exercism v3 shape (one file)")
+    p.add_argument("--json", metavar="FILE.json", help="results in the exercism v3 shape (one file)")
     p.add_argument("--out", metavar="DIR", help="for a folder: where results go (default DIR/results)")
-    p.add_argument("--timeout", type=float, default=15.0, help="wall-clock limit per submission, s (default 15)")
+    p.add_argument("--timeout", default="15", help="wall-clock limit per submission, s (default 15, at most 600)")
+    p.add_argument("--lang", choices=("ja", "en"), help="language of every message (default: from LC_ALL/LANG)")
     p.set_defaults(run=run)
 
 
-def run(args):
-    from exercises.checker import EXIT, TASKS, check, summary_lines
+def _task(text):
+    if not re.fullmatch(r"[1-8]", text.strip() if text.isascii() else "x"):
+        raise ConfigError(f"task: {text[:80]!r} is not a handout task; allowed: 1..8")
+    return int(text)
 
-    if not args.task.isdigit() or int(args.task) not in TASKS:
-        raise UsageError(f"task: {args.task!r} is not a handout task; allowed: 1..8")
-    if not args.timeout > 0:
-        raise UsageError(f"--timeout: {args.timeout} must be > 0")
-    task = int(args.task)
+
+def _timeout(text):
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (0 < value <= TIMEOUT_MAX):
+        raise ConfigError(f"--timeout: {text[:80]!r} is not a number of seconds; allowed: more than 0, at most 600")
+    return value
+
+
+def run(args):
+    from exercises.messages import default_lang, say
+    from exercises.sandbox import sandbox_kind
+
+    task, timeout = _task(args.task), _timeout(args.timeout)
+    lang = args.lang or default_lang()
     if os.path.isdir(args.file):
-        return _folder(task, args, check, EXIT)
+        if args.json:
+            raise ConfigError("--json: takes one file's results; for a folder use --out DIR")
+        return _folder(task, args, timeout, lang)
     if not os.path.isfile(args.file):
-        raise UsageError(f"file: {args.file!r} does not exist")
-    result = check(task, args.file, args.timeout)
-    if args.json:
-        _write_json(args.json, result)
-    print("\n".join(summary_lines(result, os.path.basename(args.file))))
+        raise ConfigError(f"file: {args.file[:80]!r} does not exist; allowed: a .py file or a folder of them")
+    if not args.file.endswith(".py"):
+        raise ConfigError(f"file: {args.file[:80]!r} is not a .py file")
+    if args.out:
+        raise ConfigError("--out: is for a folder of submissions; for one file use --json FILE.json")
+    dest = check_file(args.json, "--json", (".json",)) if args.json else None
+    if sandbox_kind() == "none":
+        print(say("cli.unsandboxed", lang), file=sys.stderr)
+    from exercises.checker import EXIT, check, summary_lines
+
+    result = check(task, args.file, timeout, lang)
+    if dest:
+        with atomic_path(dest) as tmp:
+            _write_json(tmp, result)
+    print("\n".join(summary_lines(result, os.path.basename(args.file), lang)))
     return EXIT[result["status"]]
 
 
 def _write_json(path, result):
-    with atomic_path(path) as tmp, open(tmp, "w") as fh:
+    with open(path, "w", encoding="utf-8") as fh:
         json.dump(result, fh, indent=1, ensure_ascii=False)
 
 
-def _folder(task, args, check, exit_codes):
-    files = sorted(f for f in os.listdir(args.file) if f.endswith(".py"))
+def _folder(task, args, timeout, lang):
+    from exercises.checker import EXIT, check
+    from exercises.messages import say
+    from exercises.sandbox import sandbox_kind
+
+    from .cli import Terminated
+
+    files = sorted(f for f in os.listdir(args.file) if f.endswith(".py") and os.path.isfile(os.path.join(args.file, f)))
     if not files:
-        raise UsageError(f"file: folder {args.file!r} holds no .py submissions")
-    out = args.out or os.path.join(args.file, "results")
-    os.makedirs(out, exist_ok=True)
+        raise ConfigError(f"file: folder {args.file[:80]!r} holds no .py submissions")
+    out = check_folder(args.out or os.path.join(args.file, "results"), "--out")
+    for name in [f"{os.path.splitext(f)[0]}.json" for f in files] + ["summary.csv"]:
+        if os.path.lexists(os.path.join(out, name)):
+            check_file(os.path.join(out, name), "--out", (os.path.splitext(name)[1],))
+    if sandbox_kind() == "none":
+        print(say("cli.unsandboxed", lang), file=sys.stderr)
     rows, worst = [], 0
-    for name in files:
-        result = check(task, os.path.join(args.file, name), args.timeout)
-        stem = os.path.splitext(name)[0]
-        _write_json(os.path.join(out, f"{stem}.json"), result)
-        passed = sum(t["status"] == "pass" for t in result["tests"])
-        first = next((t for t in result["tests"] if t["status"] != "pass"), None)
-        why = result.get("message", "") if first is None else f"{first['name']}: {first['message']}"
-        rows.append((name, result["status"], f"{passed}/{len(result['tests'])}", why.splitlines()[0] if why else ""))
-        worst = max(worst, exit_codes[result["status"]])
-        print(f"{name:<28} {result['status']:<6} {rows[-1][2]:>6}  {rows[-1][3][:90]}", file=sys.stdout)
-    with atomic_path(os.path.join(out, "summary.csv")) as tmp, open(tmp, "w", newline="") as fh:
+    with Staged(out) as stage:
+        try:
+            for name in files:
+                result = check(task, os.path.join(args.file, name), timeout, lang)
+                _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
+                rows.append(_row(name, result))
+                worst = max(worst, EXIT[result["status"]])
+                print(f"{name:<28} {result['status']:<6} {rows[-1][2]:>6}  {rows[-1][3][:90]}", flush=True)
+        except KeyboardInterrupt as exc:
+            code = 143 if isinstance(exc, Terminated) else 130
+            if rows:
+                _summary(stage, rows)
+                stage.commit()
+                print(say("cli.interrupted_summary", lang, n=len(rows)), file=sys.stderr)
+            else:
+                print(say("cli.interrupted_nothing", lang), file=sys.stderr)
+            return code
+        _summary(stage, rows)
+        stage.commit()
+    print(say("cli.results", lang, out=out))
+    return worst
+
+
+def _row(name, result):
+    passed = sum(t["status"] == "pass" for t in result["tests"])
+    first = next((t for t in result["tests"] if t["status"] != "pass"), None)
+    why = result.get("message", "") if first is None else f"{first['name']}: {first['message']}"
+    return name, result["status"], f"{passed}/{len(result['tests'])}", why.splitlines()[0] if why else ""
+
+
+def _summary(stage, rows):
+    with open(stage.path("summary.csv"), "w", newline="", encoding="utf-8") as fh:
         writer = csv.writer(fh)
         writer.writerow(["file", "status", "checks passed", "first problem"])
         writer.writerows(rows)
-    print(f"results: {out}/ (one .json per file, summary.csv)")
-    return worst

@@ -1,9 +1,133 @@
-"""Atomic output: write to a temporary name beside the target, then rename, so that an interrupted run never
-leaves a partial file under the real name."""
+"""Every command's output goes through here.
+
+- Destinations are checked before any work starts: a file's folder exists and is writable, the name fits, and
+  what stands there already is a regular file of the same kind that we write (a .json that is JSON, a .png that
+  is a PNG, ...). A submission, a text file, a folder or a device is never replaced: that is an error naming it.
+- A file is written under a temporary name beside the target and renamed into place.
+- A set of files (a render's GIFs, a class's results) is staged in a temporary folder beside the target and
+  moved in with SIGINT and SIGTERM held back, so an interrupt leaves either the old set or the new set.
+"""
 
 import contextlib
+import json
 import os
+import shutil
+import signal
+import stat
 import tempfile
+
+from sim.settings import ConfigError
+
+MAGIC = {".png": b"\x89PNG", ".gif": b"GIF8", ".npz": b"PK\x03\x04"}
+
+
+def _show(path):
+    text = repr(path)
+    return text if len(text) <= 80 else text[:77] + "…'"
+
+
+def _ours(path):
+    """Whether an existing regular file looks like an output of its extension's kind."""
+    ext = os.path.splitext(path)[1].lower()
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(1 << 16)
+    except OSError:
+        return False
+    if not head:
+        return True  # an empty file holds nothing to lose
+    if ext in MAGIC:
+        return head.startswith(MAGIC[ext])
+    if ext == ".json":
+        try:
+            with open(path, encoding="utf-8") as fh:
+                return isinstance(json.load(fh), dict | list)
+        except (OSError, ValueError):
+            return False
+    if ext == ".csv":
+        return head.startswith((b"file,status", b"method,", b"scene,", b"impl,", b"kind,"))
+    return False
+
+
+def check_file(path, what, exts):
+    """The absolute path of a new or replaceable output file, or a ConfigError naming what is wrong."""
+    if not path or not str(path).strip():
+        raise ConfigError(f"{what}: an empty path; allowed: a file name ending in {' or '.join(exts)}")
+    if not str(path).lower().endswith(tuple(exts)):
+        raise ConfigError(f"{what}: {_show(path)} does not end in {' or '.join(exts)}")
+    full = os.path.abspath(path)
+    name = os.path.basename(full)
+    _check_folder_for(full, what)
+    if len(name.encode()) > _name_max(os.path.dirname(full)):
+        raise ConfigError(f"{what}: the name {_show(name)} is too long for its folder")
+    if os.path.lexists(full):
+        st = os.lstat(full)
+        if stat.S_ISDIR(st.st_mode):
+            raise ConfigError(f"{what}: {_show(path)} is a folder; allowed: a file name")
+        if not stat.S_ISREG(st.st_mode):
+            raise ConfigError(f"{what}: {_show(path)} is not a regular file (a device, link or pipe); not replacing it")
+        if not _ours(full):
+            raise ConfigError(
+                f"{what}: {_show(path)} exists and is not a {os.path.splitext(full)[1]} output; not replacing it"
+            )
+        if not os.access(full, os.W_OK) or _immutable(full):
+            raise ConfigError(f"{what}: {_show(path)} cannot be replaced (read-only or immutable)")
+    return full
+
+
+def _name_max(folder):
+    try:
+        return os.pathconf(folder, "PC_NAME_MAX")
+    except (OSError, ValueError):
+        return 255
+
+
+def _immutable(path):
+    flags = getattr(os.lstat(path), "st_flags", 0)
+    return bool(flags & getattr(stat, "UF_IMMUTABLE", 0))
+
+
+def _check_folder_for(full, what):
+    folder = os.path.dirname(full)
+    probe = folder
+    while not os.path.exists(probe):
+        probe = os.path.dirname(probe)
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        raise ConfigError(f"{what}: {_show(folder)} is a file, not a folder")
+    if not os.path.isdir(probe):
+        raise ConfigError(f"{what}: {_show(probe)} is a file, not a folder")
+    if probe != folder:
+        raise ConfigError(f"{what}: folder {_show(folder)} does not exist")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ConfigError(f"{what}: folder {_show(folder)} is not writable")
+    if folder.startswith(("/proc/", "/sys/")) or folder in ("/proc", "/sys"):
+        raise ConfigError(f"{what}: {_show(folder)} is not a place for files")
+
+
+def check_folder(path, what):
+    """The absolute path of an output folder that exists or can be made (its parent exists and is writable)."""
+    if not path or not str(path).strip():
+        raise ConfigError(f"{what}: an empty path; allowed: a folder")
+    full = os.path.abspath(path)
+    if os.path.exists(full):
+        if not os.path.isdir(full):
+            raise ConfigError(f"{what}: {_show(path)} is a file, not a folder")
+        if not os.access(full, os.W_OK | os.X_OK):
+            raise ConfigError(f"{what}: folder {_show(path)} is not writable")
+        if full.startswith(("/proc/", "/sys/")) or full in ("/proc", "/sys"):
+            raise ConfigError(f"{what}: {_show(path)} is not a place for files")
+        return full
+    _check_folder_for(full, what)
+    return full
+
+
+def check_writable_folder(path, what="--out"):
+    """One-line error text if `path` cannot take a new output file, else None (older callers' form)."""
+    try:
+        check_file(path, what, (os.path.splitext(str(path or ""))[1],))
+    except ConfigError as exc:
+        return str(exc)
+    return None
 
 
 @contextlib.contextmanager
@@ -11,25 +135,72 @@ def atomic_path(path):
     """Yields a temporary path in the target's folder; renamed onto `path` only if the block succeeds."""
     folder = os.path.dirname(os.path.abspath(path))
     base, ext = os.path.splitext(os.path.basename(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{base}.", suffix=f".partial{ext}", dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=f".{base[:40]}.", suffix=f".partial{ext}", dir=folder)
     os.close(fd)
     umask = os.umask(0)
     os.umask(umask)
     os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; the result should look like any other file
     try:
         yield tmp
-        os.replace(tmp, path)
+        with held_signals():
+            os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
 
 
-def check_writable_folder(path, what="--out"):
-    """One-line error text if `path`'s folder cannot take a new file, else None."""
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        return f"{what}: folder {folder!r} does not exist"
-    if not os.access(folder, os.W_OK):
-        return f"{what}: folder {folder!r} is not writable"
-    return None
+@contextlib.contextmanager
+def held_signals():
+    """SIGINT and SIGTERM wait until the block is done (a few renames): delivered right after it."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+class Staged:
+    """A set of files written into a temporary folder beside `folder`, then moved in together (or not at all)."""
+
+    def __init__(self, folder):
+        self.folder = os.path.abspath(folder)
+        self.parent = os.path.dirname(self.folder)
+        self.tmp = tempfile.mkdtemp(
+            prefix=f".{os.path.basename(self.folder)[:40]}.", suffix=".partial", dir=self.parent
+        )
+        self.names = []
+
+    def path(self, relative):
+        """Where to write `relative` (a name, or sub/name) for now."""
+        full = os.path.join(self.tmp, relative)
+        os.makedirs(os.path.dirname(full), exist_ok=True)
+        if relative not in self.names:
+            self.names.append(relative)
+        return full
+
+    def commit(self):
+        """Move every staged file into place; SIGINT/SIGTERM are held until all are in."""
+        with held_signals():
+            os.makedirs(self.folder, exist_ok=True)
+            for rel in self.names:
+                src, dst = os.path.join(self.tmp, rel), os.path.join(self.folder, rel)
+                if os.path.isdir(src):
+                    if os.path.isdir(dst):
+                        shutil.rmtree(dst)
+                    os.replace(src, dst)
+                elif os.path.exists(src):
+                    os.makedirs(os.path.dirname(dst), exist_ok=True)
+                    os.replace(src, dst)
+            self.discard()
+
+    def discard(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        self.discard()
+        return False

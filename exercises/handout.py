@@ -174,7 +174,9 @@ def springs_of(key, stencil, rest=None):
     """The answer key's spring list (a, b, rest) for sim.reference.SpringModel."""
     have = key.present(stencil)
     rests = key.rest_of(stencil, rest)
-    rows = [(i, p, rests[s]) for i in range(stencil.n) for s, p in enumerate(stencil.partner[i]) if have[i, s] and p > i]
+    rows = [
+        (i, p, rests[s]) for i in range(stencil.n) for s, p in enumerate(stencil.partner[i]) if have[i, s] and p > i
+    ]
     return np.array(rows, float).reshape(-1, 3)
 
 
@@ -193,5 +195,3 @@ def fmt_dt(dt):
     if dt > 0 and abs(1 / dt - round(1 / dt)) < 1e-6 * (1 / dt) and round(1 / dt) > 1:
         return f"{dt:.4g} (1/{round(1 / dt)})"
     return f"{dt:.4g}"
-
-

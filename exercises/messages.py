@@ -105,6 +105,10 @@ M = {
         "the forces could not be measured: update() gave no usable numbers on the checker's states {error}",
         "力を測定できませんでした：チェッカーの状態で update() が使える数値を返しませんでした {error}",
     ),
+    "measure.nan": (
+        "update() gives NaN or Inf (or moves no free point) on the checker's states, so its forces cannot be measured",
+        "チェッカーの状態で update() が NaN や Inf を返す（または自由な点が動かない）ため、力を測定できません",
+    ),
     # ---- springs ------------------------------------------------------------------------------------------
     "spring.ok.segment": ("k = {k}, rest length l0 = {rest}, along e", "k = {k}、自然長 l0 = {rest}、向き e"),
     "spring.ok.structural": ("k = {k}, rest length h = {rest}, every direction", "k = {k}、自然長 h = {rest}、全方向"),
@@ -144,8 +148,7 @@ M = {
     ),
     "spring.missing_one": ("{a} feels no spring to {b}", "{a} に {b} とのばねの力がかかっていません"),
     "spring.unnormalised": (
-        "the spring force grows as (l − l0)·d: e = d/l is missing (the direction must be a unit vector: divide "
-        "by l)",
+        "the spring force grows as (l − l0)·d: e = d/l is missing (the direction must be a unit vector: divide by l)",
         "ばねの力が (l − l0)·d に比例しています：e = d/l の正規化がありません（向きは単位ベクトル：l で割る）",
     ),
     "spring.sign": (
@@ -160,9 +163,18 @@ M = {
         "ばねの力の符号が逆です：fs = −k·x は、ばねが伸びている（x = l − l0 > 0）とき点を引き寄せます。力が正しい"
         "なら、更新が v −= a·dt になっています（力がばねだけのときは、この2つは同じに見えます）",
     ),
-    "spring.k.half": ("k behaves as {k}, half the handout's {want}", "k が {k} として働いています。資料の {want} の半分です"),
-    "spring.k.twice": ("k behaves as {k}, twice the handout's {want}", "k が {k} として働いています。資料の {want} の2倍です"),
-    "spring.k.other": ("k behaves as {k}; the handout's k = {want}", "k が {k} として働いています。資料では k = {want}"),
+    "spring.k.half": (
+        "k behaves as {k}, half the handout's {want}",
+        "k が {k} として働いています。資料の {want} の半分です",
+    ),
+    "spring.k.twice": (
+        "k behaves as {k}, twice the handout's {want}",
+        "k が {k} として働いています。資料の {want} の2倍です",
+    ),
+    "spring.k.other": (
+        "k behaves as {k}; the handout's k = {want}",
+        "k が {k} として働いています。資料では k = {want}",
+    ),
     "spring.k.negative": (
         "the spring force has the wrong sign: fs = −k·x",
         "ばねの力の符号が逆です：fs = −k·x",
@@ -193,13 +205,28 @@ M = {
         "task {task} has no gravity yet (measured {g}); task 5 adds a = f/m + g",
         "課題{task}にはまだ重力はありません（測定値 {g}）。重力は課題5で a = f/m + g として加えます",
     ),
-    "gravity.at": ("{a} feels gravity {g}; every point feels g = {want}", "{a} の重力が {g} です。すべての点に g = {want} がかかります"),
+    "gravity.at": (
+        "{a} feels gravity {g}; every point feels g = {want}",
+        "{a} の重力が {g} です。すべての点に g = {want} がかかります",
+    ),
     "gravity.missing": ("gravity is missing: a = f/m + g with g = {want}", "重力がありません：a = f/m + g、g = {want}"),
     "gravity.up": ("gravity points up: measured {g}, expected {want}", "重力が上向きです：測定値 {g}、正しくは {want}"),
-    "gravity.axis": ("gravity measured {g}, expected {want}: y is up", "重力の測定値 {g}、正しくは {want}：y 軸が上です"),
-    "gravity.size.half": ("gravity measured {g}, half the handout's {want}", "重力の測定値 {g}：資料の {want} の半分です"),
-    "gravity.size.twice": ("gravity measured {g}, twice the handout's {want}", "重力の測定値 {g}：資料の {want} の2倍です"),
-    "gravity.size.negative": ("gravity points up: measured {g}, expected {want}", "重力が上向きです：測定値 {g}、正しくは {want}"),
+    "gravity.axis": (
+        "gravity measured {g}, expected {want}: y is up",
+        "重力の測定値 {g}、正しくは {want}：y 軸が上です",
+    ),
+    "gravity.size.half": (
+        "gravity measured {g}, half the handout's {want}",
+        "重力の測定値 {g}：資料の {want} の半分です",
+    ),
+    "gravity.size.twice": (
+        "gravity measured {g}, twice the handout's {want}",
+        "重力の測定値 {g}：資料の {want} の2倍です",
+    ),
+    "gravity.size.negative": (
+        "gravity points up: measured {g}, expected {want}",
+        "重力が上向きです：測定値 {g}、正しくは {want}",
+    ),
     "gravity.size.other": ("gravity measured {g}, expected {want}", "重力の測定値 {g}、正しくは {want}"),
     "gravity.other": ("gravity measured {g}, expected {want}", "重力の測定値 {g}、正しくは {want}"),
     # ---- the damper ---------------------------------------------------------------------------------------
@@ -217,8 +244,7 @@ M = {
         "ダンパーが絶対速度（−c·v1）にかかっています。資料のダンパーは相対速度にかかります：f − c·(v1 − v0)",
     ),
     "damper.axial": (
-        "the damper acts only along the spring; the handout's damper −c·(v1 − v0) acts on the whole relative "
-        "velocity",
+        "the damper acts only along the spring; the handout's damper −c·(v1 − v0) acts on the whole relative velocity",
         "ダンパーがばねの方向にしか働いていません。資料のダンパー −c·(v1 − v0) は相対速度全体にかかります",
     ),
     "damper.axial_ok": (
@@ -230,8 +256,14 @@ M = {
         "the damper adds energy: the force on p1 must be f − c·(v1 − v0)",
         "ダンパーがエネルギーを増やしています：p1 にかかる力は f − c·(v1 − v0) です",
     ),
-    "damper.c.half": ("c behaves as {cm}, half the handout's {c}", "c が {cm} として働いています。資料の {c} の半分です"),
-    "damper.c.twice": ("c behaves as {cm}, twice the handout's {c}", "c が {cm} として働いています。資料の {c} の2倍です"),
+    "damper.c.half": (
+        "c behaves as {cm}, half the handout's {c}",
+        "c が {cm} として働いています。資料の {c} の半分です",
+    ),
+    "damper.c.twice": (
+        "c behaves as {cm}, twice the handout's {c}",
+        "c が {cm} として働いています。資料の {c} の2倍です",
+    ),
     "damper.c.negative": (
         "the damper adds energy: the force on p1 must be f − c·(v1 − v0)",
         "ダンパーがエネルギーを増やしています：p1 にかかる力は f − c·(v1 − v0) です",
@@ -265,13 +297,19 @@ M = {
         "gravity is multiplied by m: a = f/m + g (seen with m = {m})",
         "重力に m を掛けています：a = f/m + g（m = {m} で確認）",
     ),
-    "constants.ok": ("{names} are set at the top, and the physics follows them", "{names} が冒頭で定義され、物理がそれに従う"),
+    "constants.ok": (
+        "{names} are set at the top, and the physics follows them",
+        "{names} が冒頭で定義され、物理がそれに従う",
+    ),
     "constants.missing": (
         "the file does not set {name} at the top as the template does (the checker changes it there to see that "
         "the physics follows)",
         "テンプレートのように冒頭で {name} を定義していません（チェッカーはそこを変えて、物理が従うか確かめます）",
     ),
-    "constants.value": ("{name} = {value} in your file; the handout's {name} is {want}", "ファイルでは {name} = {value} です。資料では {name} = {want}"),
+    "constants.value": (
+        "{name} = {value} in your file; the handout's {name} is {want}",
+        "ファイルでは {name} = {value} です。資料では {name} = {want}",
+    ),
     "constants.literal": (
         "{value} is written where {name} belongs: when the checker changed {name}, the physics did not follow",
         "{name} のところに {value} と直接書かれています：チェッカーが {name} を変えても、物理が変わりませんでした",
@@ -288,8 +326,14 @@ M = {
         "p moves by (v(t) + v(t+dt))·dt: the ½ is missing",
         "p が (v(t) + v(t+dt))·dt 動いています：½ が抜けています",
     ),
-    "update.x_no_dt": ("p += v: dt is missing (p = p1 + v·dt)", "p += v になっています：dt が抜けています（p = p1 + v·dt）"),
-    "update.v_no_dt": ("v += a: dt is missing (v = v1 + a·dt)", "v += a になっています：dt が抜けています（v = v1 + a·dt）"),
+    "update.x_no_dt": (
+        "p += v: dt is missing (p = p1 + v·dt)",
+        "p += v になっています：dt が抜けています（p = p1 + v·dt）",
+    ),
+    "update.v_no_dt": (
+        "v += a: dt is missing (v = v1 + a·dt)",
+        "v += a になっています：dt が抜けています（v = v1 + a·dt）",
+    ),
     "update.x_sign": (
         "p −= v·dt: the points move against their velocity (p = p1 + v·dt)",
         "p −= v·dt になっています：点が速度と逆向きに動きます（p = p1 + v·dt）",
@@ -300,8 +344,14 @@ M = {
     ),
     "update.x_dt_twice": ("p moves by v·dt²: dt is used twice", "p が v·dt² 動いています：dt を2回掛けています"),
     "update.v_dt_twice": ("v changes by a·dt²: dt is used twice", "v が a·dt² 変化しています：dt を2回掛けています"),
-    "update.x_dt": ("p moves by v·{tau}; it should be v·dt with dt = {dt}", "p が v·{tau} 動いています。dt = {dt} で v·dt のはずです"),
-    "update.v_dt": ("v changes by a·{tau}; it should be a·dt with dt = {dt}", "v が a·{tau} 変化しています。dt = {dt} で a·dt のはずです"),
+    "update.x_dt": (
+        "p moves by v·{tau}; it should be v·dt with dt = {dt}",
+        "p が v·{tau} 動いています。dt = {dt} で v·dt のはずです",
+    ),
+    "update.v_dt": (
+        "v changes by a·{tau}; it should be a·dt with dt = {dt}",
+        "v が a·{tau} 変化しています。dt = {dt} で a·dt のはずです",
+    ),
     "update.gamma": (
         "p moves by v(t)·dt + {ratio}·Δv·dt: no method the checker knows (semi-implicit Euler: 1, forward Euler: "
         "0, Heun: ½)",
@@ -318,7 +368,10 @@ M = {
         "semi-implicit Euler (but see: all forces before any point moves)",
         "半陰的オイラー法（ただし「すべての力を計算してから点を動かす」を参照）",
     ),
-    "update.dt_value": ("your file steps dt = {dt}; the handout's dt = {want}", "ファイルの時間刻みは dt = {dt} です。資料では dt = {want}"),
+    "update.dt_value": (
+        "your file steps dt = {dt}; the handout's dt = {want}",
+        "ファイルの時間刻みは dt = {dt} です。資料では dt = {want}",
+    ),
     "update.not.7.semi-implicit-euler": (
         "that is semi-implicit Euler: v was overwritten before averaging; keep v(t) and average it with "
         "v(t + dt) = v(t) + a(t)·dt",
@@ -365,14 +418,21 @@ M = {
     "fixed.velocity": (
         "fixed points' velocity keeps integrating (it reached {s}): skip fixed points when updating velocity too; "
         "their velocity stays 0",
-        "固定点の速度が積分され続けています（{s} に達しました）：速度の更新でも固定点を飛ばしてください。速度は0のままです",
+        "固定点の速度が積分され続けています（{s} に達しました）：速度の更新でも固定点を飛ばしてください。"
+        "速度は0のままです",
     ),
     "fixed.stuck": (
         "{a} is free (fixed = 0) but never moves: decide with fixed[i], not with a fixed index",
         "{a} は固定されていない（fixed = 0）のに動きません：番号ではなく fixed[i] で判断してください",
     ),
-    "trajectory.off": ("frame {f}: {a} should be at {want}, found {got}", "フレーム{f}：{a} は {want} のはずが {got} でした"),
-    "trajectory.ok": ("{method}, every frame within {tol} of the answer key", "{method}：全フレームで模範解答との差が {tol} 以内"),
+    "trajectory.off": (
+        "frame {f}: {a} should be at {want}, found {got}",
+        "フレーム{f}：{a} は {want} のはずが {got} でした",
+    ),
+    "trajectory.ok": (
+        "{method}, every frame within {tol} of the answer key",
+        "{method}：全フレームで模範解答との差が {tol} 以内",
+    ),
     "trajectory.ok.handout": (
         "{method}, every frame within {tol} of the answer key; p1's y stays within [{lo}, {hi}] (the handout's "
         "constants: [9.789, 50.211])",
@@ -399,7 +459,10 @@ M = {
         "the points are not on one circle around their centre: radii {radii}",
         "点が中心の周りの1つの円の上にありません：半径 {radii}",
     ),
-    "star.regular_ok": ("each line joins every second vertex of a regular pentagon", "正五角形の頂点を1つおきに結んでいる"),
+    "star.regular_ok": (
+        "each line joins every second vertex of a regular pentagon",
+        "正五角形の頂点を1つおきに結んでいる",
+    ),
     "star.pentagon": (
         "that is a pentagon: a star joins every second vertex (steps of 144°)",
         "それは五角形です：星形は頂点を1つおきに結びます（144°ずつ）",
@@ -444,7 +507,10 @@ M = {
         "after one frame point 0 should be at {want}; found {got}",
         "1フレーム後、点0は {want} のはずが {got} でした",
     ),
-    "turn.dt_value": ("your file's dt = {dt}; the handout's dt = {want}", "ファイルでは dt = {dt} です。資料では dt = {want}"),
+    "turn.dt_value": (
+        "your file's dt = {dt}; the handout's dt = {want}",
+        "ファイルでは dt = {dt} です。資料では dt = {want}",
+    ),
     "turn.dt_ok": ("the angle is 2π·dt: it follows dt", "回転角は 2π·dt：dt に従う"),
     "size.ok": ("every point keeps its distance from the origin", "どの点も原点からの距離が変わらない"),
     "size.shrinks": (
@@ -464,7 +530,10 @@ M = {
         "the file has no update(position, velocity, fixed) kernel",
         "ファイルに update(position, velocity, fixed) カーネルがありません",
     ),
-    "error.silent": ("the check process ended without a word (it crashed?)", "チェック用のプロセスが何も返さずに終わりました（クラッシュ？）"),
+    "error.silent": (
+        "the check process ended without a word (it crashed?)",
+        "チェック用のプロセスが何も返さずに終わりました（クラッシュ？）",
+    ),
     "error.judge": ("the results could not be judged: {error}", "結果を判定できませんでした：{error}"),
     "error.output": ("output: {output}", "出力：{output}"),
     "problem.timeout": (
@@ -492,7 +561,10 @@ M = {
         "biyon check: 警告：bwrap がないか、ユーザー名前空間が使えません（apt-get install bubblewrap）。"
         "提出物はサンドボックスなしで実行されます",
     ),
-    "cli.results": ("results: {out}/ (one .json per file, summary.csv)", "結果：{out}/（ファイルごとの .json と summary.csv）"),
+    "cli.results": (
+        "results: {out}/ (one .json per file, summary.csv)",
+        "結果：{out}/（ファイルごとの .json と summary.csv）",
+    ),
     "cli.interrupted_summary": (
         "interrupted: summary.csv written for the {n} files checked so far",
         "中断しました：ここまでにチェックした{n}ファイルの summary.csv を書きました",

@@ -85,7 +85,10 @@ def _update_numbers(ctx, m):
     f0 = m["fit0"]
     pairs = _written_pair(ctx)
     free = [np.isin(np.arange(len(p[0])), f0.knots) & ~p[4] for p in pairs]
-    stack = [np.concatenate(parts) for parts in zip(*[(p[0][f], p[1][f], p[2][f], p[3][f]) for p, f in zip(pairs, free, strict=True)], strict=True)]
+    stack = [
+        np.concatenate(parts)
+        for parts in zip(*[(p[0][f], p[1][f], p[2][f], p[3][f]) for p, f in zip(pairs, free, strict=True)], strict=True)
+    ]
     a = np.concatenate([f0.accel(p[0], p[1])[f] for p, f in zip(pairs, free, strict=True)])
     every = np.ones(len(a), bool)
     tau_x, gamma, tau_v, res = one_stage(*stack, a, every)
@@ -121,8 +124,9 @@ def identify_method(ctx, m):
         for x0, v0, x1, v1, pinned in _written_pair(ctx):
             xs, vs = _candidate(method, f0, x0, v0, dt, pinned)
             free = ~pinned & np.isin(np.arange(len(x0)), f0.knots)
-            scale = max(np.abs(x1[free] - x0[free]).max(), 1e-300)
-            e = max(e, np.abs(xs[free] - x1[free]).max() / scale)
+            scale_x = max(np.abs(x1[free] - x0[free]).max(), 1e-300)
+            scale_v = max(np.abs(v1[free] - v0[free]).max(), 1e-300)
+            e = max(e, np.abs(xs[free] - x1[free]).max() / scale_x, np.abs(vs[free] - v1[free]).max() / scale_v)
         if e < err:
             best, err = method, e
     if err < MATCH:
@@ -184,12 +188,16 @@ def check_physics(ctx):
     if ctx.task == 3:
         _others_stay(ctx)
     m = measure(ctx)
+    method = None
     if m is None:
-        err = ctx.error("fit0", "small-dt") or ctx.error("drift", "small-dt") or ""
-        ctx.add("item.measure", "error", "measure.failed", error=err)
+        errors = [e for (var, _), e in ctx.run.errors.items() if var != "written"]
+        if errors:
+            ctx.add("item.measure", "error", "measure.failed", error=errors[0])
+        else:
+            ctx.add("item.measure", "fail", "measure.nan")
     else:
         _forces(ctx, m)
-    method = _update(ctx, m)
+        method = _update(ctx, m)
     _fixed(ctx, m)
     long_probe = {3: "handout", 8: "net"}.get(ctx.task, "star")
     _trajectory(ctx, long_probe, method, m)
@@ -202,7 +210,9 @@ def _others_stay(ctx):
     p = ctx.probes["random"]
     still = [0, 2, 3, 4, 5]
     moved = np.abs(x[:, still] - p.x0[still]).max()
-    ctx.add("item.others_stay", "pass" if moved == 0 else "fail", "stay.ok" if moved == 0 else "stay.moved", d=fmt(moved))
+    ctx.add(
+        "item.others_stay", "pass" if moved == 0 else "fail", "stay.ok" if moved == 0 else "stay.moved", d=fmt(moved)
+    )
 
 
 def _forces(ctx, m):
@@ -220,7 +230,10 @@ def _forces(ctx, m):
             status, msg, params = terms.judge_class(defects, f0, key, "segment", "presence")
             if status != "pass":
                 ctx.add("item.spring.segments", status, msg, params)
-    for item, verdict in (("item.gravity", terms.judge_gravity(f0, key)), ("item.damper", terms.judge_damper(f0, key, m_w, missing))):
+    for item, verdict in (
+        ("item.gravity", terms.judge_gravity(f0, key)),
+        ("item.damper", terms.judge_damper(f0, key, m_w, missing)),
+    ):
         if verdict is not None:
             ctx.add(item, *verdict)
     _mass_and_constants(ctx, m)
@@ -253,9 +266,6 @@ def _mass_and_constants(ctx, m):
 
 def _update(ctx, m):
     """The update item (and the forces-first item); returns the accepted method or None."""
-    if m is None:
-        ctx.add("item.update", "error", "measure.failed", error="")
-        return None
     method, problem = identify_method(ctx, m)
     if ctx.task >= 4:
         looped = method is not None and method.startswith("loop:")
@@ -320,7 +330,15 @@ def _trajectory(ctx, probe, method, m):
     if probe == "handout":
         ys = x[:, 1, 1]
         extra = {"lo": f"{ys.min():.3f}", "hi": f"{ys.max():.3f}"}
-    ctx.add(name, "pass", "trajectory.ok.handout" if extra else "trajectory.ok", frames=p.frames, method=method, tol=f"{TRAJECTORY:g}", **extra)
+    ctx.add(
+        name,
+        "pass",
+        "trajectory.ok.handout" if extra else "trajectory.ok",
+        frames=p.frames,
+        method=method,
+        tol=f"{TRAJECTORY:g}",
+        **extra,
+    )
 
 
 def _meet(ctx):

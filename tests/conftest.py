@@ -36,9 +36,9 @@ def scene(task, **settings):
     return Scene(build(str(task), settings=raw))
 
 
-def biyon(*args, timeout=300):
+def biyon(*args, timeout=300, env=None):
     """Run the CLI in a child process; returns CompletedProcess with text stdout/stderr."""
-    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+    env = dict(env or os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
     return subprocess.run(
         [sys.executable, "-m", "app", *args], cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout
     )

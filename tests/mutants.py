@@ -2,6 +2,7 @@
 terms), and correct alternatives that must pass. Used by tests/test_mutants.py and `python tests/mutants.py`
 (which prints the README's figures)."""
 
+import functools
 import math
 import os
 import re
@@ -88,7 +89,13 @@ for t in (6, 7):
         (t, "no damper", " - c * (v1 - v0)", "", {"item.damper"}),
         (t, "absolute damper", "- c * (v1 - v0)", "- c * v1", {"item.damper"}),
         (t, "no normalisation", "e = d / l if l > 0 else d * 0", "e = d", {"item.spring"}),
-        (t, "no spring from i-1", "f += force(position[i - 1], position[i], velocity[i - 1], velocity[i])", "pass", {"item.spring"}),  # fmt: skip
+        (
+            t,
+            "no spring from i-1",
+            "f += force(position[i - 1], position[i], velocity[i - 1], velocity[i])",
+            "pass",
+            {"item.spring"},
+        ),  # fmt: skip
         (t, "f times m", "acc[i] = f / m", "acc[i] = f * m", {"item.mass"}),
     ]
 for t in (5, 6, 7):
@@ -100,10 +107,22 @@ for t in (5, 6, 7):
 for t in (4, 5, 6):
     EDITS += [
         # with springs alone (task 4) −a reads as a flipped spring, and the message names both causes
-        (t, "v update sign", "velocity[i] += acc[i] * dt", "velocity[i] -= acc[i] * dt", {"item.update"} | ({"item.spring"} if t == 4 else set())),  # fmt: skip
+        (
+            t,
+            "v update sign",
+            "velocity[i] += acc[i] * dt",
+            "velocity[i] -= acc[i] * dt",
+            {"item.update"} | ({"item.spring"} if t == 4 else set()),
+        ),  # fmt: skip
         (t, "dt missing in v", "velocity[i] += acc[i] * dt", "velocity[i] += acc[i]", {"item.update"}),
         (t, "dt missing in p", "position[i] += velocity[i] * dt", "position[i] += velocity[i]", {"item.update"}),
-        (t, "dt twice in p", "position[i] += velocity[i] * dt", "position[i] += velocity[i] * dt * dt", {"item.update"}),
+        (
+            t,
+            "dt twice in p",
+            "position[i] += velocity[i] * dt",
+            "position[i] += velocity[i] * dt * dt",
+            {"item.update"},
+        ),
         (t, "dt twice in v", "velocity[i] += acc[i] * dt", "velocity[i] += acc[i] * dt * dt", {"item.update"}),
     ]
 EDITS += [
@@ -112,9 +131,27 @@ EDITS += [
     (3, "f times m", "a = f / m", "a = f * m", {"item.mass"}),
     (3, "dt missing in v", "velocity[1] + a * dt", "velocity[1] + a", {"item.update"}),
     (3, "dt missing in p", "position[1] + velocity[1] * dt", "position[1] + velocity[1]", {"item.update"}),
-    (3, "x before v (forward Euler is accepted, dt twice is not)", "position[1] + velocity[1] * dt", "position[1] + velocity[1] * dt * dt", {"item.update"}),  # fmt: skip
-    (7, "heun: v overwritten first", "            position[i] += 0.5 * (v0 + v1) * dt", "            velocity[i] = v1\n            position[i] += 0.5 * (velocity[i] + velocity[i]) * dt", {"item.update"}),  # fmt: skip
-    (7, "heun: the half missing", "position[i] += 0.5 * (v0 + v1) * dt", "position[i] += (v0 + v1) * dt", {"item.update"}),  # fmt: skip
+    (
+        3,
+        "x before v (forward Euler is accepted, dt twice is not)",
+        "position[1] + velocity[1] * dt",
+        "position[1] + velocity[1] * dt * dt",
+        {"item.update"},
+    ),  # fmt: skip
+    (
+        7,
+        "heun: v overwritten first",
+        "            position[i] += 0.5 * (v0 + v1) * dt",
+        "            velocity[i] = v1\n            position[i] += 0.5 * (velocity[i] + velocity[i]) * dt",
+        {"item.update"},
+    ),  # fmt: skip
+    (
+        7,
+        "heun: the half missing",
+        "position[i] += 0.5 * (v0 + v1) * dt",
+        "position[i] += (v0 + v1) * dt",
+        {"item.update"},
+    ),  # fmt: skip
     (7, "heun: forward Euler", "position[i] += 0.5 * (v0 + v1) * dt", "position[i] += v0 * dt", {"item.update"}),
     (7, "heun: dt missing in v", "v1 = v0 + acc[i] * dt", "v1 = v0 + acc[i]", {"item.update"}),
     (8, "spring sign", "return -k * (l - rest) * e", "return k * (l - rest) * e", {"item.spring"}),
@@ -127,19 +164,65 @@ EDITS += [
     (8, "gravity along x", "g = (0.0, -9.8, 0.0)", "g = (-9.8, 0.0, 0.0)", {"item.gravity", "item.constants"}),
     (8, "gravity as a force, divided by m", "f / m + ti.Vector(g)", "(f + ti.Vector(g)) / m", {"item.mass"}),
     (8, "f times m", "acc[me] = f / m", "acc[me] = f * m", {"item.mass"}),
-    (8, "no structural", "[(0, 1, h), (1, 0, h), (0, -1, h), (-1, 0, h)]  # structural\n    + ", "", {"item.spring.structural"}),  # fmt: skip
-    (8, "no shear", "    + [(1, 1, math.sqrt(2) * h), (1, -1, math.sqrt(2) * h), (-1, 1, math.sqrt(2) * h), (-1, -1, math.sqrt(2) * h)]\n", "", {"item.spring.shear"}),  # fmt: skip
-    (8, "no bending", "    + [(0, 2, 2 * h), (2, 0, 2 * h), (0, -2, 2 * h), (-2, 0, 2 * h)]  # bending\n", "", {"item.spring.bending"}),  # fmt: skip
-    (8, "shear rest h", "(1, 1, math.sqrt(2) * h), (1, -1, math.sqrt(2) * h), (-1, 1, math.sqrt(2) * h), (-1, -1, math.sqrt(2) * h)", "(1, 1, h), (1, -1, h), (-1, 1, h), (-1, -1, h)", {"item.spring.shear"}),  # fmt: skip
-    (8, "bending rest h", "[(0, 2, 2 * h), (2, 0, 2 * h), (0, -2, 2 * h), (-2, 0, 2 * h)]", "[(0, 2, h), (2, 0, h), (0, -2, h), (-2, 0, h)]", {"item.spring.bending"}),  # fmt: skip
+    (
+        8,
+        "no structural",
+        "[(0, 1, h), (1, 0, h), (0, -1, h), (-1, 0, h)]  # structural\n    + ",
+        "",
+        {"item.spring.structural"},
+    ),  # fmt: skip
+    (
+        8,
+        "no shear",
+        "    + [(1, 1, math.sqrt(2) * h), (1, -1, math.sqrt(2) * h), (-1, 1, math.sqrt(2) * h), (-1, -1, math.sqrt(2) * h)]\n",
+        "",
+        {"item.spring.shear"},
+    ),  # fmt: skip
+    (
+        8,
+        "no bending",
+        "    + [(0, 2, 2 * h), (2, 0, 2 * h), (0, -2, 2 * h), (-2, 0, 2 * h)]  # bending\n",
+        "",
+        {"item.spring.bending"},
+    ),  # fmt: skip
+    (
+        8,
+        "shear rest h",
+        "(1, 1, math.sqrt(2) * h), (1, -1, math.sqrt(2) * h), (-1, 1, math.sqrt(2) * h), (-1, -1, math.sqrt(2) * h)",
+        "(1, 1, h), (1, -1, h), (-1, 1, h), (-1, -1, h)",
+        {"item.spring.shear"},
+    ),  # fmt: skip
+    (
+        8,
+        "bending rest h",
+        "[(0, 2, 2 * h), (2, 0, 2 * h), (0, -2, 2 * h), (-2, 0, 2 * h)]",
+        "[(0, 2, h), (2, 0, h), (0, -2, h), (-2, 0, h)]",
+        {"item.spring.bending"},
+    ),  # fmt: skip
     (8, "one direction missing (0, -1)", "(0, -1, h), ", "", {"item.spring.structural"}),
     (8, "one direction missing (-2, 0)", ", (-2, 0, 2 * h)]", "]", {"item.spring.bending"}),
     (8, "dt missing in v", "velocity[n] += acc[n] * dt", "velocity[n] += acc[n]", {"item.update"}),
     (8, "v update sign", "velocity[n] += acc[n] * dt", "velocity[n] -= acc[n] * dt", {"item.update"}),
-    (2, "in-place rotation", "            position[i] = ti.Vector([cos_t * p[0] + sin_t * p[1], -sin_t * p[0] + cos_t * p[1]])", "            position[i][0] = cos_t * p[0] + sin_t * p[1]\n            position[i][1] = -sin_t * position[i][0] + cos_t * p[1]", {"item.turn.matrix", "item.turn.size"}),  # fmt: skip
-    (2, "counter-clockwise", "-sin_t * p[0] + cos_t * p[1]", "sin_t * p[0] + cos_t * p[1]])\n            position[i] = ti.Vector([cos_t * p[0] - sin_t * p[1], position[i][1]", {"item.turn.matrix"}),  # fmt: skip
+    (
+        2,
+        "in-place rotation",
+        "            position[i] = ti.Vector([cos_t * p[0] + sin_t * p[1], -sin_t * p[0] + cos_t * p[1]])",
+        "            position[i][0] = cos_t * p[0] + sin_t * p[1]\n            position[i][1] = -sin_t * position[i][0] + cos_t * p[1]",
+        {"item.turn.matrix", "item.turn.size"},
+    ),  # fmt: skip
+    (
+        2,
+        "counter-clockwise",
+        "-sin_t * p[0] + cos_t * p[1]",
+        "sin_t * p[0] + cos_t * p[1]])\n            position[i] = ti.Vector([cos_t * p[0] - sin_t * p[1], position[i][1]",
+        {"item.turn.matrix"},
+    ),  # fmt: skip
     (2, "degrees", "2.0 * math.pi * dt", "360.0 * dt", {"item.turn.matrix"}),
 ]
+
+
+def _times(f, v):
+    return tuple(f * x for x in v) if isinstance(v, tuple) else f * v
 
 
 def corpus():
@@ -150,7 +233,7 @@ def corpus():
             own = {"item.constants"} | OWN[name]
             factors = [0.5, 2.0] if name != "g" else [0.5, 2.0, -1.0]
             for f in factors:
-                fn = (lambda f: lambda v: tuple(f * x for x in v) if isinstance(v, tuple) else f * v)(f)
+                fn = functools.partial(_times, f)
                 out.append(Mutant(f"task{task} {name} ×{f:g}", task, _set_constant(text, name, fn), own))
             lit_own = {"item.constants", "item.turn.dt"} | ({"item.mass"} if name == "m" else set())
             out.append(Mutant(f"task{task} literal {name}", task, _literal(task, text, name), lit_own))
@@ -159,7 +242,7 @@ def corpus():
     return out
 
 
-NUMPY_TASK6 = '''
+NUMPY_TASK6 = """
 import numpy as np
 
 dt = 1.0 / 60.0
@@ -186,7 +269,7 @@ def update(position, velocity, fixed):
     x[free] += v[free] * dt
     position.from_numpy(x)
     velocity.from_numpy(v)
-'''
+"""
 
 IMPROVED_EULER_7 = (
     7,

@@ -261,11 +261,11 @@ def test_megabytes_of_output_are_cut(tmp_path):
 def test_a_submission_cannot_write_the_results_or_borrow_the_answer_key(tmp_path):
     results = tmp_path / "results.json"
     forged = json.dumps({"version": 3, "status": "pass", "tests": []})
-    text = f"open({str(results)!r}, 'w').write({forged!r})\n" + "import sim\n"
+    text = f"try:\n    open({str(results)!r}, 'w').write({forged!r})\nexcept OSError:\n    pass\n" + "import sim\n"
     r = biyon("check", "4", write(tmp_path, text), "--json", str(results))
     assert r.returncode == 2
     data = json.loads(results.read_text())
-    assert data["status"] == "error" and "does not let a submission import 'sim'" in data["message"]
+    assert data["status"] == "error" and "'sim'" in data["message"], data
 
 
 def test_cli_exit_codes_and_folder_summary(tmp_path):

@@ -1,0 +1,74 @@
+"""The mutation corpus (tests/mutants.py): every mutant of the reference solutions fails, with its own items and
+no other; every correct alternative passes. The whole corpus is slow (about 180 files); one mutant of each kind
+runs in the fast tier."""
+
+import os
+
+import pytest
+from mutants import alternatives, corpus, judge
+
+from exercises.checker import check
+
+CORPUS = corpus()
+FAST = {
+    "task4 spring sign",
+    "task6 absolute damper",
+    "task8 gravity along z",
+    "task8 shear rest h",
+    "task5 f times m",
+    "task6 literal k",
+    "task7 heun: the half missing",
+    "task3 dt missing in v",
+    "task8 one direction missing (0, -1)",
+    "task2 counter-clockwise",
+    "task5 gravity as a force, divided by m",
+}
+
+
+def _run(tmp_path, task, text):
+    path = tmp_path / "sub.py"
+    path.write_text(text)
+    return check(task, str(path))
+
+
+@pytest.mark.parametrize("mutant", [m for m in CORPUS if m.id in FAST], ids=lambda m: m.id)
+def test_mutant_fails_with_its_own_items(tmp_path, mutant):
+    result = _run(tmp_path, mutant.task, mutant.text)
+    assert judge(mutant, result) == "", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("mutant", [m for m in CORPUS if m.id not in FAST], ids=lambda m: m.id)
+def test_every_mutant_fails_with_its_own_items(tmp_path, mutant):
+    result = _run(tmp_path, mutant.task, mutant.text)
+    assert judge(mutant, result) == "", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
+
+
+@pytest.mark.parametrize("alt", alternatives(), ids=lambda a: a[0])
+def test_correct_alternative_passes(tmp_path, alt):
+    _, task, text = alt
+    result = _run(tmp_path, task, text)
+    assert result["status"] == "pass", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
+
+
+def test_corpus_covers_every_task_and_kind():
+    tasks = {m.task for m in CORPUS}
+    assert tasks == set(range(2, 9))
+    kinds = " ".join(m.id for m in CORPUS)
+    for word in (
+        "×0.5",
+        "×2",
+        "literal",
+        "sign",
+        "no gravity",
+        "gravity axis",
+        "dt missing",
+        "dt twice",
+        "no normalisation",
+        "f times m",
+        "no shear",
+        "one direction",
+        "absolute damper",
+    ):
+        assert word in kinds, word
+    assert len(CORPUS) >= 150 and os.path.exists(os.path.join(os.path.dirname(__file__), "mutants.py"))
