@@ -1,4 +1,5 @@
 """Task 1 (課題1): the polyline and the star.
+用語 (terms): 折れ線 polyline, 星形 star, 点 point, 固定点 fixed point (blue), 自由な点 free point (red)
 
 The app draws `position` as a polyline: each point a 7-px square (red free, blue fixed), joined in order.
 World to screen: origin at the window centre, y up, 2.4 px per unit (about x ±133, y ±100 are visible).

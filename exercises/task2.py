@@ -1,4 +1,5 @@
 """Task 2 (課題2): turn the star once per second.
+用語 (terms): 回転 rotation, 回転行列 rotation matrix, 時間刻み dt (time step), 時計回り clockwise
 
 update() is called once per frame, dt = 1/60 s after the previous one: compute the next state from the previous
 one. One turn per second means turning by t = 2π·dt each frame with the matrix

@@ -1,4 +1,6 @@
 """Task 3 (課題3): one spring between p0 = position[0] and p1 = position[1].
+用語 (terms): ばね spring, 自然長 l0 (rest length), ばね定数 k (spring constant), 質量 m (mass), 加速度 a,
+速度 v (velocity), 位置 p (position), 時間刻み dt (time step), 固定点 fixed point
 
 The star's points stay (and are drawn), but only p0 and p1 take part: p0 is fixed, only p1 moves.
     l = |p1 − p0|        length of the spring

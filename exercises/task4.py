@@ -1,4 +1,5 @@
 """Task 4 (課題4): the chain. Every point is a mass and every segment a spring.
+用語 (terms): 質点 mass point, ばね spring, 鎖 chain, 力 force, 自然長 l0 (rest length), ばね定数 k, 質量 m
 
 An interior point i feels the sum of its two springs, f(Pi, Pi−1) + f(Pi, Pi+1); position[0] feels only the spring
 to position[1], and the last point only the one to the point before it. Compute EVERY force first, then move

@@ -1,4 +1,5 @@
 """Task 5 (課題5): gravity. The chain of task 4, and each point's acceleration is a = f/m + g.
+用語 (terms): 重力 gravity g, 重力加速度 gravitational acceleration, 加速度 a = f/m + g, 質量 m (mass)
 
 An interior point i feels the sum of its two springs, f(Pi, Pi−1) + f(Pi, Pi+1); position[0] feels only the spring
 to position[1], and the last point only the one to the point before it. Compute EVERY force first, then move

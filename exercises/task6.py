@@ -1,4 +1,5 @@
 """Task 6 (課題6): the damper. Each spring also carries a damper on the relative velocity: the force on p1
+用語 (terms): ダンパー damper, 減衰係数 c (damper coefficient), 相対速度 relative velocity v1 − v0, 重力 g
 becomes f − c·(v1 − v0), with c = 5 (and the opposite on p0). Keep gravity.
 
 An interior point i feels the sum of its two springs, f(Pi, Pi−1) + f(Pi, Pi+1); position[0] feels only the spring

@@ -1,4 +1,4 @@
-"""Task 7 (課題7): rewrite task 7 with the modified Euler method (Heun's trapezoid rule):
+"""Task 7 (課題7): rewrite task 6 with the modified Euler method (Heun's trapezoid rule):
     v(t+dt) = v(t) + a(t)·dt
     p(t+dt) = p(t) + ½·(v(t) + v(t+dt))·dt
 (or the improved Euler method: v(t+dt/2) = v(t) + a(t)·dt/2, p(t+dt) = p(t) + v(t+dt/2)·dt).
@@ -9,6 +9,8 @@ the points: a point moved before its neighbour's force is computed gives the nei
 Right click toggles a point fixed (blue) / free (red): fixed[i] != 0 means the point does not move.
 
 Run:   biyon demo --task 7 --solution exercises/task7.py        Check:   biyon check 7 exercises/task7.py
+用語 (terms): 修正オイラー法 modified Euler (Heun), 改良オイラー法 improved Euler (midpoint), オイラー法 Euler,
+時間刻み dt, 加速度 a(t), 速度 v(t)
 """
 
 import taichi as ti

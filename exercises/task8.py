@@ -1,4 +1,6 @@
 """Task 8 (課題8): the net. Make it behave like cloth.
+用語 (terms): 網 net, 布 cloth, 質点 knot, 構造ばね structural spring (h), せん断ばね shear spring (√2·h),
+曲げばね bending spring (2·h), ダンパー damper, 重力 gravity
 
 A 10×10 net of knots in 3D, spacing h = 1, the four corners fixed; knot (i, j) is position[i * NJ + j] (rows i, columns
 j). It starts flat at y = 5. Cloth needs springs

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool)
+want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool bubblewrap)
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then
   for pkg in "${want[@]}"; do
