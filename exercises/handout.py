@@ -187,6 +187,9 @@ def degree(key, stencil):
 def fmt(p):
     if np.ndim(p) == 0:
         return f"{float(p):.4g}"
+    p = np.asarray(p, float)
+    top = np.abs(p).max() if p.size else 0.0
+    p = np.where(np.abs(p) < 1e-6 * top, 0.0, p)  # measurement noise on a zero component reads as 0
     return "(" + ", ".join(f"{float(c):.4g}" for c in p) + ")"
 
 

@@ -199,10 +199,9 @@ def check_physics(ctx):
         _forces(ctx, m)
         method = _update(ctx, m)
     _fixed(ctx, m)
-    long_probe = {3: "handout", 8: "net"}.get(ctx.task, "star")
-    _trajectory(ctx, long_probe, method, m)
     if ctx.task >= 4:
         _meet(ctx)
+    _trajectory(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"), method, m)  # last: any mistake fails it
 
 
 def _others_stay(ctx):
