@@ -19,7 +19,7 @@ import tempfile
 import time
 
 from .cli import UsageError
-from .files import atomic_path, check_writable_folder
+from .files import atomic_path, check_file
 
 SIZES = (10, 32, 64, 128, 256)
 RUNS = 7  # interleaved rounds (at least 5)
@@ -45,13 +45,17 @@ def add_parser(sub):
 
 def plan(args):
     sizes = SIZES
-    if args.sizes:
+    if args.sizes is not None:
         try:
             sizes = tuple(int(s) for s in args.sizes.split(","))
         except ValueError:
-            raise UsageError(f"--sizes: {args.sizes!r} must be whole numbers, e.g. 10,128") from None
+            raise UsageError(
+                f"--sizes: {args.sizes[:80]!r} is not a list of whole numbers; allowed: N,N,... each 2..1024"
+            ) from None
         if not all(2 <= s <= 1024 for s in sizes):
-            raise UsageError(f"--sizes: {args.sizes!r} must be 2..1024 each")
+            raise UsageError(f"--sizes: {args.sizes[:80]!r} is out of range; allowed: N,N,... each 2..1024")
+        if args.scene == "drape" and 128 not in sizes:
+            raise UsageError(f"--sizes: {args.sizes[:80]!r} has no 128; allowed: the drape runs at 128 (include it)")
     from sim.runtime import cuda_present
 
     arches = ["cpu"] + (["cuda"] if cuda_present() else [])
@@ -67,9 +71,7 @@ def plan(args):
 
 def run(args):
     jobs = plan(args)
-    problem = args.json and check_writable_folder(args.json, "--json")
-    if problem:
-        raise UsageError(problem)  # before a minute of measuring, not after
+    out = check_file(args.json, "--json", (".json",)) if args.json is not None else None  # before measuring
     groups = {}  # one workload (scene, n, arch), its implementations timed side by side
     for impl, scene, n, arch in jobs:
         groups.setdefault((scene, n, arch), []).append(impl)
@@ -80,8 +82,8 @@ def run(args):
             print(_line(row), file=sys.stderr, flush=True)
         rows += group
     print(_table(rows))
-    if args.json:
-        with atomic_path(args.json) as tmp, open(tmp, "w") as fh:
+    if out:
+        with atomic_path(out) as tmp, open(tmp, "w") as fh:
             json.dump(rows, fh, indent=1)
     return 0
 

@@ -10,8 +10,7 @@ import platform
 import sys
 import time
 
-from .cli import UsageError
-from .files import atomic_path
+from .files import Staged, check_file, check_folder
 
 QUICK = {
     "work-precision": dict(ladder=(16, 32, 64, 128), repeats=2),
@@ -57,8 +56,11 @@ def machine():
 def run(args):
     from sim import runtime
 
-    if os.path.exists(args.out) and not os.path.isdir(args.out):
-        raise UsageError(f"--out: {args.out!r} is a file, not a folder")
+    stem = {"work-precision": "work_precision"}.get(args.kind, args.kind)
+    out = check_folder(args.out, "--out")
+    for ext in (".png", ".csv"):
+        if os.path.lexists(os.path.join(out, stem + ext)):
+            check_file(os.path.join(out, stem + ext), "--out", (ext,))
     runtime.init("cpu", "f64")
     from sim import study
 
@@ -75,10 +77,10 @@ def run(args):
         rows = _with_progress(total, lambda tick: study.stability_rows(scenes, progress=tick, **opts))
         stem = "stability"
         fig = _draw_stability(rows, scenes)
-    os.makedirs(args.out, exist_ok=True)
-    _write_csv(os.path.join(args.out, f"{stem}.csv"), rows)
-    with atomic_path(os.path.join(args.out, f"{stem}.png")) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
+    with Staged(out) as stage:  # the PNG and its CSV together
+        _write_csv(stage.path(f"{stem}.csv"), rows)
+        fig.savefig(stage.path(f"{stem}.png"), dpi=110, format="png")
+        stage.commit()
     print(
         f"biyon chart: {args.kind} in {time.perf_counter() - start:.0f} s -> {args.out}/{stem}.png, {stem}.csv",
         file=sys.stderr,
@@ -97,7 +99,7 @@ def _with_progress(total, work):
 
 
 def _write_csv(path, rows):
-    with atomic_path(path) as tmp, open(tmp, "w", newline="") as fh:
+    with open(path, "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)

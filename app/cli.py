@@ -5,8 +5,10 @@ diverged; 130 interrupted. Nothing partial is ever left under an output's name.
 """
 
 import argparse
+import os
 import signal
 import sys
+import warnings
 
 from sim.integrators import DESCRIPTION
 from sim.settings import INTEGRATORS, ConfigError, help_table
@@ -90,6 +92,13 @@ def main(argv=None):
     if not args.command:
         parser.print_help()
         return EXIT_BAD_INPUT
+    for name in ("config", "solution"):  # inputs, read again after a window moves the process to its own folder
+        if getattr(args, name, None):
+            setattr(args, name, os.path.abspath(getattr(args, name)))
+    from . import files
+
+    files.GUI_PRIVATE_CWD = True
+    warnings.simplefilter("ignore", RuntimeWarning)  # overflow is judged (exit 3), not printed
     try:
         return args.run(args) or 0
     except ConfigError as exc:

@@ -45,6 +45,12 @@ def run(args):
     from .render import parse_size
 
     size = parse_size(args.size)
+    if args.frames < 0:
+        raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0 (run until closed) or more")
+    if args.stats is not None:
+        from .files import check_file
+
+        args.stats = check_file(args.stats, "--stats", (".json",))
     task = args.task or "1"
     if task not in TASKS:
         raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")
@@ -55,13 +61,14 @@ def run(args):
         if len(names) != 2 or bad:
             raise UsageError(f"--compare: {args.compare!r} must be two of {', '.join(INTEGRATORS)}, e.g. A,B")
         args.integrator, compare = names
+    from .cli import scene_config
+
+    scene_config(args, default_task=task)  # bad settings fail here, before a window opens or the fallback says a word
     if not has_display():
         return headless_fallback(args)
-    from .cli import scene_config
-    from .draw import open_window
-
-    scene_config(args, default_task=task)  # bad settings fail here, before a window opens
     from sim.presets import parse_sets
+
+    from .draw import open_window
 
     settings = parse_sets(args.set)
     for flag in ("dt", "substeps", "precision", "arch"):

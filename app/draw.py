@@ -28,7 +28,9 @@ def open_window(title, size, show=True):
     """A GGUI window, or a RuntimeError naming the system packages when Vulkan is missing.
 
     The native layer's own messages (lavapipe's conformance warning, "RHI Error: ...") are kept off the
-    terminal: the one line raised here says what to do."""
+    terminal: the one line raised here says what to do. imgui writes imgui.ini into the current folder, so the
+    process moves into a private temporary folder first (every path it still needs is absolute by then)."""
+    _private_cwd()
     try:
         with _quiet_stderr():
             return ti.ui.Window(title, size, show_window=show, vsync=show)
@@ -37,6 +39,22 @@ def open_window(title, size, show=True):
             "no usable Vulkan for Taichi GGUI; on Debian/Ubuntu install: "
             "sudo apt-get install mesa-vulkan-drivers libvulkan1 (and xvfb for a window without a screen)"
         ) from exc
+
+
+_GUI_DIR = []
+
+
+def _private_cwd():
+    from . import files
+
+    if files.GUI_PRIVATE_CWD and not _GUI_DIR:
+        import atexit
+        import shutil
+        import tempfile
+
+        _GUI_DIR.append(tempfile.mkdtemp(prefix="biyon-gui-"))
+        atexit.register(shutil.rmtree, _GUI_DIR[0], True)
+        os.chdir(_GUI_DIR[0])
 
 
 @contextlib.contextmanager

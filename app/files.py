@@ -18,6 +18,7 @@ import tempfile
 
 from sim.settings import ConfigError
 
+GUI_PRIVATE_CWD = False  # the CLI sets it: a window then moves the process into a temporary folder (imgui.ini)
 MAGIC = {".png": b"\x89PNG", ".gif": b"GIF8", ".npz": b"PK\x03\x04"}
 
 
@@ -54,24 +55,25 @@ def check_file(path, what, exts):
     if not path or not str(path).strip():
         raise ConfigError(f"{what}: an empty path; allowed: a file name ending in {' or '.join(exts)}")
     if not str(path).lower().endswith(tuple(exts)):
-        raise ConfigError(f"{what}: {_show(path)} does not end in {' or '.join(exts)}")
+        raise ConfigError(f"{what}: {_show(path)} does not end in {' or '.join(exts)}; allowed: a name ending so")
     full = os.path.abspath(path)
     name = os.path.basename(full)
     _check_folder_for(full, what)
     if len(name.encode()) > _name_max(os.path.dirname(full)):
-        raise ConfigError(f"{what}: the name {_show(name)} is too long for its folder")
+        raise ConfigError(f"{what}: the name {_show(name)} is too long; allowed: at most 255 bytes")
     if os.path.lexists(full):
         st = os.lstat(full)
         if stat.S_ISDIR(st.st_mode):
             raise ConfigError(f"{what}: {_show(path)} is a folder; allowed: a file name")
         if not stat.S_ISREG(st.st_mode):
-            raise ConfigError(f"{what}: {_show(path)} is not a regular file (a device, link or pipe); not replacing it")
+            raise ConfigError(f"{what}: {_show(path)} is a device, link or pipe; allowed: a new name or our output")
         if not _ours(full):
             raise ConfigError(
-                f"{what}: {_show(path)} exists and is not a {os.path.splitext(full)[1]} output; not replacing it"
+                f"{what}: {_show(path)} exists and is not a {os.path.splitext(full)[1]} output; "
+                "allowed: a new name or our output"
             )
         if not os.access(full, os.W_OK) or _immutable(full):
-            raise ConfigError(f"{what}: {_show(path)} cannot be replaced (read-only or immutable)")
+            raise ConfigError(f"{what}: {_show(path)} is read-only or immutable; allowed: a file we may replace")
     return full
 
 
@@ -93,15 +95,15 @@ def _check_folder_for(full, what):
     while not os.path.exists(probe):
         probe = os.path.dirname(probe)
     if os.path.exists(folder) and not os.path.isdir(folder):
-        raise ConfigError(f"{what}: {_show(folder)} is a file, not a folder")
+        raise ConfigError(f"{what}: {_show(folder)} is a file, not a folder; allowed: a folder")
     if not os.path.isdir(probe):
-        raise ConfigError(f"{what}: {_show(probe)} is a file, not a folder")
+        raise ConfigError(f"{what}: {_show(probe)} is a file, not a folder; allowed: a folder")
     if probe != folder:
-        raise ConfigError(f"{what}: folder {_show(folder)} does not exist")
+        raise ConfigError(f"{what}: folder {_show(folder)} does not exist; allowed: a file in an existing folder")
     if not os.access(folder, os.W_OK | os.X_OK):
-        raise ConfigError(f"{what}: folder {_show(folder)} is not writable")
+        raise ConfigError(f"{what}: folder {_show(folder)} is not writable; allowed: a writable folder")
     if folder.startswith(("/proc/", "/sys/")) or folder in ("/proc", "/sys"):
-        raise ConfigError(f"{what}: {_show(folder)} is not a place for files")
+        raise ConfigError(f"{what}: {_show(folder)} is not a place for files; allowed: a folder outside /proc and /sys")
 
 
 def check_folder(path, what):
@@ -111,11 +113,13 @@ def check_folder(path, what):
     full = os.path.abspath(path)
     if os.path.exists(full):
         if not os.path.isdir(full):
-            raise ConfigError(f"{what}: {_show(path)} is a file, not a folder")
+            raise ConfigError(f"{what}: {_show(path)} is a file, not a folder; allowed: a folder")
         if not os.access(full, os.W_OK | os.X_OK):
-            raise ConfigError(f"{what}: folder {_show(path)} is not writable")
+            raise ConfigError(f"{what}: folder {_show(path)} is not writable; allowed: a writable folder")
         if full.startswith(("/proc/", "/sys/")) or full in ("/proc", "/sys"):
-            raise ConfigError(f"{what}: {_show(path)} is not a place for files")
+            raise ConfigError(
+                f"{what}: {_show(path)} is not a place for files; allowed: a folder outside /proc and /sys"
+            )
         return full
     _check_folder_for(full, what)
     return full
@@ -179,6 +183,10 @@ class Staged:
         if relative not in self.names:
             self.names.append(relative)
         return full
+
+    def whole(self, relative):
+        """`relative` is a folder that replaces the old one whole (not file by file)."""
+        self.names = [n for n in self.names if not n.startswith(relative.rstrip("/") + "/")] + [relative]
 
     def commit(self):
         """Move every staged file into place; SIGINT/SIGTERM are held until all are in."""

@@ -7,14 +7,17 @@ than 50 fps, and each GIF frame lasts the simulated time it spans (it plays in r
 import argparse
 import math
 import os
-import shutil
 import sys
 import time
 
+from sim.settings import ConfigError
+
 from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
-from .files import atomic_path
+from .files import Staged, check_file, check_folder
 
 MAX_GIF_FPS = 50
+MIN_FPS = 0.01  # a GIF frame lasts at most 655.35 s
+MAX_FRAMES = 100000
 
 
 def add_parser(sub):
@@ -40,9 +43,11 @@ def parse_size(text):
     try:
         w, h = (int(s) for s in text.lower().split("x"))
     except ValueError:
-        raise UsageError(f"--size: {text!r} must be WxH, e.g. 640x480") from None
+        raise UsageError(
+            f"--size: {text[:80]!r} must be WxH; allowed: WxH, 16..4096 pixels each, e.g. 640x480"
+        ) from None
     if not (16 <= w <= 4096 and 16 <= h <= 4096):
-        raise UsageError(f"--size: {text!r} must be 16..4096 pixels each way")
+        raise UsageError(f"--size: {text[:80]!r} is out of range; allowed: WxH, 16..4096 pixels each")
     return w, h
 
 
@@ -81,29 +86,31 @@ def render_task(cfg, frames, fps, size, window, progress=None, solution=None):
     return images, 1000.0 * stride * cfg.dt
 
 
-def write_gif(path, images, duration_ms):
+def check_outputs(out, tasks, png):
+    """The output folder and every file the render will replace, checked before any frame is drawn."""
+    out = check_folder(out, "--out")
+    for task in tasks:
+        gif = os.path.join(out, f"task{task}.gif")
+        if os.path.lexists(gif):
+            check_file(gif, "--out", (".gif",))
+        folder = os.path.join(out, f"task{task}")
+        if png and os.path.lexists(folder) and not os.path.isdir(folder):
+            raise ConfigError(f"--out: {folder[:80]!r} is a file where the PNG frames' folder goes; not replacing it")
+    return out
+
+
+def write_all(out, configs, results, png):
+    """Every GIF (and PNG folder) staged beside `out`, then moved in together: the old set or the new set."""
     import imageio.v3 as iio
 
-    with atomic_path(path) as tmp:
-        iio.imwrite(tmp, images, extension=".gif", duration=duration_ms, loop=0)
-
-
-def write_pngs(folder, images):
-    """All frames into a temporary folder, then renamed into place: never a partial set."""
-    import imageio.v3 as iio
-
-    parent = os.path.dirname(os.path.abspath(folder))
-    tmp = os.path.join(parent, f".{os.path.basename(folder)}.partial")
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    try:
-        for i, img in enumerate(images):
-            iio.imwrite(os.path.join(tmp, f"frame_{i:04d}.png"), img)
-        shutil.rmtree(folder, ignore_errors=True)
-        os.replace(tmp, folder)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+    with Staged(out) as stage:
+        for cfg, (images, duration) in zip(configs, results, strict=True):
+            iio.imwrite(stage.path(f"task{cfg.task}.gif"), images, extension=".gif", duration=duration, loop=0)
+            if png:
+                for i, img in enumerate(images):
+                    iio.imwrite(stage.path(f"task{cfg.task}/frame_{i:04d}.png"), img)
+                stage.whole(f"task{cfg.task}")
+        stage.commit()
 
 
 def run(args):
@@ -112,9 +119,14 @@ def run(args):
     from .draw import open_window
 
     if args.frames < 0:
-        raise UsageError(f"--frames: {args.frames} must be >= 0")
-    if not (args.fps > 0 and math.isfinite(args.fps)):
-        raise UsageError(f"--fps: {args.fps} must be > 0 (GIFs are capped at {MAX_GIF_FPS})")
+        raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..{MAX_FRAMES}")
+    if args.frames > MAX_FRAMES:
+        raise UsageError(f"--frames: {args.frames} is too many; allowed: 0..{MAX_FRAMES}")
+    if not (MIN_FPS <= args.fps <= 1000 and math.isfinite(args.fps)):
+        raise UsageError(
+            f"--fps: {args.fps:g} is out of range; allowed: {MIN_FPS}..1000 (a GIF frame lasts at most 655 s, "
+            f"and GIFs are capped at {MAX_GIF_FPS} fps)"
+        )
     size = parse_size(args.size)
     if args.all == (args.task is not None):
         raise UsageError("give exactly one of --task N and --all")
@@ -125,8 +137,7 @@ def run(args):
     for task in tasks:
         args.task = task
         configs.append(scene_config(args))
-    if os.path.exists(args.out) and not os.path.isdir(args.out):
-        raise UsageError(f"--out: {args.out!r} is a file, not a folder")
+    out = check_outputs(args.out, [c.task for c in configs], args.png)
     try:
         window = open_window("biyon render", size, show=False)
     except RuntimeError as exc:
@@ -141,11 +152,7 @@ def run(args):
         runtime.init(configs[0].arch, configs[0].precision)
         solution = load(args.solution)
     results = _render_all(configs, args, size, window, solution)
-    os.makedirs(args.out, exist_ok=True)
-    for cfg, (images, duration) in zip(configs, results, strict=True):
-        write_gif(os.path.join(args.out, f"task{cfg.task}.gif"), images, duration)
-        if args.png:
-            write_pngs(os.path.join(args.out, f"task{cfg.task}"), images)
+    write_all(out, configs, results, args.png)
     frames = sum(len(images) for images, _ in results)
     names = ", ".join(f"task{c.task}.gif" for c in configs)
     print(

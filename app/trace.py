@@ -5,7 +5,7 @@ import argparse
 import numpy as np
 
 from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
-from .files import atomic_path, check_writable_folder
+from .files import atomic_path, check_file
 
 
 def add_parser(sub):
@@ -44,13 +44,13 @@ def run(args):
     from sim.scene import Scene
 
     if args.frames < 0:
-        raise UsageError(f"--frames: {args.frames} must be >= 0")
-    problem = check_writable_folder(args.out)
-    if problem:
-        raise UsageError(problem)
+        raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..1000000")
+    if args.frames > 1_000_000:
+        raise UsageError(f"--frames: {args.frames} is too many; allowed: 0..1000000")
+    out = check_file(args.out, "--out", (".npz",))
     cfg = scene_config(args)
     data = record(Scene(cfg), args.frames)
-    with atomic_path(args.out) as tmp:
+    with atomic_path(out) as tmp:
         with open(tmp, "wb") as fh:
             np.savez(fh, **data)
     return 0

@@ -63,7 +63,7 @@ TASK_TITLES = {
 def preset(task) -> Config:
     task = str(task)
     if task not in PRESETS:
-        raise ConfigError(f"unknown task {task!r}; allowed: {', '.join(PRESETS)}")
+        raise ConfigError(f"--task: {task[:80]!r} is not a task; allowed: {', '.join(PRESETS)}")
     import dataclasses
 
     cfg = dataclasses.replace(_BASE, task=task, **PRESETS[task])
@@ -72,13 +72,28 @@ def preset(task) -> Config:
 
 
 def read_toml(path) -> dict:
+    """The file's settings; one ConfigError line for a missing, unreadable, non-UTF-8 or non-TOML file."""
+    from .settings import show
+
+    where = f"--config: {show(path)}"
     try:
         with open(path, "rb") as fh:
-            data = tomllib.load(fh)
+            raw = fh.read(1 << 22)
+        text = raw.decode("utf-8")
+        data = tomllib.loads(text)
     except FileNotFoundError:
-        raise ConfigError(f"config file {path!r} does not exist") from None
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise ConfigError(f"config file {path!r} is not valid TOML: {exc}") from None
+        raise ConfigError(f"{where} does not exist; allowed: a TOML file of settings") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{where} is a folder; allowed: a TOML file of settings") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{where} is not UTF-8 text (byte {exc.object[exc.start]:#04x} at {exc.start}); "
+                          "allowed: a UTF-8 TOML file") from None  # fmt: skip
+    except OSError as exc:
+        raise ConfigError(f"{where} cannot be read ({exc.strerror}); allowed: a readable TOML file") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{where} is not valid TOML ({str(exc)[:80]}); allowed: key = value lines") from None
+    if len(raw) >= 1 << 22:
+        raise ConfigError(f"{where} is larger than 4 MiB; allowed: a settings file")
     return data
 
 
@@ -100,10 +115,12 @@ def build(task="6", file=None, settings=None, task_wins=True) -> Config:
 
 def parse_sets(items) -> dict:
     """`key=value` strings into a dict; a missing '=' is a ConfigError."""
+    from .settings import show
+
     out = {}
     for item in items or ():
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise ConfigError(f"--set {item!r} must be key=value")
+            raise ConfigError(f"--set: {show(item)} is not key=value; allowed: a setting's name=value, e.g. k=300")
         out[key.strip()] = value.strip()
     return out

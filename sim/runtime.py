@@ -26,6 +26,8 @@ def cuda_present() -> bool:
 def resolve_arch(name: str) -> str:
     if name == "auto":
         return "cuda" if cuda_present() else "cpu"
+    if name == "cuda" and not cuda_present():
+        raise ConfigError("setting arch: 'cuda' is not available here (no CUDA driver); allowed: auto, cpu, vulkan")
     return name
 
 
@@ -42,6 +44,10 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
     fp = ti.f64 if precision == "f64" else ti.f32
     # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise
     ti.init(arch=getattr(ti, arch), default_fp=fp, log_level=ti.WARN, offline_cache=True, fast_math=False)
+    if ti.lang.impl.current_cfg().arch != getattr(ti, arch):  # Taichi fell back to the CPU without a word
+        raise ConfigError(
+            f"setting arch: {arch!r} is not available here (Taichi could not start it); allowed: auto, cpu"
+        )
     _state.update(arch=arch, precision=precision)
     return arch
 

@@ -18,25 +18,35 @@ class ConfigError(ValueError):
     """A bad setting; str() is the one line shown to the user."""
 
 
+class Bad(ConfigError):
+    """A parser's reason ("is not a number"); with_settings makes it one whole line with what is allowed."""
+
+
+def show(raw, limit=80):
+    """A value as the user wrote it, cut to about `limit` characters."""
+    text = repr(raw) if not isinstance(raw, str) else repr(raw)
+    return text if len(text) <= limit else text[: limit - 4] + "…" + text[-3:]
+
+
 def _float(name, raw):
     try:
         val = float(raw)
     except (TypeError, ValueError):
-        raise ConfigError(f"setting {name}: {raw!r} is not a number") from None
+        raise Bad("is not a number") from None
     if isinstance(raw, bool) or not math.isfinite(val):
-        raise ConfigError(f"setting {name}: {raw!r} is not a finite number")
+        raise Bad("is not a finite number")
     return val
 
 
 def _int(name, raw):
     if isinstance(raw, bool):
-        raise ConfigError(f"setting {name}: {raw!r} is not a whole number")
+        raise Bad("is not a whole number")
     try:
         val = float(raw)
     except (TypeError, ValueError):
-        raise ConfigError(f"setting {name}: {raw!r} is not a whole number") from None
+        raise Bad("is not a whole number") from None
     if not math.isfinite(val) or val != int(val):
-        raise ConfigError(f"setting {name}: {raw!r} is not a whole number")
+        raise Bad("is not a whole number")
     return int(val)
 
 
@@ -53,12 +63,14 @@ def _vec(name, raw):
 
 
 def _points(name, raw):
+    if not isinstance(raw, str | list | tuple):
+        raise Bad("is not a list of points")
     rows = _items(raw, ";") if isinstance(raw, str) else list(raw)
     pts = []
     for row in rows:
         xy = _vec(name, row)
         if len(xy) != 2:
-            raise ConfigError(f"setting {name}: point {row!r} needs two numbers x,y (points=x,y;x,y;...)")
+            raise Bad(f"has point {show(row, 30)}, which is not two numbers x,y")
         pts.append(xy)
     return tuple(pts)
 
@@ -72,12 +84,14 @@ def _indices(name, raw):
 
 
 def _size(name, raw):
+    if isinstance(raw, bool):
+        raise Bad("is not N or ROWSxCOLS")
     parts = _items(raw.replace("x", ","), ",") if isinstance(raw, str) else _items(raw)
     dims = tuple(_int(name, s) for s in parts)
     if len(dims) == 1:
         dims = dims * 2
     if len(dims) != 2:
-        raise ConfigError(f"setting {name}: {raw!r} must be N or ROWSxCOLS")
+        raise Bad("is not N or ROWSxCOLS")
     return dims
 
 
@@ -86,7 +100,7 @@ def _sphere(name, raw):
         return ()
     vals = _vec(name, raw)
     if len(vals) != 4 or vals[3] <= 0:
-        raise ConfigError(f"setting {name}: {raw!r} must be cx,cy,cz,r with r > 0, or none")
+        raise Bad("is not cx,cy,cz,r with r > 0")
     return vals
 
 
@@ -98,7 +112,7 @@ def _substeps(name, raw):
 
 def _str(name, raw):
     if not isinstance(raw, str):
-        raise ConfigError(f"setting {name}: {raw!r} is not a word")
+        raise Bad("is not a word")
     return raw.strip().lower()
 
 
@@ -108,8 +122,7 @@ def _springs(name, raw):
     kinds = tuple(_str(name, s) for s in _items(raw))
     for kind in kinds:
         if kind not in SPRING_KINDS:
-            allowed = ", ".join(SPRING_KINDS)
-            raise ConfigError(f"setting {name}: {kind!r} is not a spring kind; allowed: {allowed}, none")
+            raise Bad(f"holds {kind!r}, which is not a spring kind")
     return tuple(k for k in SPRING_KINDS if k in kinds)  # canonical order
 
 
@@ -120,10 +133,28 @@ class Setting:
     unit: str
     help: str
     choices: tuple = ()
+    allowed: str = ""  # what an error line says is allowed
+    lo: float | None = None  # bounds on every number the setting holds
+    hi: float | None = None
+    lo_open: bool = False  # lo itself is not allowed
+
+    def allows(self, x):
+        if self.lo is not None and (x < self.lo or (self.lo_open and x == self.lo)):
+            return False
+        return self.hi is None or x <= self.hi
+
+    @property
+    def says(self):
+        return self.allowed or ", ".join(self.choices)
 
 
-def _s(name, parse, unit, text, choices=()):
-    return Setting(name, parse, unit, text, choices)
+# Bounds keep every step finite in f32 (about 3e38): k, c, m, 1/m and g within 1e12, lengths within 1e9, so that
+# k·l/m·dt² and its square never overflow before the divergence check sees them.
+BIG, FAR = 1e12, 1e9
+
+
+def _s(name, parse, unit, text, choices=(), allowed="", lo=None, hi=None, lo_open=False):
+    return Setting(name, parse, unit, text, choices, allowed, lo, hi, lo_open)
 
 
 SETTINGS = {
@@ -137,19 +168,59 @@ SETTINGS = {
             "static: drawn only (task 1); rotate: the handout's matrix (task 2); physics",
             ("static", "rotate", "physics"),
         ),
-        _s("points", _points, "world units", "polyline start positions, points=x,y;x,y;..."),
+        _s(
+            "points",
+            _points,
+            "world units",
+            "polyline start positions, points=x,y;x,y;...",
+            allowed="x,y;x,y;... with 1..100000 points, |x|, |y| <= 1e9",
+            lo=-FAR,
+            hi=FAR,
+        ),
         _s(
             "links",
             _int,
             "",
             "polyline springs from point 0 (-1: every segment; task 3: 1); points past the last spring stay put",
+            allowed="-1 (every segment) or 0..points-1",
         ),
-        _s("size", _size, "knots", "net size N or ROWSxCOLS (2..1024 each)"),
-        _s("spacing", _float, "world units", "net spacing h; rest lengths h, sqrt(2)h, 2h follow it"),
-        _s("height", _float, "world units", "net start height y"),
-        _s("fixed", _indices, "knot indices", "pinned knots: i,j,... | none | corners (net, row-major i*nj+j)"),
-        _s("k", _float, "N/unit", "spring stiffness (>= 0)"),
-        _s("c", _float, "N·s/unit", "damper coefficient (>= 0; 0 compiles no damper)"),
+        _s(
+            "size",
+            _size,
+            "knots",
+            "net size N or ROWSxCOLS (2..1024 each)",
+            allowed="N or ROWSxCOLS, 2..1024 each",
+            lo=2,
+            hi=1024,
+        ),
+        _s(
+            "spacing",
+            _float,
+            "world units",
+            "net spacing h; rest lengths h, sqrt(2)h, 2h follow it",
+            allowed="a number > 0, at most 1e9",
+            lo=0,
+            hi=FAR,
+            lo_open=True,
+        ),
+        _s("height", _float, "world units", "net start height y", allowed="a number, |y| <= 1e9", lo=-FAR, hi=FAR),
+        _s(
+            "fixed",
+            _indices,
+            "knot indices",
+            "pinned knots: i,j,... | none | corners (net, row-major i*nj+j)",
+            allowed="knot indices i,j,..., none, or corners (a net)",
+        ),
+        _s("k", _float, "N/unit", "spring stiffness (>= 0)", allowed="a number 0..1e12", lo=0, hi=BIG),
+        _s(
+            "c",
+            _float,
+            "N·s/unit",
+            "damper coefficient (>= 0; 0 compiles no damper)",
+            allowed="a number 0..1e12",
+            lo=0,
+            hi=BIG,
+        ),
         _s(
             "damper",
             _str,
@@ -157,17 +228,90 @@ SETTINGS = {
             "relative: the handout's c(v1-v0); axial: projected on the spring",
             ("relative", "axial"),
         ),
-        _s("m", _float, "mass units", "mass of every knot (> 0)"),
-        _s("l0", _float, "world units", "polyline rest length (> 0)"),
-        _s("g", _vec, "units/s²", "gravity vector, comma-separated (all zero compiles no gravity)"),
-        _s("springs", _springs, "", "net spring kinds: structural,shear,bending | none"),
-        _s("drag", _float, "1/s", "air drag a = -drag·v (>= 0; 0 compiles none)"),
-        _s("sphere", _sphere, "world units", "a sphere the net rests on: cx,cy,cz,r | none (compiles none)"),
+        _s("m", _float, "mass units", "mass of every knot (> 0)", allowed="a number 1e-12..1e12", lo=1e-12, hi=BIG),
+        _s(
+            "l0",
+            _float,
+            "world units",
+            "polyline rest length (> 0)",
+            allowed="a number > 0, at most 1e9",
+            lo=0,
+            hi=FAR,
+            lo_open=True,
+        ),
+        _s(
+            "g",
+            _vec,
+            "units/s²",
+            "gravity vector, comma-separated (all zero compiles no gravity)",
+            allowed="x,y (polyline) or x,y,z (net), each |g| <= 1e12",
+            lo=-BIG,
+            hi=BIG,
+        ),
+        _s(
+            "springs",
+            _springs,
+            "",
+            "net spring kinds: structural,shear,bending | none",
+            allowed="structural, shear, bending (comma-separated), or none",
+        ),
+        _s(
+            "drag",
+            _float,
+            "1/s",
+            "air drag a = -drag·v (>= 0; 0 compiles none)",
+            allowed="a number 0..1e12",
+            lo=0,
+            hi=BIG,
+        ),
+        _s(
+            "sphere",
+            _sphere,
+            "world units",
+            "a sphere the net rests on: cx,cy,cz,r | none (compiles none)",
+            allowed="cx,cy,cz,r (r > 0, each |x| <= 1e9) or none, for a net",
+            lo=-FAR,
+            hi=FAR,
+        ),
         _s("integrator", _str, "", "time-stepping method", INTEGRATORS),
-        _s("dt", _float, "s", "time per frame (> 0)"),
-        _s("substeps", _substeps, "", "steps per frame, 1..10000 or auto (fewest inside the method's stability limit)"),
-        _s("turns", _float, "turns/s", "rotation rate for motion=rotate (clockwise)"),
-        _s("stretch_limit", _float, "× rest length", "a spring longer than this counts as divergence (> 1)"),
+        _s(
+            "dt",
+            _float,
+            "s",
+            "time per frame (> 0)",
+            allowed="a number of seconds > 0, at most 3600",
+            lo=0,
+            hi=3600,
+            lo_open=True,
+        ),
+        _s(
+            "substeps",
+            _substeps,
+            "",
+            "steps per frame, 1..10000 or auto (fewest inside the method's stability limit)",
+            allowed="1..10000 or auto",
+            lo=1,
+            hi=10000,
+        ),
+        _s(
+            "turns",
+            _float,
+            "turns/s",
+            "rotation rate for motion=rotate (clockwise)",
+            allowed="a number, |turns| <= 1e6",
+            lo=-1e6,
+            hi=1e6,
+        ),
+        _s(
+            "stretch_limit",
+            _float,
+            "× rest length",
+            "a spring longer than this counts as divergence (> 1)",
+            allowed="a number > 1, at most 1e6",
+            lo=1,
+            hi=1e6,
+            lo_open=True,
+        ),
         _s("precision", _str, "", "float precision of the fields", ("f32", "f64")),
         _s("arch", _str, "", "Taichi backend; auto = CUDA if present, else CPU", ("auto", "cpu", "cuda", "vulkan")),
     )
@@ -243,55 +387,56 @@ class Config:
         changes = {}
         for key, raw in values.items():
             if key not in SETTINGS:
-                raise ConfigError(f"unknown setting {key!r}; allowed: {', '.join(SETTINGS)}")
+                raise ConfigError(f"unknown setting {show(key)}; allowed: {', '.join(SETTINGS)}")
             s = SETTINGS[key]
-            val = s.parse(key, raw)
+            try:
+                val = s.parse(key, raw)
+            except Bad as exc:
+                raise ConfigError(f"setting {key}: {show(raw)} {exc}; allowed: {s.says}") from None
             if s.choices and val not in s.choices:
-                raise ConfigError(f"setting {key}: {val!r} is not allowed; allowed: {', '.join(s.choices)}")
+                raise ConfigError(f"setting {key}: {show(raw)} is not allowed; allowed: {s.says}")
             changes[key] = val
         cfg = dataclasses.replace(self, **changes)
+        if "scene" in changes and "g" not in changes and len(cfg.g) != cfg.dim:
+            raise ConfigError(
+                f"setting scene: {cfg.scene!r} needs a {cfg.dim}-component g and task {self.task}'s g is "
+                f"{format_value(cfg.g)}; allowed: give g too, e.g. --set g={'0,-9.8,0' if cfg.dim == 3 else '0,-980'}"
+            )
         cfg.validate()
         return cfg
 
     def validate(self):
-        def bad(name, why):
-            raise ConfigError(f"setting {name}: {getattr(self, name)!r} {why}")
+        def bad(name, why=None):
+            s = SETTINGS[name]
+            value = format_value(getattr(self, name))
+            raise ConfigError(f"setting {name}: {show(value)} {why or 'is out of range'}; allowed: {s.says}")
 
-        if self.m <= 0:
-            bad("m", "must be > 0")
-        if self.k < 0:
-            bad("k", "must be >= 0")
-        if self.c < 0:
-            bad("c", "must be >= 0")
-        if self.dt <= 0:
-            bad("dt", "must be > 0")
-        if self.l0 <= 0:
-            bad("l0", "must be > 0")
-        if self.spacing <= 0:
-            bad("spacing", "must be > 0")
-        if self.drag < 0:
-            bad("drag", "must be >= 0")
+        for s in SETTINGS.values():
+            if s.lo is None and s.hi is None:
+                continue
+            value = getattr(self, s.name)
+            if s.name == "substeps" and value == "auto":
+                continue
+            numbers = [c for p in value for c in p] if s.name == "points" else _flat(value)
+            if not all(s.allows(x) for x in numbers):
+                bad(s.name)
         if self.sphere and self.scene != "net":
             bad("sphere", "is for a net (3D)")
-        if self.stretch_limit <= 1:
-            bad("stretch_limit", "must be > 1")
-        if self.substeps != "auto" and not 1 <= self.substeps <= 10000:
-            bad("substeps", "must be 1..10000 or auto")
         if len(self.g) != self.dim:
-            bad("g", f"needs {self.dim} components for a {self.scene}")
-        if self.scene == "net":
-            if not all(2 <= n <= 1024 for n in self.size):
-                bad("size", "must be 2..1024 knots along each side")
-        else:
+            bad("g", f"has {len(self.g)} components, and a {self.scene} needs {self.dim}")
+        if self.scene != "net":
             if not 1 <= len(self.points) <= 100000:
-                bad("points", "must hold 1..100000 points")
+                bad("points", f"holds {len(self.points)} points")
             if not -1 <= self.links <= len(self.points) - 1:
-                bad("links", f"must be -1..{len(self.points) - 1} (springs from point 0)")
+                raise ConfigError(
+                    f"setting links: {self.links} is out of range; allowed: -1 (every segment) or "
+                    f"0..{len(self.points) - 1} (springs from point 0)"
+                )
         if self.fixed == "corners" and self.scene != "net":
-            bad("fixed", "'corners' is for a net; give indices")
+            raise ConfigError("setting fixed: 'corners' is for a net; allowed: knot indices i,j,... or none")
         for i in self.fixed_indices:
             if not 0 <= i < self.knots:
-                raise ConfigError(f"setting fixed: knot {i} does not exist; allowed: 0..{self.knots - 1}")
+                raise ConfigError(f"setting fixed: knot {i} does not exist; allowed: 0..{self.knots - 1} or none")
 
     def structure(self):
         """What a compiled scene depends on: this config with its runtime constants blanked out."""
@@ -306,6 +451,10 @@ class Config:
             l0=1.0,
             stretch_limit=2.0,
         )
+
+
+def _flat(value):
+    return list(value) if isinstance(value, tuple) else [value]
 
 
 def help_table():

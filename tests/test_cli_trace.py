@@ -69,27 +69,31 @@ def test_help_lists_settings_with_units():
 
 
 BAD = [
-    (["--task", "9"], "unknown task '9'"),
-    (["--task", "3", "--set", "foo=1"], "unknown setting 'foo'"),
-    (["--task", "3", "--set", "k=abc"], "setting k: 'abc' is not a number"),
-    (["--task", "3", "--set", "k=inf"], "not a finite number"),
-    (["--task", "3", "--set", "m=0"], "setting m: 0.0 must be > 0"),
-    (["--task", "3", "--set", "k=-1"], "setting k: -1.0 must be >= 0"),
-    (["--task", "3", "--set", "c=-2"], "setting c: -2.0 must be >= 0"),
-    (["--task", "3", "--dt", "0"], "setting dt: 0.0 must be > 0"),
-    (["--task", "3", "--dt", "-1"], "setting dt: -1.0 must be > 0"),
+    (["--task", "9"], "--task: '9' is not a task; allowed: 1, 2"),
+    (["--task", "3", "--set", "foo=1"], "unknown setting 'foo'; allowed: scene"),
+    (["--task", "3", "--set", "k=abc"], "setting k: 'abc' is not a number; allowed: a number 0..1e12"),
+    (["--task", "3", "--set", "k=inf"], "not a finite number; allowed: a number 0..1e12"),
+    (["--task", "3", "--set", "m=0"], "setting m: '0' is out of range; allowed: a number 1e-12..1e12"),
+    (["--task", "3", "--set", "k=-1"], "setting k: '-1' is out of range; allowed: a number 0..1e12"),
+    (["--task", "3", "--set", "c=-2"], "setting c: '-2' is out of range"),
+    (["--task", "3", "--dt", "0"], "setting dt: '0' is out of range; allowed: a number of seconds > 0, at most 3600"),
+    (["--task", "3", "--dt", "-1"], "setting dt: '-1' is out of range"),
     (["--task", "3", "--frames", "-1"], "--frames: -1 must be >= 0"),
     (["--task", "3", "--frames", "x"], "--frames: invalid int value"),
     (["--task", "3", "--integrator", "leapfrog"], "invalid choice: 'leapfrog'"),
-    (["--task", "3", "--set", "integrator=leapfrog"], "setting integrator: 'leapfrog' is not allowed"),
-    (["--task", "8", "--set", "size=1"], "setting size: (1, 1) must be 2..1024"),
-    (["--task", "8", "--set", "size=5000"], "must be 2..1024"),
+    (["--task", "3", "--set", "integrator=leapfrog"], "setting integrator: 'leapfrog' is not allowed; allowed: "),
+    (["--task", "8", "--set", "size=1"], "setting size: '1,1' is out of range; allowed: N or ROWSxCOLS, 2..1024"),
+    (["--task", "8", "--set", "size=5000"], "allowed: N or ROWSxCOLS, 2..1024 each"),
     (["--task", "8", "--set", "fixed=100"], "knot 100 does not exist; allowed: 0..99"),
-    (["--task", "3", "--set", "g=0,1,2"], "needs 2 components"),
-    (["--task", "3", "--set", "substeps=0"], "must be 1..10000 or auto"),
-    (["--task", "3", "--set", "noequals"], "must be key=value"),
-    (["--task", "3", "--set", "springs=diagonal"], "not a spring kind"),
-    (["--task", "3", "--config", "/no/such.toml"], "does not exist"),
+    (["--task", "3", "--set", "g=0,1,2"], "has 3 components, and a polyline needs 2"),
+    (["--task", "3", "--set", "substeps=0"], "allowed: 1..10000 or auto"),
+    (["--task", "3", "--set", "noequals"], "is not key=value; allowed:"),
+    (["--task", "3", "--set", "springs=diagonal"], "not a spring kind; allowed: structural, shear, bending"),
+    (["--task", "3", "--config", "/no/such.toml"], "does not exist; allowed: a TOML file"),
+    (["--task", "6", "--set", "k=1e308"], "setting k: '1e+308' is out of range; allowed: a number 0..1e12"),
+    (["--task", "2", "--set", "turns=1e308"], "allowed: a number, |turns| <= 1e6"),
+    (["--task", "6", "--set", "scene=net"], "needs a 3-component g"),
+    (["--task", "6", "--set", "fixed=corners"], "'corners' is for a net; allowed:"),
 ]
 
 
@@ -108,6 +112,7 @@ def test_bad_input_one_line_exit_2_nothing_written(tmp_path, args, message):
     assert exc_info.value.code == 2
     text = err.getvalue().strip()
     assert message in text and "\n" not in text, text
+    assert "allowed" in text or "invalid" in text or "--frames" in text, text
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 

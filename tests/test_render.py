@@ -153,9 +153,9 @@ def test_render_all_tasks(tmp_path):
     [
         (["--task", "1", "--all"], "exactly one of --task N and --all"),
         (["--task", "1", "--size", "big"], "--size: 'big' must be WxH"),
-        (["--task", "1", "--fps", "0"], "--fps: 0.0 must be > 0"),
+        (["--task", "1", "--fps", "0"], "--fps: 0 is out of range; allowed: 0.01..1000"),
         (["--task", "1", "--frames", "-3"], "--frames: -3 must be >= 0"),
-        (["--task", "1", "--set", "k=-1"], "setting k: -1.0 must be >= 0"),
+        (["--task", "1", "--set", "k=-1"], "setting k: '-1' is out of range; allowed: a number 0..1e12"),
     ],
 )
 def test_render_bad_input(tmp_path, args, message):
