@@ -59,14 +59,14 @@ def run(args):
     lang = args.lang or default_lang()
     if os.path.isdir(args.file):
         if args.json:
-            raise ConfigError("--json: takes one file's results; for a folder use --out DIR")
+            raise ConfigError("--json: takes one file's results; allowed for a folder: --out DIR")
         return _folder(task, args, timeout, lang)
     if not os.path.isfile(args.file):
         raise ConfigError(f"file: {args.file[:80]!r} does not exist; allowed: a .py file or a folder of them")
     if not args.file.endswith(".py"):
-        raise ConfigError(f"file: {args.file[:80]!r} is not a .py file")
+        raise ConfigError(f"file: {args.file[:80]!r} is not a .py file; allowed: a .py file or a folder of them")
     if args.out:
-        raise ConfigError("--out: is for a folder of submissions; for one file use --json FILE.json")
+        raise ConfigError("--out: is for a folder of submissions; allowed for one file: --json FILE.json")
     dest = check_file(args.json, "--json", (".json",)) if args.json else None
     if sandbox_kind() == "none":
         print(say("cli.unsandboxed", lang), file=sys.stderr)
@@ -94,7 +94,7 @@ def _folder(task, args, timeout, lang):
 
     files = sorted(f for f in os.listdir(args.file) if f.endswith(".py") and os.path.isfile(os.path.join(args.file, f)))
     if not files:
-        raise ConfigError(f"file: folder {args.file[:80]!r} holds no .py submissions")
+        raise ConfigError(f"file: folder {args.file[:80]!r} holds no .py submissions; allowed: a folder of .py files")
     out = check_folder(args.out or os.path.join(args.file, "results"), "--out")
     for name in [f"{os.path.splitext(f)[0]}.json" for f in files] + ["summary.csv"]:
         if os.path.lexists(os.path.join(out, name)):

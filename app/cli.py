@@ -84,8 +84,6 @@ def build_parser():
 
 
 def main(argv=None):
-    from sim.run import Diverged
-
     parser = build_parser()
     args = parser.parse_args(argv)
     signal.signal(signal.SIGTERM, _on_sigterm)
@@ -99,6 +97,15 @@ def main(argv=None):
 
     files.GUI_PRIVATE_CWD = True
     warnings.simplefilter("ignore", RuntimeWarning)  # overflow is judged (exit 3), not printed
+    try:
+        return _run(args)
+    finally:
+        files.GUI_PRIVATE_CWD = False
+
+
+def _run(args):
+    from sim.run import Diverged
+
     try:
         return args.run(args) or 0
     except ConfigError as exc:

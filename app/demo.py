@@ -59,7 +59,9 @@ def run(args):
         names = [s.strip() for s in args.compare.split(",")]
         bad = [n for n in names if n not in INTEGRATORS]
         if len(names) != 2 or bad:
-            raise UsageError(f"--compare: {args.compare!r} must be two of {', '.join(INTEGRATORS)}, e.g. A,B")
+            raise UsageError(
+                f"--compare: {args.compare[:80]!r} is not two methods A,B; allowed: {', '.join(INTEGRATORS)}"
+            )
         args.integrator, compare = names
     from .cli import scene_config
 

@@ -156,13 +156,26 @@ def atomic_path(path):
 
 @contextlib.contextmanager
 def held_signals():
-    """SIGINT and SIGTERM wait until the block is done (a few renames): delivered right after it."""
-    held = {signal.SIGINT, signal.SIGTERM}
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    """SIGINT and SIGTERM that arrive during the block (a few renames) are acted on right after it.
+
+    The handlers are swapped for ones that only take note (a signal mask would not do: it holds one thread, and
+    another thread may take the signal); after the block the old handlers are back and each noted signal is
+    raised again."""
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    noted = []
+    held = (signal.SIGINT, signal.SIGTERM)
+    old = {sig: signal.signal(sig, lambda num, frame: noted.append(num)) for sig in held}
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+        for sig in dict.fromkeys(noted):
+            os.kill(os.getpid(), sig)
 
 
 class Staged:

@@ -95,7 +95,9 @@ def check_outputs(out, tasks, png):
             check_file(gif, "--out", (".gif",))
         folder = os.path.join(out, f"task{task}")
         if png and os.path.lexists(folder) and not os.path.isdir(folder):
-            raise ConfigError(f"--out: {folder[:80]!r} is a file where the PNG frames' folder goes; not replacing it")
+            raise ConfigError(
+                f"--out: {folder[:80]!r} is a file where the PNG frames' folder goes; allowed: a folder there, or none"
+            )
     return out
 
 
@@ -129,7 +131,7 @@ def run(args):
         )
     size = parse_size(args.size)
     if args.all == (args.task is not None):
-        raise UsageError("give exactly one of --task N and --all")
+        raise UsageError("--task/--all: give exactly one; allowed: --task N (1..8, drape) or --all")
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
     tasks = list(HANDOUT) if args.all else [args.task]
