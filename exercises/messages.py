@@ -566,8 +566,8 @@ M = {
         "結果：{out}/（ファイルごとの .json と summary.csv）",
     ),
     "cli.interrupted_summary": (
-        "interrupted: summary.csv written for the {n} files checked so far",
-        "中断しました：ここまでにチェックした{n}ファイルの summary.csv を書きました",
+        "interrupted: summary.csv written for the files checked so far ({n})",
+        "中断しました：ここまでにチェックしたファイル（{n}個）の summary.csv を書きました",
     ),
     "cli.interrupted_nothing": ("interrupted: nothing written", "中断しました：何も書いていません"),
     "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),

@@ -290,6 +290,7 @@ def test_interrupted_render_leaves_the_old_set(tmp_path):
     cmd = [sys.executable, "-m", "app", "render", "--all", "--frames", "40", "--out", str(out)]
     first = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, timeout=300)
     assert first.returncode == 0, first.stderr
+    assert not os.path.exists(tmp_path / "imgui.ini")  # GGUI's settings file stays out of the user's folder
     old = _snapshot(out)
     for wait in (2.0, 5.0):
         proc = subprocess.Popen(cmd[:6] + ["60"] + cmd[7:], cwd=tmp_path, env=env, stderr=subprocess.PIPE)
@@ -300,3 +301,49 @@ def test_interrupted_render_leaves_the_old_set(tmp_path):
         assert now == old or set(now) == set(old), (wait, sorted(now))
         assert not os.path.exists(tmp_path / "imgui.ini")
     assert [p.name for p in tmp_path.iterdir() if "partial" in p.name] == []
+
+
+def _leftover_checks():
+    found = []
+    for pid in os.listdir("/proc"):
+        if pid.isdigit():
+            try:
+                with open(f"/proc/{pid}/environ", "rb") as fh:
+                    if b"BIYON_CHECK_RUN=" in fh.read():
+                        found.append(int(pid))
+            except OSError:
+                continue
+    return found
+
+
+@pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked(tmp_path, sig, code):
+    folder = tmp_path / "class"
+    folder.mkdir()
+    with open(os.path.join(ROOT, "exercises", "solutions", "task4.py")) as fh:
+        (folder / "a.py").write_text(fh.read())
+    (folder / "b.py").write_text("while True:\n    pass\n")  # runs until the check is interrupted
+    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app", "check", "4", str(folder), "--lang", "en"],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.time() + 60
+    while not _leftover_checks() or not proc.stdout.readable():
+        time.sleep(0.2)
+        assert time.time() < deadline
+    line = proc.stdout.readline()  # a.py is done
+    assert line.startswith("a.py") and "pass" in line
+    time.sleep(1.0)  # b.py is running
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, err
+    assert "summary.csv written for the files checked so far (1)" in err and "Traceback" not in err
+    summary = (folder / "results" / "summary.csv").read_text()
+    assert "a.py,pass" in summary and "b.py" not in summary
+    time.sleep(0.3)
+    assert _leftover_checks() == []
