@@ -125,15 +125,6 @@ def check_folder(path, what):
     return full
 
 
-def check_writable_folder(path, what="--out"):
-    """One-line error text if `path` cannot take a new output file, else None (older callers' form)."""
-    try:
-        check_file(path, what, (os.path.splitext(str(path or ""))[1],))
-    except ConfigError as exc:
-        return str(exc)
-    return None
-
-
 @contextlib.contextmanager
 def atomic_path(path):
     """Yields a temporary path in the target's folder; renamed onto `path` only if the block succeeds."""

@@ -151,7 +151,7 @@ def test_render_all_tasks(tmp_path):
 @pytest.mark.parametrize(
     "args,message",
     [
-        (["--task", "1", "--all"], "exactly one of --task N and --all"),
+        (["--task", "1", "--all"], "give exactly one; allowed: --task N"),
         (["--task", "1", "--size", "big"], "--size: 'big' must be WxH"),
         (["--task", "1", "--fps", "0"], "--fps: 0 is out of range; allowed: 0.01..1000"),
         (["--task", "1", "--frames", "-3"], "--frames: -3 must be >= 0"),
