@@ -2,24 +2,20 @@
 the small-dt and changed variants; the update rule, the fixed points, a whole trajectory and l = 0 on the file
 as written. Each item judges its own term, so one mistake fails the items it belongs to and no other."""
 
-import math
-
 import numpy as np
 
-from sim.reference import SpringModel, step
+from sim.reference import SpringModel
 
 from . import terms
 from .handout import DT0, H, fmt, fmt_dt, key_for, springs_of
-from .measure import drift_tau, fit, one_stage
+from .measure import drift_tau, fit
+from .update import identify_method, update_numbers
 
-ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
-MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)
 TRAJECTORY = 1e-6  # a whole trajectory agrees with the answer key (relative)
 ACCEPTED = {  # method -> note key; anything else fails the update item
     "default": {"semi-implicit-euler", "explicit-euler", "heun-seed", "heun", "midpoint", "rk4"},
     7: {"heun-seed", "heun", "midpoint", "rk4"},
 }
-MULTI = ("heun", "midpoint", "rk4")
 
 
 def _fit_data(ctx, variant, key):
@@ -59,7 +55,7 @@ def measure(ctx):
     dt_w = ctx.constant("dt", H)
     m = {"key": key, "fit0": f0, "fit1": f1, "tau0": tau0, "stuck": stuck, "dt_literal": dt_literal}
     m["dt_w"] = dt_w if isinstance(dt_w, float) and dt_w > 0 else H
-    m["update"] = _update_numbers(ctx, m)
+    m["update"] = update_numbers(ctx, m)
     m_w = ctx.constant("m", key.m)
     m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
     scale = terms.common_scale(m["fit0"], key, m["m_w"])
@@ -68,112 +64,6 @@ def measure(ctx):
         m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
         m["update"]["tau_v"] *= scale
     return m
-
-
-def _written_pair(ctx):
-    """The two random probes of the written variant: x0, v0, x1, v1, pinned (stacked)."""
-    out = []
-    for name in ("random", "random2"):
-        p = ctx.probes[name]
-        x, v = ctx.traj(name)
-        out.append((p.x0, p.v0, x[1], v[1], p.fixed.astype(bool)))
-    return out
-
-
-def _update_numbers(ctx, m):
-    """τx, γ, τv of one frame as written, with the small-dt fit's forces; rescales the fits when v += a·dt^p."""
-    f0 = m["fit0"]
-    pairs = _written_pair(ctx)
-    free = [np.isin(np.arange(len(p[0])), f0.knots) & ~p[4] for p in pairs]
-    stack = [
-        np.concatenate(parts)
-        for parts in zip(*[(p[0][f], p[1][f], p[2][f], p[3][f]) for p, f in zip(pairs, free, strict=True)], strict=True)
-    ]
-    a = np.concatenate([f0.accel(p[0], p[1])[f] for p, f in zip(pairs, free, strict=True)])
-    every = np.ones(len(a), bool)
-    tau_x, gamma, tau_v, res = one_stage(*stack, a, every)
-    power = 1.0
-    if res < ONE_STAGE and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
-        p = math.log(tau_v / m["tau0"]) / math.log(m["dt_w"] / m["tau0"])
-        if min(abs(p), abs(p - 2)) < 0.02:
-            power = round(p)
-            factor = m["tau0"] ** (1 - power)
-            m["fit0"] = f0.scaled(factor)
-            m["fit1"] = m["fit1"].scaled(factor) if m["fit1"] is not None else None
-            tau_v /= factor
-    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "res": res, "power": power}
-
-
-def identify_method(ctx, m):
-    """The one-stage reading, or the multi-stage / loop-order method that reproduces the frame with the measured
-    forces: (method or None, problem (key, params) or None)."""
-    u, dt = m["update"], m["dt_w"]
-    if u["res"] < ONE_STAGE:
-        problem = _tau_problem(u, dt, ctx.task)
-        if problem:
-            return None, problem
-        ratio = u["gamma"] / u["tau_x"]
-        for method, target in (("semi-implicit-euler", 1.0), ("explicit-euler", 0.0), ("heun-seed", 0.5)):
-            if abs(ratio - target) < 1e-5:
-                return method, None
-        return None, ("update.gamma", {"ratio": fmt(ratio)})
-    f0 = m["fit0"]
-    best, err = None, math.inf
-    for method in [*MULTI, "loop:semi-implicit-euler", "loop:explicit-euler", "loop:heun-seed"]:
-        e = 0.0
-        for x0, v0, x1, v1, pinned in _written_pair(ctx):
-            xs, vs = _candidate(method, f0, x0, v0, dt, pinned)
-            free = ~pinned & np.isin(np.arange(len(x0)), f0.knots)
-            scale_x = max(np.abs(x1[free] - x0[free]).max(), 1e-300)
-            scale_v = max(np.abs(v1[free] - v0[free]).max(), 1e-300)
-            e = max(e, np.abs(xs[free] - x1[free]).max() / scale_x, np.abs(vs[free] - v1[free]).max() / scale_v)
-        if e < err:
-            best, err = method, e
-    if err < MATCH:
-        return best, None
-    x0, v0, x1, _, pinned = _written_pair(ctx)[0]
-    want = "heun-seed" if ctx.task == 7 else "semi-implicit-euler"
-    xs, _ = _candidate(want, f0, x0, v0, dt, pinned)
-    i = int(np.argmax(np.abs(xs - x1).max(axis=1)))
-    return None, ("update.unknown", {"a": f0.stencil.knot_name(i), "want": fmt(xs[i]), "got": fmt(x1[i])})
-
-
-def _candidate(method, f, x0, v0, dt, pinned):
-    accel = lambda xx, vv: np.where(pinned[:, None], 0.0, f.accel(xx, vv))  # noqa: E731
-    if method.startswith("loop:"):
-        return moved_in_loop(method[5:], accel, x0, v0, dt, pinned)
-    return step(method, x0, v0, accel, dt, pinned)
-
-
-def moved_in_loop(method, accel, x, v, h, pinned):
-    """Each point moved right after its own force, before the next point's (one loop, in index order)."""
-    x, v = x.copy(), v.copy()
-    for i in range(len(x)):
-        if pinned[i]:
-            continue
-        a = accel(x, v)[i]
-        vn = v[i] + h * a
-        x[i] = x[i] + h * {"semi-implicit-euler": vn, "explicit-euler": v[i], "heun-seed": 0.5 * (v[i] + vn)}[method]
-        v[i] = vn
-    return x, v
-
-
-def _tau_problem(u, dt, task):
-    tx, tv, gamma = u["tau_x"], u["tau_v"], u["gamma"]
-    close = lambda a, b: abs(a - b) <= 1e-5 * abs(b)  # noqa: E731
-    if task == 7 and close(tx, 2 * dt) and close(gamma, dt) and close(tv, dt):
-        return "update.half_missing", {}
-    for which, tau in (("x", tx), ("v", tv)):
-        if close(tau, dt):
-            continue
-        if close(tau, 1.0):
-            return f"update.{which}_no_dt", {}
-        if close(tau, -dt):
-            return f"update.{which}_sign", {}
-        if close(tau, dt * dt):
-            return f"update.{which}_dt_twice", {}
-        return f"update.{which}_dt", {"tau": fmt_dt(tau), "dt": fmt_dt(dt)}
-    return None
 
 
 # ---- the items -----------------------------------------------------------------------------------------------
