@@ -109,7 +109,8 @@ def _folder(task, args, timeout, lang):
                 _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
                 rows.append(_row(name, result))
                 worst = max(worst, EXIT[result["status"]])
-                print(f"{name:<28} {result['status']:<6} {rows[-1][2]:>6}  {rows[-1][3][:90]}", flush=True)
+                mark = say(f"status.{result['status']}", lang)
+                print(f"{name:<28} {mark:<6} {rows[-1][2]:>6}  {rows[-1][3][:90]}", flush=True)
         except KeyboardInterrupt as exc:
             code = 143 if isinstance(exc, Terminated) else 130
             if rows:

@@ -114,6 +114,12 @@ def _run(args):
     except Diverged as exc:
         print(f"biyon {args.command}: {exc}; nothing written", file=sys.stderr)
         return EXIT_DIVERGED
+    except OSError as exc:  # the disk filled, a folder vanished mid-run: still one line, and nothing partial
+        where = f" {exc.filename!r}"[:82] if exc.filename else ""
+        print(
+            f"biyon {args.command}: error: cannot write{where}: {exc.strerror or exc}; nothing written", file=sys.stderr
+        )
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt as exc:
         print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
         return 143 if isinstance(exc, Terminated) else EXIT_INTERRUPTED

@@ -72,7 +72,7 @@ def check_file(path, what, exts):
                 f"{what}: {_show(path)} exists and is not a {os.path.splitext(full)[1]} output; "
                 "allowed: a new name or our output"
             )
-        if not os.access(full, os.W_OK) or _immutable(full):
+        if not _replaceable(full):
             raise ConfigError(f"{what}: {_show(path)} is read-only or immutable; allowed: a file we may replace")
     return full
 
@@ -84,9 +84,13 @@ def _name_max(folder):
         return 255
 
 
-def _immutable(path):
-    flags = getattr(os.lstat(path), "st_flags", 0)
-    return bool(flags & getattr(stat, "UF_IMMUTABLE", 0))
+def _replaceable(path):
+    """Opening for writing (no truncation: nothing changes) fails on a read-only or immutable file, even for root."""
+    try:
+        os.close(os.open(path, os.O_WRONLY | os.O_APPEND))
+    except OSError:
+        return False
+    return True
 
 
 def _check_folder_for(full, what):
