@@ -5,6 +5,7 @@ diverged; 130 interrupted. Nothing partial is ever left under an output's name.
 """
 
 import argparse
+import contextlib
 import os
 import signal
 import sys
@@ -114,6 +115,10 @@ def _run(args):
     except Diverged as exc:
         print(f"biyon {args.command}: {exc}; nothing written", file=sys.stderr)
         return EXIT_DIVERGED
+    except BrokenPipeError:  # `biyon check DIR | head`: the reader left; say nothing more
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except OSError as exc:  # the disk filled, a folder vanished mid-run: still one line, and nothing partial
         where = f" {exc.filename!r}"[:82] if exc.filename else ""
         print(

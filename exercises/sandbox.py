@@ -112,13 +112,14 @@ def _hidden(roots):
 
 def _bwrap_argv(work, env):
     argv = ["bwrap", "--unshare-all", "--die-with-parent", "--new-session", "--clearenv"]
+    # the private /tmp first: a virtual environment (or the work folder) under /tmp is bound on top of it
+    argv += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
     roots = _roots()
     for r in roots:
         if os.path.islink(r):
             argv += ["--symlink", os.readlink(r), r]
         else:
             argv += ["--ro-bind", r, r]
-    argv += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"]
     for folder in _hidden(roots):
         argv += ["--tmpfs", folder]
     argv += ["--bind", work, work, "--chdir", work]
