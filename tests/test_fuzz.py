@@ -337,7 +337,7 @@ def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked
         time.sleep(0.2)
         assert time.time() < deadline
     line = proc.stdout.readline()  # a.py is done
-    assert line.startswith("a.py") and "pass" in line
+    assert line.startswith("a.py") and "PASS" in line
     time.sleep(1.0)  # b.py is running
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
