@@ -46,8 +46,10 @@ def damping_times(d, c, w, axial: ti.template()):
 
 
 @ti.func
-def sphere_contact(x, v, ball):
-    """A knot inside the sphere ball = (cx, cy, cz, r) goes back to its surface and loses its inward velocity."""
+def sphere_contact(x, v, ball, friction: ti.template()):
+    """A knot inside the sphere ball = (cx, cy, cz, r, μ) goes back to its surface and loses its inward velocity;
+    with friction, Coulomb's law at the velocity level: the tangential speed drops by μ times the inward speed
+    removed (the normal impulse), and stops when that is more (static friction)."""
     centre = ti.Vector([ball[0], ball[1], ball[2]])
     off = x - centre
     dist = off.norm()
@@ -55,7 +57,13 @@ def sphere_contact(x, v, ball):
     if dist < ball[3]:
         n = off / ti.max(dist, 1e-12)
         xn = centre + ball[3] * n
-        vn = v - ti.min(v.dot(n), 0.0) * n
+        inward = ti.min(v.dot(n), 0.0)
+        vn = v - inward * n
+        if ti.static(friction):
+            normal = vn.dot(n) * n
+            tangent = vn - normal
+            keep = ti.max(0.0, 1.0 + ball[4] * inward / ti.max(tangent.norm(), 1e-12))
+            vn = normal + keep * tangent
     return xn, vn
 
 
@@ -78,7 +86,7 @@ def spring_lanes(d: ti.template(), dv: ti.template(), ok, k, rest, c, damped: ti
 
 
 @ti.func
-def sphere_contact_lanes(x: ti.template(), v: ti.template(), ball):
+def sphere_contact_lanes(x: ti.template(), v: ti.template(), ball, friction: ti.template()):
     """sphere_contact() for L knots at once ([x, y, z] lists of L-lane vectors), masked instead of branched."""
     off = [x[0] - ball[0], x[1] - ball[1], x[2] - ball[2]]
     dist = ti.sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2])
@@ -86,5 +94,13 @@ def sphere_contact_lanes(x: ti.template(), v: ti.template(), ball):
     n = [off[a] / ti.max(dist, 1e-12) for a in ti.static(range(3))]
     inward = ti.min(v[0] * n[0] + v[1] * n[1] + v[2] * n[2], 0.0)
     xn = [ti.select(inside, ball[a] + ball[3] * n[a], x[a]) for a in ti.static(range(3))]
-    vn = [ti.select(inside, v[a] - inward * n[a], v[a]) for a in ti.static(range(3))]
+    vc = [v[a] - inward * n[a] for a in ti.static(range(3))]
+    if ti.static(friction):
+        along = vc[0] * n[0] + vc[1] * n[1] + vc[2] * n[2]
+        t = [vc[a] - along * n[a] for a in ti.static(range(3))]
+        speed = ti.sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2])
+        keep = ti.max(0.0, 1.0 + ball[4] * inward / ti.max(speed, 1e-12))
+        for a in ti.static(range(3)):
+            vc[a] = along * n[a] + keep * t[a]
+    vn = [ti.select(inside, vc[a], v[a]) for a in ti.static(range(3))]
     return xn, vn

@@ -161,7 +161,7 @@ class Lanes:
         for a in ti.static(range(3)):
             xn[a], vn[a] = one_stage(self.sc.method, x[a], v[a], acc[a], h)
         if ti.static(self.sc.contact):
-            xc, vc = forces.sphere_contact_lanes(xn, vn, ball)
+            xc, vc = forces.sphere_contact_lanes(xn, vn, ball, self.sc.friction)
             for a in ti.static(range(3)):
                 xn[a], vn[a] = xc[a], vc[a]
         still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity

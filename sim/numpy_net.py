@@ -52,4 +52,11 @@ class NumpyNet:
             inside = (dist < radius) & (self.free > 0)
             n = off / np.maximum(dist, 1e-12)
             x[:] = np.where(inside, centre + radius * n, x)
-            v -= np.where(inside, np.minimum(np.einsum("ijk,ijk->ij", v, n)[..., None], 0) * n, 0)
+            inward = np.minimum(np.einsum("ijk,ijk->ij", v, n)[..., None], 0)
+            vc = v - inward * n
+            if cfg.friction > 0:  # Coulomb, as sim/forces.py: tangential speed drops by μ·(inward speed removed)
+                normal = np.einsum("ijk,ijk->ij", vc, n)[..., None] * n
+                tangent = vc - normal
+                speed = np.sqrt(np.einsum("ijk,ijk->ij", tangent, tangent))[..., None]
+                vc = normal + np.maximum(0, 1 + cfg.friction * inward / np.maximum(speed, 1e-12)) * tangent
+            v[:] = np.where(inside, vc, v)

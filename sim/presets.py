@@ -42,6 +42,7 @@ PRESETS = {
         damper="axial",
         drag=1.0,
         sphere=(0.0, 0.0, 0.0, 0.3),
+        friction=0.5,
         substeps="auto",
     ),
 }

@@ -55,7 +55,7 @@ class Scene:
         self.l0 = fs.scalar(real)  # polyline rest length
         self.g = fs.vector(dim, real, 1)  # gravity (g[0])
         self.drag = fs.scalar(real)  # air drag rate
-        self.ball = fs.vector(4, real, 1)  # sphere centre and radius (ball[0])
+        self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
         self.h_now = fs.scalar(real)  # the step of the running substep (the implicit solver reads it)
         self.sums = fs.scalar(real, 4)  # reductions: kinetic, spring, gravity energy; max stretch
         self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
@@ -65,6 +65,7 @@ class Scene:
         self.half = topology.half_stencil(cfg) if self.net else []
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
         self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)  # compiled only when modelled
+        self.friction = self.contact and cfg.friction > 0
         on_cpu = runtime.current()["arch"] == "cpu"
         if lanes is None:  # large nets of one-stage methods on the CPU: L knots per iteration (see lanes.py)
             lanes = on_cpu and self.net and self.pingpong and lanes_fit(self.ni, self.nj)
@@ -98,7 +99,7 @@ class Scene:
         self.l0[None] = cfg.l0 if l0 is None else l0
         self.g[0] = list(cfg.g if g is None else g)
         self.drag[None] = cfg.drag
-        self.ball[0] = list(cfg.sphere) if cfg.sphere else [0.0] * 4
+        self.ball[0] = (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction]
 
     def reset(self):
         self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)))
@@ -248,7 +249,7 @@ class Scene:
         """A knot inside the sphere goes back to its surface and loses its inward velocity."""
         if ti.static(self.contact):
             if self.pin[i] == 0:
-                self.x[i], self.v[i] = forces.sphere_contact(self.x[i], self.v[i], self.ball[0])
+                self.x[i], self.v[i] = forces.sphere_contact(self.x[i], self.v[i], self.ball[0], self.friction)
 
     @ti.kernel
     def _eval_all(self):
@@ -292,7 +293,7 @@ class Scene:
                     a -= self.drag[None] * v
                 x, v = one_stage(self.method, x, v, a, h)
                 if ti.static(self.contact):
-                    x, v = forces.sphere_contact(x, v, self.ball[0])
+                    x, v = forces.sphere_contact(x, v, self.ball[0], self.friction)
             elif self.pin[i] != 0:
                 v = v * 0
             dx[i] = x

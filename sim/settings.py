@@ -273,6 +273,15 @@ SETTINGS = {
             lo=-FAR,
             hi=FAR,
         ),
+        _s(
+            "friction",
+            _float,
+            "",
+            "Coulomb friction μ of the sphere contact (>= 0; 0 compiles none)",
+            allowed="a number 0..1000",
+            lo=0,
+            hi=1000,
+        ),
         _s("integrator", _str, "", "time-stepping method", INTEGRATORS),
         _s(
             "dt",
@@ -342,6 +351,7 @@ class Config:
     springs: tuple = SPRING_KINDS
     drag: float = 0.0
     sphere: tuple = ()
+    friction: float = 0.0
     integrator: str = "semi-implicit-euler"
     dt: float = 1.0 / 60.0
     substeps: object = 1
@@ -450,6 +460,7 @@ class Config:
             substeps=1,
             l0=1.0,
             stretch_limit=2.0,
+            friction=float(self.friction > 0),
         )
 
 

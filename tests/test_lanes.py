@@ -10,6 +10,8 @@ CASES = {
     # the drape's model: axial dashpot, air drag, sphere contact, all three spring kinds; 19 columns leave
     # lanes past the row's end
     "drape": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=30)),
+    # the drape started inside its sphere: contact with Coulomb friction from the first substep
+    "drape-contact": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=30, height=0.29)),
     # the handout's net: relative damper, gravity, pinned corners; the narrowest net that fits (2 columns a lane)
     "net-heun-seed": ("8", dict(size="17,16", integrator="heun-seed", substeps=4)),
     # undamped, weightless, structural springs only, an odd number of substeps (the ping-pong ends on the copy)
