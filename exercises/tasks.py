@@ -208,7 +208,7 @@ def _turn_follows_dt(ctx, x):
         ctx.add("item.turn.dt", "fail", "constants.missing", name="dt")
         return
     angle = lambda xs: math.atan2(*_frame_matrix(xs[0], xs[1])[0, ::-1])  # noqa: E731
-    if abs(angle(t[0]) - angle(x)) < 1e-9 and abs(TURN_DT - H) > 0:
+    if abs(angle(t[0]) - angle(x)) < 1e-9:  # the same angle at dt = 1/47 as at 1/60
         ctx.add("item.turn.dt", "fail", "constants.literal", name="dt", value=fmt_dt(H))
     else:
         ctx.add("item.turn.dt", "pass", "turn.dt_ok")

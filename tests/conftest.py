@@ -47,3 +47,17 @@ def biyon(*args, timeout=300, env=None):
 @pytest.fixture
 def make_scene():
     return scene
+
+
+def leftover_checks():
+    """PIDs of processes that still carry a checker run's token in their environment (nothing should)."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if pid.isdigit():
+            try:
+                with open(f"/proc/{pid}/environ", "rb") as fh:
+                    if b"BIYON_CHECK_RUN=" in fh.read():
+                        found.append(int(pid))
+            except OSError:
+                continue
+    return found

@@ -13,7 +13,7 @@ import textwrap
 import time
 
 import pytest
-from conftest import ROOT
+from conftest import ROOT, leftover_checks
 
 from app.cli import main
 
@@ -303,19 +303,6 @@ def test_interrupted_render_leaves_the_old_set(tmp_path):
     assert [p.name for p in tmp_path.iterdir() if "partial" in p.name] == []
 
 
-def _leftover_checks():
-    found = []
-    for pid in os.listdir("/proc"):
-        if pid.isdigit():
-            try:
-                with open(f"/proc/{pid}/environ", "rb") as fh:
-                    if b"BIYON_CHECK_RUN=" in fh.read():
-                        found.append(int(pid))
-            except OSError:
-                continue
-    return found
-
-
 @pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked(tmp_path, sig, code):
     folder = tmp_path / "class"
@@ -333,7 +320,7 @@ def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked
         text=True,
     )
     deadline = time.time() + 60
-    while not _leftover_checks() or not proc.stdout.readable():
+    while not leftover_checks() or not proc.stdout.readable():
         time.sleep(0.2)
         assert time.time() < deadline
     line = proc.stdout.readline()  # a.py is done
@@ -346,4 +333,4 @@ def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked
     summary = (folder / "results" / "summary.csv").read_text()
     assert "a.py,pass" in summary and "b.py" not in summary
     time.sleep(0.3)
-    assert _leftover_checks() == []
+    assert leftover_checks() == []

@@ -10,7 +10,7 @@ import time
 import uuid
 
 import pytest
-from conftest import ROOT, biyon
+from conftest import ROOT, biyon, leftover_checks
 
 from exercises import sandbox
 from exercises.checker import check
@@ -38,20 +38,6 @@ def running(marker):
     return found
 
 
-def leftovers():
-    """Processes still carrying a check's token in their environment."""
-    found = []
-    for pid in os.listdir("/proc"):
-        if pid.isdigit():
-            try:
-                with open(f"/proc/{pid}/environ", "rb") as fh:
-                    if b"BIYON_CHECK_RUN=" in fh.read():
-                        found.append(int(pid))
-            except OSError:
-                continue
-    return found
-
-
 def submit(tmp_path, attempt, timeout=15.0):
     """Check a correct task-4 file whose import first runs `attempt` (which prints ESCAPED if it got out);
     afterwards nothing of it is running."""
@@ -59,7 +45,7 @@ def submit(tmp_path, attempt, timeout=15.0):
     path.write_text(attempt + "\n" + solution())
     result = check(4, str(path), timeout=timeout)
     time.sleep(0.1)
-    assert leftovers() == []
+    assert leftover_checks() == []
     return result
 
 
@@ -176,5 +162,5 @@ def test_fallback_says_unsandboxed_and_still_kills(tmp_path, monkeypatch):
     assert "unsandboxed" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert json.loads(out.read_text())["sandbox"] == "none"
     time.sleep(0.2)
-    assert leftovers() == []
+    assert leftover_checks() == []
     assert running(marker) == []  # setsid escaped the process group; the token sweep found it
