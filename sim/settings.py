@@ -137,6 +137,9 @@ class Setting:
     lo: float | None = None  # bounds on every number the setting holds
     hi: float | None = None
     lo_open: bool = False  # lo itself is not allowed
+    compiled: str = (
+        "structure"  # structure: a scene compiles its value; switch: only whether it is on; runtime: neither
+    )
 
     def allows(self, x):
         if self.lo is not None and (x < self.lo or (self.lo_open and x == self.lo)):
@@ -153,8 +156,12 @@ class Setting:
 BIG, FAR = 1e12, 1e9
 
 
-def _s(name, parse, unit, text, choices=(), allowed="", lo=None, hi=None, lo_open=False):
-    return Setting(name, parse, unit, text, choices, allowed, lo, hi, lo_open)
+def _s(name, parse, unit, text, choices=(), allowed="", lo=None, hi=None, lo_open=False, compiled="structure"):
+    return Setting(name, parse, unit, text, choices, allowed, lo, hi, lo_open, compiled)
+
+
+RUNTIME = ("height", "fixed", "k", "m", "l0", "dt", "substeps", "turns", "stretch_limit")  # fields and host values
+SWITCHES = ("c", "g", "drag", "sphere", "friction")  # compiled only as on/off (ti.static), their values are fields
 
 
 SETTINGS = {
@@ -325,6 +332,10 @@ SETTINGS = {
         _s("arch", _str, "", "Taichi backend; auto = CUDA if present, else CPU", ("auto", "cpu", "cuda", "vulkan")),
     )
 }
+SETTINGS = {
+    n: dataclasses.replace(s, compiled="runtime" if n in RUNTIME else "switch" if n in SWITCHES else "structure")
+    for n, s in SETTINGS.items()
+}
 
 STAR = ((0.0, 80.0), (47.02, -64.72), (-76.08, 24.72), (76.08, 24.72), (-47.02, -64.72), (0.0, 80.0))
 
@@ -449,19 +460,21 @@ class Config:
                 raise ConfigError(f"setting fixed: knot {i} does not exist; allowed: 0..{self.knots - 1} or none")
 
     def structure(self):
-        """What a compiled scene depends on: this config with its runtime constants blanked out."""
-        return dataclasses.replace(
-            self,
-            k=0.0,
-            c=float(self.c > 0),
-            m=1.0,
-            g=tuple(float(v != 0) for v in self.g),
-            dt=1.0,
-            substeps=1,
-            l0=1.0,
-            stretch_limit=2.0,
-            friction=float(self.friction > 0),
-        )
+        """What a compiled scene depends on: this config with its runtime values blanked and its switches reduced
+        to on/off, as the registry declares them (so a new drag value reuses the compiled scene)."""
+        base, changes = Config(), {}
+        for s in SETTINGS.values():
+            value = getattr(self, s.name)
+            if s.compiled == "runtime":
+                changes[s.name] = getattr(base, s.name)
+            elif s.compiled == "switch":
+                if s.name == "sphere":
+                    changes[s.name] = (0.0, 0.0, 0.0, 1.0) if value else ()
+                elif isinstance(value, tuple):
+                    changes[s.name] = tuple(float(v != 0) for v in value)
+                else:
+                    changes[s.name] = float(value > 0)
+        return dataclasses.replace(self, **changes)
 
 
 def _flat(value):

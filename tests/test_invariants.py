@@ -112,3 +112,18 @@ def test_field_sets_are_freed():
     sc.advance(1)
     sc.destroy()
     assert ti.lang.impl.get_runtime() is not None
+
+
+def test_the_compiled_structure_follows_the_registry():
+    """A new value of a runtime setting or of a switch that stays on reuses the compiled scene; a switch turned
+    off, or a structural setting, does not (sim/settings.py declares which is which, once)."""
+    from sim.settings import SETTINGS
+
+    assert {s.compiled for s in SETTINGS.values()} == {"structure", "switch", "runtime"}
+    base = build("drape")
+    same = dict(drag="2", k="1e5", m="2", friction="0.7", sphere="0,0.1,0,0.4", dt="0.02", substeps="7", height="1")
+    assert build("drape", settings=same).structure() == base.structure()
+    for changed in (dict(friction="0"), dict(drag="0"), dict(sphere="none"), dict(size="64"), dict(damper="relative")):
+        assert build("drape", settings=changed).structure() != base.structure(), changed
+    assert build("6", settings=dict(c="2")).structure() == build("6").structure()
+    assert build("6", settings=dict(c="0")).structure() != build("6").structure()
