@@ -310,6 +310,12 @@ M = {
         "{name} = {value} in your file; the handout's {name} is {want}",
         "ファイルでは {name} = {value} です。資料では {name} = {want}",
     ),
+    "constants.changed_failed": (
+        "with its constants changed (k, c, m, l0 or h, g, dt) the file no longer runs, so the checker cannot see the "
+        "physics follow them or measure a = f/m: {error}",
+        "定数（k, c, m, l0 または h, g, dt）を変えるとファイルが動かなくなるため、物理が定数に従うか、a = f/m かを"
+        "確かめられません：{error}",
+    ),
     "constants.literal": (
         "{value} is written where {name} belongs: when the checker changed {name}, the physics did not follow",
         "{name} のところに {value} と直接書かれています：チェッカーが {name} を変えても、物理が変わりませんでした",

@@ -81,7 +81,10 @@ def check_physics(ctx):
     method = None
     if m is None:
         errors = [e for (var, _), e in ctx.run.errors.items() if var != "written"]
-        if errors:
+        unloaded = ctx.run.module.get("variants", {}).get("small-dt", {}).get("error")
+        if unloaded:  # the file refuses another dt (an assert, a check of its own)
+            ctx.add("item.measure", "fail", "constants.changed_failed", error=unloaded)
+        elif errors:
             ctx.add("item.measure", "error", "measure.failed", error=errors[0])
         else:
             ctx.add("item.measure", "fail", "measure.nan")
@@ -130,10 +133,14 @@ def _forces(ctx, m):
 
 def _mass_and_constants(ctx, m):
     key = m["key"]
-    ratios = terms.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed()) if m["fit1"] is not None else {}
+    changed = ctx.run.module.get("variants", {}).get("changed", {})
+    if m["fit1"] is None:  # the file would not run with other constants: nothing to measure the mass with
+        failed = changed.get("error") or next((e for (v, _), e in ctx.run.errors.items() if v == "changed"), "")
+        ctx.add("item.constants", "fail", "constants.changed_failed", error=failed or "no usable numbers")
+        return
+    ratios = terms.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed())
     ctx.add("item.mass", *terms.mass_verdict(ratios))
     problems = []
-    changed = ctx.run.module.get("variants", {}).get("changed", {})
     applied = set(changed.get("applied", []))
     wants = {"dt": H, "k": key.k, "m": key.m, "l0": key.rest, "h": key.rest, "g": key.g, "c": key.c}
     for name in key.names:

@@ -101,6 +101,7 @@ def main(job_path):
                 write_json("module.json", {"error": _tail(exc), "kind": type(exc).__name__})
                 return
             report["variants"][variant["name"]] = {"error": _tail(exc)}
+            write_json("module.json", report)
             continue
         update = getattr(module, "update", None)
         report["variants"][variant["name"]] = {"applied": done}

@@ -235,6 +235,8 @@ def _collect(out, work, variants, code, log_path):
     out.module = _read_json(os.path.join(work, "module.json")) or {}
     expected = 0
     for vi, var in enumerate(variants):
+        if "error" in out.module.get("variants", {}).get(var.name, {}):
+            continue  # that variant did not load (reported as such); its probes were never run
         for n, p in enumerate(var.probes):
             expected += 1
             status = _read_json(os.path.join(work, f"status{vi}_{n}.json"))

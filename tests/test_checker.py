@@ -283,3 +283,12 @@ def test_cli_exit_codes_and_folder_summary(tmp_path):
     assert biyon("check", "4", str(folder / "bob.py")).returncode == 1
     bad = biyon("check", "9", str(folder / "alice.py"))
     assert bad.returncode == 2 and "allowed: 1..8" in bad.stderr
+
+
+def test_a_file_that_breaks_with_other_constants_is_told_so(tmp_path):
+    text = solution(5).replace("acc = ti.Vector.field", "assert k == 300.0, 'k must be 300'\nacc = ti.Vector.field")
+    result = check(5, write(tmp_path, text))
+    assert result["status"] == "fail"
+    failing = {t["id"]: t["message"] for t in result["tests"] if t["status"] != "pass"}
+    assert set(failing) == {"item.constants"} and "k must be 300" in failing["item.constants"], failing
+    assert "item.mass" not in {t["id"] for t in result["tests"]}  # not judged without the numbers
