@@ -18,7 +18,7 @@ import sys
 import tempfile
 import time
 
-from .cli import UsageError
+from .args import UsageError
 from .files import atomic_path, check_file
 
 SIZES = (10, 32, 64, 128, 256)

@@ -1,4 +1,5 @@
-"""`biyon chart work-precision | stability`: the studies of sim/study.py drawn as PNG, with the numbers as CSV.
+"""`biyon chart work-precision | stability | energy`: the studies of sim/study.py and sim/energy.py drawn as PNG,
+with the numbers as CSV.
 
 Both run in f64 on the CPU (the charts say so) with a progress bar; --quick is the coarse version CI runs.
 """
@@ -10,35 +11,37 @@ import platform
 import sys
 import time
 
+from sim.methods import REGISTRY
+
+from .args import UsageError
 from .files import Staged, check_file, check_folder
 
 QUICK = {
     "work-precision": dict(ladder=(16, 32, 64, 128), repeats=2),
     "stability": dict(ks=(300,), cs=(2.5,)),
+    "energy": dict(seconds=10.0),
 }
 FULL = {
     "work-precision": dict(ladder=(1, 2, 4, 8, 16, 32, 64, 128), repeats=5),
     "stability": dict(ks=(100, 300, 1000, 3000), cs=(1.0, 2.5, 5.0, 10.0)),
+    "energy": dict(seconds=60.0),
 }
 SCENES = ("spring", "chain", "net")
-MARKERS = dict(
-    zip(
-        ("explicit-euler", "semi-implicit-euler", "heun-seed", "heun", "midpoint", "rk4", "backward-euler"),
-        "o^sDv*P",
-        strict=True,
-    )
-)
+MARKERS = {m.name: m.marker for m in REGISTRY}  # and COLOURS: one look per method, from the registry
+COLOURS = {m.name: m.colour for m in REGISTRY}
 
 
 def add_parser(sub):
     p = sub.add_parser(
         "chart",
-        help="work-precision and stability charts (PNG + CSV)",
-        description="Speed against accuracy, and where each method fails. f64 on the CPU.",
+        help="work-precision, stability and energy charts (PNG + CSV)",
+        description="Speed against accuracy, where each method fails, and how its energy drifts. f64 on the CPU.",
     )
-    p.add_argument("kind", choices=("work-precision", "stability"))
+    p.add_argument("kind", choices=("work-precision", "stability", "energy"))
     p.add_argument("--quick", action="store_true", help="a coarse version (CI): fewer steps, points and runs")
-    p.add_argument("--scene", action="append", choices=SCENES, help="only these scenes (repeatable)")
+    p.add_argument(
+        "--scene", action="append", choices=SCENES, help="only these scenes (repeatable; energy: chain and net)"
+    )
     p.add_argument("--out", default="media", metavar="DIR", help="output folder (default media/)")
     p.set_defaults(run=run)
 
@@ -62,7 +65,7 @@ def run(args):
         if os.path.lexists(os.path.join(out, stem + ext)):
             check_file(os.path.join(out, stem + ext), "--out", (ext,))
     runtime.init("cpu", "f64")
-    from sim import study
+    from sim import limits, study
 
     scenes = tuple(args.scene or SCENES)
     opts = (QUICK if args.quick else FULL)[args.kind]
@@ -72,9 +75,20 @@ def run(args):
         rows = _with_progress(total, lambda tick: study.work_precision(scenes, progress=tick, **opts))
         stem = "work_precision"
         fig = _draw_work_precision(rows, scenes, study, opts["repeats"])
+    elif args.kind == "energy":
+        from sim import energy
+
+        if args.scene is None:
+            scenes = energy.SCENES
+        elif not set(scenes) <= set(energy.SCENES):
+            bad = next(s for s in scenes if s not in energy.SCENES)
+            raise UsageError(f"--scene: {bad!r} has no energy chart; allowed: {', '.join(energy.SCENES)}")
+        total = len(scenes) * len(MARKERS) * 2
+        rows = _with_progress(total, lambda tick: energy.drift_rows(scenes, progress=tick, **opts))
+        fig = _draw_energy(rows, scenes, opts["seconds"])
     else:
         total = len(scenes) * len(MARKERS) * (len(opts["ks"]) + len(opts["cs"]))
-        rows = _with_progress(total, lambda tick: study.stability_rows(scenes, progress=tick, **opts))
+        rows = _with_progress(total, lambda tick: limits.stability_rows(scenes, progress=tick, **opts))
         stem = "stability"
         fig = _draw_stability(rows, scenes)
     with Staged(out) as stage:  # the PNG and its CSV together
@@ -133,7 +147,11 @@ def _draw_work_precision(rows, scenes, study, repeats):
             ok = [r for r in pts if r["status"] != "diverged"]
             order = study.fitted_order(rows, name, method)
             line = axes[0][col].loglog(
-                [r["error"] for r in ok], [r["wall_s_per_sim_s"] for r in ok], marker=marker, label=method
+                [r["error"] for r in ok],
+                [r["wall_s_per_sim_s"] for r in ok],
+                marker=marker,
+                color=COLOURS[method],
+                label=method,
             )[0]
             axes[1][col].loglog(
                 [r["dt"] for r in ok],
@@ -185,7 +203,9 @@ def _draw_stability(rows, scenes):
                     continue
                 xs = [r[swept] for r in pts]
                 finite = [(x, r) for x, r in zip(xs, pts, strict=True) if math.isfinite(r["theory_dt"])]
-                line = ax.loglog([x for x, _ in finite], [r["theory_dt"] for _, r in finite], "-", alpha=0.6)[0]
+                line = ax.loglog(
+                    [x for x, _ in finite], [r["theory_dt"] for _, r in finite], "-", color=COLOURS[method], alpha=0.6
+                )[0]
                 measured = [(x, r["measured_dt"]) for x, r in zip(xs, pts, strict=True)]
                 shown = [(x, m if math.isfinite(m) else 1.0) for x, m in measured]
                 ax.loglog(
@@ -200,5 +220,38 @@ def _draw_stability(rows, scenes):
             ax.set(title=f"{name} ({knots} knots), {fixed}", xlabel=swept, ylabel="largest stable dt (s)")
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def _draw_energy(rows, scenes, seconds):
+    substeps = sorted({r["substeps"] for r in rows})
+    fig, axes = _figure(
+        len(substeps),
+        len(scenes),
+        f"Energy drift, undamped: (E(t) − E(0)) / (E(0) − E(rest)) over {seconds:g} s at the handout's dt = 1/60 s; "
+        "symplectic methods (semi-implicit Euler, verlet) stay bounded, the others drift; a curve that stops diverged",
+    )
+    for row, name in enumerate(scenes):
+        for col, n in enumerate(substeps):
+            ax = axes[row][col]
+            for method, marker in MARKERS.items():
+                pts = [r for r in rows if r["scene"] == name and r["substeps"] == n and r["method"] == method]
+                ok = [r for r in pts if r["status"] == "ok"]
+                gone = pts and pts[-1]["status"] == "diverged"
+                label = method + (f" (diverged at {pts[-1]['t']:.3g} s)" if gone else "")
+                ax.plot([r["t"] for r in ok], [r["rel_error"] for r in ok], color=COLOURS[method], label=label)
+                if ok:
+                    ax.plot([ok[-1]["t"]], [ok[-1]["rel_error"]], marker=marker, color=COLOURS[method])
+            ax.set_yscale("symlog", linthresh=1e-4)
+            ax.axhline(0.0, color="black", linewidth=0.5)
+            knots = "6-knot chain (task 6, c = 0)" if name == "chain" else "10×10 net (task 8, c = 0)"
+            ax.set(
+                title=f"{knots}, {n} substep(s): h = 1/{60 * n} s",
+                xlabel="t (s)",
+                ylabel="relative energy error (symlog)",
+            )
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=6)
     fig.tight_layout()
     return fig

@@ -90,7 +90,7 @@ def _folder(task, args, timeout, lang):
     from exercises.messages import say
     from exercises.sandbox import sandbox_kind
 
-    from .cli import Terminated
+    from .args import Terminated
 
     files = sorted(f for f in os.listdir(args.file) if f.endswith(".py") and os.path.isfile(os.path.join(args.file, f)))
     if not files:

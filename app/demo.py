@@ -11,7 +11,7 @@ import time
 
 from sim import INTEGRATORS, TASK_TITLES
 
-from .cli import SETTINGS_EPILOG, UsageError, add_scene_args
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
 from .controls import CONTROLS, TASKS, Controller
 
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
@@ -29,7 +29,9 @@ def add_parser(sub):
     add_scene_args(p)
     p.add_argument("--compare", metavar="A,B", help="integrator duel: two methods side by side")
     p.add_argument("--size", default="960x540", help="window size WxH (default 960x540)")
-    p.add_argument("--solution", metavar="FILE.py", help="run a student's exercise file (its update()) live")
+    p.add_argument(
+        "--solution", metavar="FILE.py", type=input_path, help="run a student's exercise file (its update()) live"
+    )
     p.add_argument("--paused", action="store_true", help="start paused (space runs)")
     p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
     p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
@@ -47,14 +49,15 @@ def run(args):
     size = parse_size(args.size)
     if args.frames < 0:
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0 (run until closed) or more")
+    stats = None
     if args.stats is not None:
         from .files import check_file
 
-        args.stats = check_file(args.stats, "--stats", (".json",))
+        stats = check_file(args.stats, "--stats", (".json",))
     task = args.task or "1"
     if task not in TASKS:
         raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")
-    compare = None
+    integrator, compare = args.integrator, None
     if args.compare:
         names = [s.strip() for s in args.compare.split(",")]
         bad = [n for n in names if n not in INTEGRATORS]
@@ -62,12 +65,12 @@ def run(args):
             raise UsageError(
                 f"--compare: {args.compare[:80]!r} is not two methods A,B; allowed: {', '.join(INTEGRATORS)}"
             )
-        args.integrator, compare = names
-    from .cli import scene_config
+        integrator, compare = names
 
-    scene_config(args, default_task=task)  # bad settings fail here, before a window opens or the fallback says a word
+    # bad settings fail here, before a window opens or the fallback says a word
+    first = scene_config(args, default_task=task, integrator=integrator)
     if not has_display():
-        return headless_fallback(args)
+        return headless_fallback(args, first)
     from sim.presets import parse_sets
 
     from .draw import open_window
@@ -87,21 +90,24 @@ def run(args):
 
         runtime.init(settings.get("arch", "auto"), settings.get("precision", "f32"))
         solution = load(args.solution)
-    ctl = Controller(task, args.integrator, args.config, settings, compare, size, solution=solution)
+    ctl = Controller(task, integrator, args.config, settings, compare, size, solution=solution)
     ctl.paused = args.paused
-    return Window(window, ctl, size).loop(args.frames, args.stats)
+    return Window(window, ctl, size).loop(args.frames, stats)
 
 
-def headless_fallback(args):
+def headless_fallback(args, first):
+    """No display: the demo's task (or every task when none was named) rendered as GIFs, 180 frames at 30 fps."""
+    from sim.presets import HANDOUT
+
     from . import render
 
     print(
         f"biyon demo: no display (DISPLAY is not set): rendering the demo headless to {args.out}/ instead",
         file=sys.stderr,
     )
-    args.all, args.task = args.task is None, args.task
-    args.frames, args.fps, args.size, args.png = 180, 30.0, "640x480", False
-    return render.run(args)
+    tasks = [first.task] if args.task is not None else list(HANDOUT)
+    configs = [scene_config(args, task=t, integrator=first.integrator) for t in tasks]
+    return render.render(configs, args.out, 180, 30.0, (640, 480), False, args.solution)
 
 
 class Window:

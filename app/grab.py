@@ -54,7 +54,7 @@ class Grabber:
             return
         target = view.unproject(cursor, self.depth)
         for sc in scenes:
-            sc.x[self.index] = [float(c) for c in target]
+            sc.place(self.index, [float(c) for c in target])
 
     def release(self, scenes):
         if self.index is None:

@@ -12,7 +12,7 @@ import time
 
 from sim.settings import ConfigError
 
-from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
 from .files import Staged, check_file, check_folder
 
 MAX_GIF_FPS = 50
@@ -34,7 +34,9 @@ def add_parser(sub):
     p.add_argument("--fps", type=float, default=30.0, help="GIF frame rate, at most 50 (default 30)")
     p.add_argument("--size", default="640x480", help="image size WxH (default 640x480)")
     p.add_argument("--png", action="store_true", help="also write every GIF frame as PNG")
-    p.add_argument("--solution", metavar="FILE.py", help="render a student's exercise file (with --task)")
+    p.add_argument(
+        "--solution", metavar="FILE.py", type=input_path, help="render a student's exercise file (with --task)"
+    )
     p.add_argument("--out", default="out", metavar="DIR", help="output folder (default out/)")
     p.set_defaults(run=run)
 
@@ -118,8 +120,6 @@ def write_all(out, configs, results, png):
 def run(args):
     from sim.presets import HANDOUT
 
-    from .draw import open_window
-
     if args.frames < 0:
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..{MAX_FRAMES}")
     if args.frames > MAX_FRAMES:
@@ -135,11 +135,15 @@ def run(args):
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
     tasks = list(HANDOUT) if args.all else [args.task]
-    configs = []
-    for task in tasks:
-        args.task = task
-        configs.append(scene_config(args))
-    out = check_outputs(args.out, [c.task for c in configs], args.png)
+    configs = [scene_config(args, task=task) for task in tasks]
+    return render(configs, args.out, args.frames, args.fps, size, args.png, args.solution)
+
+
+def render(configs, out_dir, frames, fps, size, png=False, solution_path=None):
+    """Render each config's frames, then write its GIF (and PNGs) into out_dir, all or nothing."""
+    from .draw import open_window
+
+    out = check_outputs(out_dir, [c.task for c in configs], png)
     try:
         window = open_window("biyon render", size, show=False)
     except RuntimeError as exc:
@@ -147,27 +151,27 @@ def run(args):
 
     start = time.perf_counter()
     solution = None
-    if getattr(args, "solution", None):
+    if solution_path:
         from exercises.student import load
         from sim import runtime
 
         runtime.init(configs[0].arch, configs[0].precision)
-        solution = load(args.solution)
-    results = _render_all(configs, args, size, window, solution)
-    write_all(out, configs, results, args.png)
-    frames = sum(len(images) for images, _ in results)
+        solution = load(solution_path)
+    results = _render_all(configs, frames, fps, size, window, solution)
+    write_all(out, configs, results, png)
+    count = sum(len(images) for images, _ in results)
     names = ", ".join(f"task{c.task}.gif" for c in configs)
     print(
-        f"biyon render: {frames} frames of {len(configs)} task(s) in {time.perf_counter() - start:.1f} s "
-        f"-> {args.out}/ ({names})",
+        f"biyon render: {count} frames of {len(configs)} task(s) in {time.perf_counter() - start:.1f} s "
+        f"-> {out_dir}/ ({names})",
         file=sys.stderr,
     )
     return 0
 
 
-def _render_all(configs, args, size, window, solution=None):
+def _render_all(configs, frames, fps, size, window, solution=None):
     """Render every config before writing anything, so a divergence leaves nothing half done."""
-    total = len(configs) * (args.frames + 1)
+    total = len(configs) * (frames + 1)
     results = []
     if sys.stderr.isatty():
         from rich.progress import Progress
@@ -176,9 +180,7 @@ def _render_all(configs, args, size, window, solution=None):
             job = bar.add_task("rendering", total=total)
             for cfg in configs:
                 bar.update(job, description=f"task {cfg.task}")
-                results.append(
-                    render_task(cfg, args.frames, args.fps, size, window, lambda n: bar.advance(job, n), solution)
-                )
+                results.append(render_task(cfg, frames, fps, size, window, lambda n: bar.advance(job, n), solution))
     else:
-        results = [render_task(cfg, args.frames, args.fps, size, window, solution=solution) for cfg in configs]
+        results = [render_task(cfg, frames, fps, size, window, solution=solution) for cfg in configs]
     return results

@@ -4,7 +4,7 @@ import argparse
 
 import numpy as np
 
-from .cli import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
 from .files import atomic_path, check_file
 
 

@@ -6,6 +6,8 @@ judgement. tests/test_messages.py checks that both languages have every key and 
 
 import os
 
+from sim.methods import REGISTRY
+
 LANGS = ("en", "ja")
 
 M = {
@@ -392,28 +394,9 @@ M = {
         "semi-implicit Euler: v = v1 + a·dt, then p = p1 + v·dt with the new v (the handout's code)",
         "半陰的オイラー法：v = v1 + a·dt、次に新しい v で p = p1 + v·dt（資料のコード）",
     ),
-    "method.explicit-euler": (
-        "that is forward (explicit) Euler: p uses v(t), not the new v; the handout's code uses the new v "
-        "(semi-implicit Euler), which is stable here while forward Euler is not. Accepted.",
-        "それは前進（陽的）オイラー法です：p に新しい v ではなく v(t) を使っています。資料のコードは新しい v を使う"
-        "半陰的オイラー法で、ここでは安定ですが前進オイラー法は安定ではありません。可。",
-    ),
     "method.heun-seed": (
         "the handout's modified Euler (Heun) with a evaluated once, at t",
         "資料の修正オイラー法（ホイン法）、a は時刻 t で1回だけ評価",
-    ),
-    "method.heun": (
-        "that is the true two-stage Heun (a second force evaluation at the predicted state): second order, more "
-        "accurate than the handout's form. Accepted.",
-        "それは本来の2段のホイン法です（予測した状態で力をもう一度評価）：2次精度で、資料の形より正確です。可。",
-    ),
-    "method.midpoint": (
-        "that is the true two-stage midpoint method: second order, more accurate than the handout's form. Accepted.",
-        "それは本来の2段の中点法（改良オイラー法）です：2次精度で、資料の形より正確です。可。",
-    ),
-    "method.rk4": (
-        "that is fourth-order Runge–Kutta: far more accurate than asked. Accepted.",
-        "それは4次のルンゲ＝クッタ法です：求められたよりずっと正確です。可。",
     ),
     # ---- fixed points, trajectories, l = 0 ----------------------------------------------------------------
     "fixed.ok": ("fixed points stay, velocity 0", "固定点は動かず、速度は0"),
@@ -579,6 +562,7 @@ M = {
     "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),
     "sandbox.none": ("unsandboxed", "サンドボックスなし"),
 }
+M.update({f"method.{m.name}": m.note for m in REGISTRY if m.note})  # the integrator registry's notes
 
 
 def say(key, lang="en", **params):

@@ -4,6 +4,7 @@ as written. Each item judges its own term, so one mistake fails the items it bel
 
 import numpy as np
 
+from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
 from . import terms
@@ -12,9 +13,9 @@ from .measure import drift_tau, fit
 from .update import identify_method, update_numbers
 
 TRAJECTORY = 1e-6  # a whole trajectory agrees with the answer key (relative)
-ACCEPTED = {  # method -> note key; anything else fails the update item
-    "default": {"semi-implicit-euler", "explicit-euler", "heun-seed", "heun", "midpoint", "rk4"},
-    7: {"heun-seed", "heun", "midpoint", "rk4"},
+ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it
+    "default": {m.name for m in REGISTRY if m.explicit},
+    7: {m.name for m in REGISTRY if m.explicit and m.task7},
 }
 
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sim.methods import REGISTRY
 from sim.settings import STAR
 
 from .handout import H, fmt, fmt_dt, variants_for
@@ -28,7 +29,7 @@ class Check:
     note: bool = False  # a pass that says something worth reading (an accepted alternative)
 
 
-NOTES = {"method.explicit-euler", "method.heun", "method.midpoint", "method.rk4", "damper.axial_ok"}
+NOTES = {f"method.{m.name}" for m in REGISTRY if m.note} | {"damper.axial_ok"}
 
 
 @dataclass

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 
+from sim import methods as registry
 from sim.reference import step
 
 from .handout import fmt, fmt_dt
@@ -14,7 +15,8 @@ from .measure import one_stage
 
 ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
 MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)
-MULTI = ("heun", "midpoint", "rk4")
+# the multi-stage methods, tried with the student's forces
+MULTI = tuple(m.name for m in registry.REGISTRY if m.explicit and m.kind != registry.ONE_STAGE)
 
 
 def _written_pair(ctx):

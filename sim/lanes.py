@@ -8,10 +8,11 @@ vectoriser turns into AVX instructions (see `biyon bench`). Two halo blocks at e
 neighbouring segments' columns (copies, a lane over), and two pad rows above and below keep row neighbours
 inside the field; out-of-range neighbours are masked.
 
-The physics is Scene._pingpong's, component by component: the same spring (forces.spring_lanes), damper,
-gravity, drag, sphere contact and one_stage update. The scene's x, v stay the state of record: pack() copies
-them in before a frame's substeps, unpack() out after. Two copies of the lane state are ping-ponged, and each
-block (halo copies included) has one writer, so no iteration reads what another writes.
+The physics is the per-knot step's, component by component, from the same functions: forces.spring (spring and
+damper), Model.accel_of (gravity, drag), integrators.one_stage and forces.sphere_contact. The scene's state stays
+the state of record: pack() copies it in before a frame's substeps, unpack() out after. Two copies of the lane
+state are ping-ponged, and each block (halo copies included) has one writer, so no iteration reads what another
+writes.
 """
 
 import taichi as ti
@@ -30,12 +31,12 @@ def fits(ni, nj):
 
 @ti.data_oriented
 class Lanes:
-    def __init__(self, scene, fs):
-        self.sc = scene
-        self.ni, self.nj = scene.ni, scene.nj
+    def __init__(self, method, model, state, fs):
+        self.method, self.md, self.st = method, model, state
+        self.ni, self.nj = model.ni, model.nj
         self.seg = -(-self.nj // LANES)  # S: columns per segment = data blocks per row
         shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
-        real = scene.x.dtype
+        real = state.x.dtype
 
         def coords():
             return [fs.vector(LANES, real, shape) for _ in range(3)]
@@ -76,17 +77,17 @@ class Lanes:
         for r, b in ti.ndrange(self.ni, self.seg):
             pin = ti.Vector([1] * LANES)
             there = ti.Vector([0] * LANES)
-            x = [ti.Vector.zero(self.sc.x.dtype, LANES) for _ in ti.static(range(3))]
-            v = [ti.Vector.zero(self.sc.x.dtype, LANES) for _ in ti.static(range(3))]
+            x = [ti.Vector.zero(self.st.x.dtype, LANES) for _ in ti.static(range(3))]
+            v = [ti.Vector.zero(self.st.x.dtype, LANES) for _ in ti.static(range(3))]
             for l in ti.static(range(LANES)):
                 q = l * self.seg + b
                 if q < self.nj:
                     i = r * self.nj + q
-                    pin[l] = self.sc.pin[i]
+                    pin[l] = self.md.pin[i]
                     there[l] = 1
                     for c in ti.static(range(3)):
-                        x[c][l] = self.sc.x[i][c]
-                        v[c][l] = self.sc.v[i][c]
+                        x[c][l] = self.st.x[i][c]
+                        v[c][l] = self.st.v[i][c]
             self.P[r + HALO, b + HALO] = pin
             self._store(self.X[0] + self.V[0], r + HALO, b, x + v, 1)
             self._store([self.E], r + HALO, b, [there], 0)
@@ -100,8 +101,8 @@ class Lanes:
                 if q < self.nj:
                     i = r * self.nj + q
                     for c in ti.static(range(3)):
-                        self.sc.x[i][c] = self.X[s][c][r + HALO, b + HALO][l]
-                        self.sc.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
+                        self.st.x[i][c] = self.X[s][c][r + HALO, b + HALO][l]
+                        self.st.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
 
     def substeps(self, count, h, serial=False):
         """count substeps of h from the scene's state back into it: one parallel launch per substep, or
@@ -136,32 +137,25 @@ class Lanes:
     def _block(self, s: ti.template(), r, b, h):
         """Advance the L knots of block b of row r from copy s into the other."""
         X, V, DX, DV = ti.static(self.X[s], self.V[s], self.X[1 - s], self.V[1 - s])
-        k, c, m, g = self.sc.k[None], self.sc.c[None], self.sc.m[None], self.sc.g[0]
-        drag, ball = self.sc.drag[None], self.sc.ball[0]
+        md = self.md
         R, B = r + HALO, b + HALO
         x = [X[a][R, B] for a in ti.static(range(3))]
         v = [V[a][R, B] for a in ti.static(range(3))]
         f = [x[0] * 0, x[0] * 0, x[0] * 0]
-        for o in ti.static(self.sc.stencil):  # the order of Scene._spring_sum, so sums round alike
+        for o in ti.static(md.stencil):  # the order of Model.spring_sum, so sums round alike
             ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
             d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
             w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-            fs = forces.spring_lanes(d, w, ok, k, o[2], c, self.sc.damped, self.sc.axial)
+            fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
             for a in ti.static(range(3)):
                 f[a] += fs[a]
         free = self.P[R, B] == 0
-        acc = [f[a] / m for a in ti.static(range(3))]
-        if ti.static(self.sc.gravity):
-            for a in ti.static(range(3)):
-                acc[a] += g[a]
-        if ti.static(self.sc.dragged):
-            for a in ti.static(range(3)):
-                acc[a] -= drag * v[a]
+        acc = md.accel_of(f, v)
         xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
         for a in ti.static(range(3)):
-            xn[a], vn[a] = one_stage(self.sc.method, x[a], v[a], acc[a], h)
-        if ti.static(self.sc.contact):
-            xc, vc = forces.sphere_contact_lanes(xn, vn, ball, self.sc.friction)
+            xn[a], vn[a] = one_stage(self.method, x[a], v[a], acc[a], h)
+        if ti.static(md.contact):
+            xc, vc = forces.sphere_contact(xn, vn, md.ball[0], md.friction)
             for a in ti.static(range(3)):
                 xn[a], vn[a] = xc[a], vc[a]
         still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity

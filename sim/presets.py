@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import sys
 
-from .settings import Config, ConfigError
+from .config import Config
+from .settings import ConfigError
 
 if sys.version_info >= (3, 11):
     import tomllib

@@ -9,17 +9,29 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import methods
 
-def _rk(x, v, accel, h, offsets, weights):
-    """Explicit Runge-Kutta whose stage i+1 starts from stage i's slope (offsets[i]: its fraction of h)."""
-    dx, dv = np.zeros_like(x), np.zeros_like(v)
-    sx, sv = v, accel(x, v)  # stage 0's slope
-    for i, w in enumerate(weights):
-        dx, dv = dx + w * sx, dv + w * sv
-        if i < len(offsets):
-            xs, vs = x + offsets[i] * h * sx, v + offsets[i] * h * sv
-            sx, sv = vs, accel(xs, vs)
+
+def _rk(x, v, accel, h, method):
+    """Explicit Runge-Kutta from the method's Butcher tableau: stage i starts from x + h·Σ_j a[i][j]·k_j."""
+    kx, kv = [v], [accel(x, v)]  # stage slopes of x and v
+    for row in method.a:
+        xs = x + h * sum(c * k for c, k in zip(row, kx, strict=False) if c)
+        vs = v + h * sum(c * k for c, k in zip(row, kv, strict=False) if c)
+        kx.append(vs)
+        kv.append(accel(xs, vs))
+    dx = sum(w * k for w, k in zip(method.b, kx, strict=True) if w)
+    dv = sum(w * k for w, k in zip(method.b, kv, strict=True) if w)
     return x + h * dx, v + h * dv
+
+
+def verlet(x, v, a, accel, h):
+    """Velocity Verlet from (x, v) and a, the acceleration the previous step left: (x, v, a) at t + h.
+    a(t + h) is evaluated at the new position and the predicted velocity v + h·a (the same as v(t + h) when
+    nothing depends on velocity, where this is exact Störmer–Verlet), and is reused by the next step."""
+    xn = x + h * v + 0.5 * h * h * a
+    an = accel(xn, v + h * a)
+    return xn, v + 0.5 * h * (a + an), an
 
 
 def jacobians(accel, x, v):
@@ -52,29 +64,55 @@ def _backward_euler(x, v, accel, h):
 
 
 def step(method, x, v, accel, h, pinned=None):
-    if method == "explicit-euler":
-        a = accel(x, v)
-        xn, vn = x + h * v, v + h * a
-    elif method == "semi-implicit-euler":
-        vn = v + h * accel(x, v)
-        xn = x + h * vn
-    elif method == "heun-seed":  # the handout's task 7: a evaluated once, at t
-        vn = v + h * accel(x, v)
-        xn = x + 0.5 * h * (v + vn)
-    elif method == "heun":
-        xn, vn = _rk(x, v, accel, h, (1.0,), (0.5, 0.5))
-    elif method == "midpoint":
-        xn, vn = _rk(x, v, accel, h, (0.5,), (0.0, 1.0))
-    elif method == "rk4":
-        xn, vn = _rk(x, v, accel, h, (0.5, 0.5, 1.0), (1 / 6, 1 / 3, 1 / 3, 1 / 6))
-    elif method == "backward-euler":
-        xn, vn = _backward_euler(x, v, accel, h)
+    """One step of `method` (a name in methods.py) from (x, v). verlet starts afresh, with a = accel(x, v): the
+    first step of a run (`steps` carries a from step to step, as the Taichi scene does)."""
+    return steps(method, x, v, accel, h, 1, pinned)
+
+
+def steps(method, x, v, accel, h, count, pinned=None):
+    """count steps of `method` from (x, v); pinned knots keep their position and get zero velocity."""
+    m = methods.get(method)
+    a = accel(x, v) if m.kind == methods.VERLET else None
+    for _ in range(count):
+        if m.kind == methods.ONE_STAGE:
+            a = accel(x, v)
+            vn = v + h * a
+            if m.beta == 1.0:  # the same operations as the Taichi kernels (integrators.one_stage)
+                xn = x + h * vn
+            elif m.beta == 0.0:
+                xn = x + h * v
+            else:
+                xn = x + h * ((1.0 - m.beta) * v + m.beta * vn)
+        elif m.kind == methods.RK:
+            xn, vn = _rk(x, v, accel, h, m)
+        elif m.kind == methods.VERLET:
+            xn, vn, a = verlet(x, v, a, accel, h)
+        else:
+            xn, vn = _backward_euler(x, v, accel, h)
+        if pinned is not None and np.any(pinned):
+            xn, vn = np.array(xn), np.array(vn)
+            xn[pinned], vn[pinned] = x[pinned], 0.0
+        x, v = xn, vn
+    return x, v
+
+
+def one_step_matrix(method, jx, jv, h):
+    """The matrix by which one step of `method` maps the state it carries on the linear system a = jx·x + jv·v:
+    (x, v), or (x, v, a) for verlet (whose a is carried from step to step). From the method's own step, so that
+    the stability theory cannot disagree with the code."""
+    n = len(jx)
+    parts = 3 if methods.get(method).kind == methods.VERLET else 2
+    basis = np.eye(parts * n)  # one row per basis state: the rows of x, v (and a)
+    x, v = basis[:, :n], basis[:, n : 2 * n]
+
+    def accel(xx, vv):
+        return xx @ jx.T + vv @ jv.T
+
+    if parts == 3:
+        out = verlet(x, v, basis[:, 2 * n :], accel, h)
     else:
-        raise ValueError(f"unknown integrator {method!r}")
-    if pinned is not None and np.any(pinned):
-        xn, vn = np.array(xn), np.array(vn)
-        xn[pinned], vn[pinned] = x[pinned], 0.0
-    return xn, vn
+        out = steps(method, x, v, accel, h, 1)
+    return np.hstack(out).T
 
 
 class SpringModel:
@@ -120,3 +158,6 @@ class SpringModel:
 
     def step(self, method, x, v, h, pinned=None):
         return step(method, x, v, lambda xx, vv: self.accel(xx, vv, pinned), h, pinned)
+
+    def steps(self, method, x, v, h, count, pinned=None):
+        return steps(method, x, v, lambda xx, vv: self.accel(xx, vv, pinned), h, count, pinned)

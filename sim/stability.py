@@ -14,12 +14,8 @@ NEVER = 0.0  # a method that is unstable for every h > 0 on this mode
 
 
 def amplification(method, s, zeta):
-    """The 2×2 matrix that one step of h·ω = s maps (x, v/ω) by, for x'' = -x - 2ζx' (ω = 1)."""
-    cols = []
-    for x0, v0 in ((1.0, 0.0), (0.0, 1.0)):
-        x, v = reference.step(method, np.array([x0]), np.array([v0]), lambda x, v: -x - 2 * zeta * v, s)
-        cols.append((x[0], v[0]))
-    return np.array(cols).T
+    """The matrix that one step of h·ω = s maps (x, v/ω) by (and a, for verlet), for x'' = -x - 2ζx' (ω = 1)."""
+    return reference.one_step_matrix(method, np.array([[-1.0]]), np.array([[-2.0 * zeta]]), s)
 
 
 def radius(method, s, zeta):

@@ -271,6 +271,59 @@ def update(position, velocity, fixed):
     velocity.from_numpy(v)
 """
 
+NUMPY_TASK7_HEAD = (
+    NUMPY_TASK6.split("def update")[0]
+    + """
+
+def accel(x, v):
+    d = x[1:] - x[:-1]
+    l = np.linalg.norm(d, axis=1, keepdims=True)
+    e = np.divide(d, l, out=np.zeros_like(d), where=l > 0)
+    f = -k * (l - l0) * e - c * (v[1:] - v[:-1])
+    total = np.zeros_like(x)
+    total[1:] += f
+    total[:-1] -= f
+    return total / m + np.array(g)
+
+
+def update(position, velocity, fixed):
+    x, v, free = position.to_numpy(), velocity.to_numpy(), fixed.to_numpy() == 0
+"""
+)
+NUMPY_TASK7_TAIL = """    x[free], v[free] = xn[free], vn[free]
+    position.from_numpy(x)
+    velocity.from_numpy(v)
+"""
+VERLET_7 = (
+    NUMPY_TASK7_HEAD
+    + """    a = accel(x, v) * free[:, None]  # velocity Verlet, the handout's Verlet ("famous for Mario's jump")
+    xn = x + v * dt + a * dt * dt / 2
+    a1 = accel(np.where(free[:, None], xn, x), v + a * dt)
+    vn = v + (a + a1) * dt / 2
+"""
+    + NUMPY_TASK7_TAIL
+)
+GILL_7 = (
+    NUMPY_TASK7_HEAD
+    + """    r = np.sqrt(2.0)  # Runge-Kutta-Gill, in Gill's own low-storage form
+    y = np.concatenate([x, v])
+    q = np.zeros_like(y)
+    mask = np.concatenate([free, free])[:, None]
+
+    def slope(y):
+        n = len(x)
+        return np.where(mask, np.concatenate([y[n:], accel(y[:n], y[n:])]), 0.0)
+
+    for ca, cb, cc in ((0.5, 2.0, 0.5), (1 - 1 / r, 1.0, 1 - 1 / r), (1 + 1 / r, 1.0, 1 + 1 / r)):
+        kk = dt * slope(y)
+        step = ca * (kk - cb * q)
+        y, q = y + step, q + 3 * step - cc * kk
+    y = y + (dt * slope(y) - 2 * q) / 6
+    xn, vn = y[: len(x)], y[len(x) :]
+"""
+    + NUMPY_TASK7_TAIL
+)
+
 IMPROVED_EULER_7 = (
     7,
     """            v0 = velocity[i]  # v(t), kept for the average
@@ -288,6 +341,8 @@ def alternatives():
     out = [("task6 numpy update()", 6, NUMPY_TASK6)]
     task, old, new = IMPROVED_EULER_7
     out.append(("task7 improved Euler", task, _sub(solution(task), old, new)))
+    out.append(("task7 velocity Verlet", 7, VERLET_7))
+    out.append(("task7 Runge-Kutta-Gill", 7, GILL_7))
     out.append(("task4 equivalent algebra", 4, _sub(solution(4), "return -k * (l - l0) * e", "return k * (l0 - l) * d / l if l > 0 else d * 0")))  # fmt: skip
     out.append(("task6 forward Euler", 6, _sub(solution(6), "            velocity[i] += acc[i] * dt\n            position[i] += velocity[i] * dt", "            position[i] += velocity[i] * dt\n            velocity[i] += acc[i] * dt")))  # fmt: skip
     out.append(("task8 axial dashpot", 8, _sub(solution(8), "- c * (v1 - v0)", "- c * (v1 - v0).dot(e) * e")))

@@ -70,3 +70,38 @@ def test_single_spring_theory_is_the_spec_formulas(stab):
     for r in stab:
         if r["scene"] == "spring" and r["method"] in want and float(r["k"]) == 300 and float(r["c"]) == 5:
             assert float(r["theory_dt"]) * omega == pytest.approx(want[r["method"]], rel=2e-3)
+
+
+@pytest.fixture(scope="module")
+def drift(tmp_path_factory):
+    out = tmp_path_factory.mktemp("en")
+    r = biyon("chart", "energy", "--quick", "--out", str(out), timeout=900)
+    assert r.returncode == 0, r.stderr
+    assert (out / "energy.png").stat().st_size > 10_000
+    return rows(out / "energy.csv")
+
+
+def _halves(drift, scene, method, substeps):
+    """(diverged, max |error| over the first half of the run, over the second half)."""
+    pts = [r for r in drift if (r["scene"], r["method"], r["substeps"]) == (scene, method, str(substeps))]
+    assert pts, (scene, method, substeps)
+    if pts[-1]["status"] == "diverged":
+        return True, math.nan, math.nan
+    errs = [abs(float(r["rel_error"])) for r in pts]
+    half = len(errs) // 2
+    return False, max(errs[:half]), max(errs[half:])
+
+
+@pytest.mark.parametrize("scene", ["chain", "net"])
+@pytest.mark.parametrize("substeps", [1, 4])
+def test_energy_of_symplectic_methods_stays_bounded(drift, scene, substeps):
+    """Undamped, at the handout's dt and at 4 substeps: semi-implicit Euler and verlet keep their energy error
+    bounded; forward Euler and the handout's Heun gain energy until they blow up; backward Euler loses it."""
+    for method in ("semi-implicit-euler", "verlet"):
+        gone, first, second = _halves(drift, scene, method, substeps)
+        assert not gone and second <= 2.0 * first, (method, first, second)
+    for method in ("explicit-euler", "heun-seed"):
+        gone, first, second = _halves(drift, scene, method, substeps)
+        assert gone or second > 10 * first, (method, first, second)
+    last = [r for r in drift if (r["scene"], r["method"], r["substeps"]) == (scene, "backward-euler", str(substeps))]
+    assert float(last[-1]["rel_error"]) < -0.1

@@ -70,6 +70,26 @@ def formula_step(method, x, v, acc, h):
         k3x, k3v = v + h / 2 * k2v, acc(x + h / 2 * k2x, v + h / 2 * k2v)
         k4x, k4v = v + h * k3v, acc(x + h * k3x, v + h * k3v)
         return x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+    if method == "rk-gill":  # Gill (1951) in his low-storage form: q carries the stages' correction
+        r = math.sqrt(2.0)
+        y, q = np.concatenate([x, v]), 0.0
+
+        def f(yy):
+            n = len(x)
+            return np.concatenate([yy[n:], acc(yy[:n], yy[n:])])
+
+        for coef_a, coef_b, coef_c in ((0.5, 2.0, 0.5), (1 - 1 / r, 1.0, 1 - 1 / r), (1 + 1 / r, 1.0, 1 + 1 / r)):
+            k = h * f(y)
+            step = coef_a * (k - coef_b * q)
+            y = y + step
+            q = q + 3 * step - coef_c * k
+        k = h * f(y)
+        y = y + (k - 2 * q) / 6
+        return y[: len(x)], y[len(x) :]
+    if method == "verlet":  # the first step of a run: a(t) is evaluated afresh
+        a0 = acc(x, v)
+        xn = x + h * v + h * h / 2 * a0
+        return xn, v + h / 2 * (a0 + acc(xn, v + h * a0))
     raise AssertionError(method)
 
 
@@ -182,7 +202,18 @@ def test_semi_implicit_limit_in_practice(hw, stable):
     assert (worst < 20.0) == stable, worst
 
 
-@pytest.mark.parametrize("task,method", [(6, "semi-implicit-euler"), (8, "rk4"), (8, "heun"), (7, "heun-seed")])
+@pytest.mark.parametrize(
+    "task,method",
+    [
+        (6, "semi-implicit-euler"),
+        (8, "rk4"),
+        (8, "heun"),
+        (7, "heun-seed"),
+        (8, "verlet"),
+        (8, "rk-gill"),
+        (6, "verlet"),
+    ],
+)
 def test_numpy_reference_equals_the_kernels(task, method):
     """The NumPy SpringModel (the checker's answer key) and the Taichi scene agree."""
     from sim.reference import SpringModel
@@ -195,11 +226,46 @@ def test_numpy_reference_equals_the_kernels(task, method):
     v[pinned] = 0
     sc.set_state(x, v)
     model = SpringModel.of(sc.cfg)
-    for _ in range(5):
-        x, v = model.step(method, x, v, sc.h, pinned)
+    x, v = model.steps(method, x, v, sc.h, 5, pinned)  # verlet carries its a from step to step, as the scene does
     sc.advance(5)
     np.testing.assert_allclose(sc.state()[0], x, atol=1e-9)
     np.testing.assert_allclose(sc.state()[1], v, atol=1e-7)
+
+
+@pytest.mark.parametrize("c", [0.0, 5.0])
+def test_verlet_reuses_the_last_acceleration(c):
+    """One force evaluation a step: a(t + h) from the step before, taken at the predicted velocity. Undamped, that is
+    exact Störmer–Verlet (no velocity in a: the same as evaluating afresh); damped, it differs from a fresh start."""
+    from sim.reference import SpringModel
+
+    sc = scene(6, integrator="verlet", c=c)
+    x, v = sc.state()
+    x = x + RNG.normal(0, 3, x.shape)
+    pinned = sc.pinned()
+    sc.set_state(x, v)
+    sc.advance(6)
+    model = SpringModel.of(sc.cfg)
+    carried = model.steps("verlet", x, v, sc.h, 6, pinned)
+    fresh = x, v
+    for _ in range(6):
+        fresh = model.step("verlet", *fresh, sc.h, pinned)
+    np.testing.assert_allclose(sc.state()[1], carried[1], atol=1e-8)
+    gap = np.abs(carried[1] - fresh[1]).max()
+    assert (gap < 1e-9) if c == 0 else (gap > 1e-4), gap
+    sc.set_state(x, v)  # the host changed the state: the next step starts afresh
+    sc.advance(1)
+    np.testing.assert_allclose(sc.state()[1], model.step("verlet", x, v, sc.h, pinned)[1], atol=1e-8)
+
+
+def test_registry_stability_functions():
+    """R(z) from each tableau: rk-gill has rk4's polynomial (so its limits), verlet Störmer–Verlet's h·ω < 2."""
+    from sim import methods
+
+    assert methods.get("rk-gill").polynomial() == pytest.approx(methods.get("rk4").polynomial(), abs=1e-15)
+    assert methods.get("heun").polynomial() == pytest.approx((1, 1, 0.5))
+    assert st.limit("verlet", 0.0) == pytest.approx(2.0, rel=1e-6)
+    assert st.limit("rk-gill", 0.0) == pytest.approx(2 * math.sqrt(2), rel=1e-6)
+    assert 0 < st.limit("verlet", 0.1) < 2.0
 
 
 @pytest.mark.parametrize("damper", ["relative", "axial"])

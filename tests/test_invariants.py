@@ -61,7 +61,7 @@ def test_scene_compiles_only_what_it_models():
     sc = scene(6)
     assert sc.gravity and sc.damped and not sc.net
     net = scene(8, springs="structural")
-    assert {abs(o[0]) + abs(o[1]) for o in net.stencil} == {1}
+    assert {abs(o[0]) + abs(o[1]) for o in net.model.stencil} == {1}
 
 
 def test_energy_decreases_with_damper_and_is_conserved_by_rk4_without():

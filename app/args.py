@@ -1,0 +1,81 @@
+"""What every subcommand shares: exit codes, the one-line parser, the scene flags and how they become a Config.
+The subcommands import this, and app/cli.py imports them: no import circle."""
+
+import argparse
+import os
+import sys
+
+from sim.config import help_table
+from sim.methods import REGISTRY
+from sim.settings import INTEGRATORS, ConfigError
+
+EXIT_BAD_INPUT = 2
+EXIT_DIVERGED = 3
+EXIT_INTERRUPTED = 130  # Ctrl-C; a kill (SIGTERM) exits 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, turned into an exception so that temporary files are cleaned up on the way out."""
+
+
+def on_sigterm(signum, frame):
+    raise Terminated()
+
+
+class UsageError(ConfigError):
+    """Bad command-line input outside the scene settings."""
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line instead of argparse's usage block
+        print(f"{self.prog}: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+
+
+SETTINGS_EPILOG = (
+    "settings (--set key=value; a TOML --config file takes the same keys; CLI beats file beats task preset):\n"
+    + help_table()
+    + "\n\nintegrators:\n"
+    + "\n".join(f"  {m.name:<20}{m.description}" for m in REGISTRY)
+)
+
+
+def add_scene_args(p, task_required=True):
+    p.add_argument("--task", help="handout task 1..8 (the preset whose constants every setting overrides)")
+    p.add_argument("--integrator", choices=INTEGRATORS, help="time-stepping method")
+    p.add_argument("--dt", help="time per frame, s (default 1/60)")
+    p.add_argument("--substeps", help="steps per frame: a whole number or auto")
+    p.add_argument("--precision", choices=("f32", "f64"), help="field precision (default f32)")
+    p.add_argument("--arch", choices=("auto", "cpu", "cuda", "vulkan"), help="Taichi backend (default auto)")
+    p.add_argument("--config", metavar="FILE", type=input_path, help="TOML file of settings")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="any setting, repeatable")
+
+
+def input_path(text):
+    """An input file's path made absolute when parsed: a window later moves the process to a folder of its own
+    (imgui.ini), and inputs are read again after that."""
+    return os.path.abspath(text) if text else text
+
+
+def scene_config(args, default_task=None, task=None, integrator=None):
+    """The scene flags of `args` (never changed) as a Config; task and integrator, when given, stand for theirs."""
+    flags = {flag: getattr(args, flag, None) for flag in ("integrator", "dt", "substeps", "precision", "arch")}
+    if integrator is not None:
+        flags["integrator"] = integrator
+    return make_config(task or args.task, args.config, args.set, flags, default_task)
+
+
+def make_config(task, config, sets, flags, default_task=None):
+    """Preset, then the config file, then the key=value sets, then the dedicated flags (None: not given)."""
+    from sim.presets import build, parse_sets, read_toml
+
+    settings = parse_sets(sets)
+    settings.update({k: v for k, v in flags.items() if v is not None})
+    given = task
+    if task is None and config:
+        task = read_toml(config).get("task")
+    if task is None:
+        task = default_task
+    if task is None:
+        raise UsageError("--task is required (1..8) unless the --config file names one")
+    return build(str(task), file=config, settings=settings, task_wins=given is not None)

@@ -1,0 +1,198 @@
+"""The stability study behind `biyon chart stability`: the largest stable step of each method, measured on the Taichi
+scenes by bisection and predicted by linear theory (the spectral radius of the method's one-step map on the
+linearised system). f64 on the CPU.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from . import build, reference, stability, topology
+from . import methods as registry
+from .study import _scene_for
+
+
+def stability_scene(name, k=300.0, c=5.0, seed=3):
+    """Equilibrium (no gravity, springs at rest length) plus a small random push that excites every mode."""
+    rng = np.random.default_rng(seed)
+    common = {"precision": "f64", "arch": "cpu", "g": "0,0" if name != "net" else "0,0,0", "k": k, "c": c}
+    if name == "spring":
+        cfg = build("3", settings={**common, "points": "0,0;0,30"})
+    elif name == "chain":
+        cfg = build("4", settings={**common, "points": ";".join(f"{30 * i},0" for i in range(6)), "c": c})
+    else:
+        cfg = build("8", settings=common)
+    x = topology.start_positions(cfg)
+    push = rng.normal(0, 1e-3 * (cfg.l0 if cfg.scene != "net" else cfg.spacing), x.shape)
+    if name == "spring":
+        push[:, 0] = 0.0
+    pinned = np.zeros(len(x), bool)
+    pinned[list(cfg.fixed_indices)] = True
+    kick = rng.normal(0, 1e-3, x.shape)  # velocities too: a mode of zero stiffness is only reached this way
+    if name == "spring":
+        kick[:, 0] = 0.0
+    free = (~pinned & (np.arange(len(x)) < cfg.active))[:, None]
+    return cfg, x, push * free, kick * free, pinned
+
+
+# ---- stability ----------------------------------------------------------------------------------------------
+
+STEPS, WINDOW, CHUNK = 2000, 40, 20  # a stability run, the windows whose energies are compared, steps per check
+GROWTH = 1000.0  # a blow-up: the energy past 1000× the start's (a stable numerical orbit's true energy stays far
+#                  below: semi-implicit Euler's reaches 1/(1 - (hω/2)²) of it, 1000× only within 0.05 % of its limit)
+
+
+def linearise(cfg, x_eq, pinned):
+    """(∂a/∂x, ∂a/∂v) of the free coordinates at the equilibrium, from the NumPy answer key."""
+    model = reference.SpringModel.of(cfg)
+    free = ~pinned & (np.arange(len(x_eq)) < cfg.active)
+
+    def accel(xf, vf):
+        x, v = x_eq.copy(), np.zeros_like(x_eq)
+        x[free], v[free] = xf, vf
+        return model.accel(x, v, pinned)[free]
+
+    return reference.jacobians(accel, x_eq[free], np.zeros_like(x_eq[free]))
+
+
+def spectral_radius(method, jx, jv, h, eig=None):
+    """Largest |eigenvalue| of one step's map: from R(h·μ) on the system's eigenvalues μ where the method is a
+    Runge–Kutta polynomial (its tableau), else from the matrix of its own step (reference.one_step_matrix)."""
+    m = registry.get(method)
+    if m.kind == registry.IMPLICIT:
+        return 0.0 if h > 0 else 1.0  # every mode decays (limit ∞)
+    poly = m.polynomial()
+    if poly is not None:
+        mu = eig if eig is not None else system_eigenvalues(jx, jv)
+        z = h * mu
+        r = np.zeros_like(z)
+        for p, coef in enumerate(poly):
+            r = r + coef * z**p
+        return float(np.abs(r).max())
+    return float(np.abs(np.linalg.eigvals(reference.one_step_matrix(method, jx, jv, h))).max())
+
+
+def system_eigenvalues(jx, jv):
+    n = len(jx)
+    return np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [jx, jv]]))
+
+
+def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3):
+    """Largest h with spectral radius ≤ 1, scanning up from `start` (a step known to be stable), then bisecting;
+    inf past `hi`."""
+    if method == "backward-euler":
+        return math.inf
+    eig = system_eigenvalues(jx, jv) if registry.get(method).polynomial() is not None else None
+    tol = 1e-9
+
+    def stable(h):
+        return spectral_radius(method, jx, jv, h, eig) <= 1 + tol
+
+    lo, h = 0.0, start
+    while h < hi and stable(h):
+        lo, h = h, h * 1.25
+    if h >= hi:
+        return math.inf
+    while h - lo > rel * h:
+        mid = 0.5 * (lo + h)
+        lo, h = (mid, h) if stable(mid) else (lo, mid)
+    return lo
+
+
+def cheap_guess(cfg):
+    """The largest step the cheap bound ω_max² ≤ 2·max(Σk)/m allows for this method (an underestimate)."""
+    w = stability.omega_max(cfg)
+    lim = stability.limit(cfg.integrator, round(stability.zeta_at(cfg, w), 6))
+    return lim / w if 0 < lim < math.inf else (1.0 if lim == math.inf else 0.01)
+
+
+def measured_stable(sc, x0, v0, steps=STEPS, window=WINDOW, chunk=CHUNK):
+    """Stable: finite, no spring past the stretch limit, the energy never above GROWTH × the start's (a blow-up
+    that later saturates into a whirl still counts), and the energy of the last window not above the first
+    window's (a slow growth near the limit counts too).
+
+    Between the windows the steps run `chunk` at a time in one launch each (a frame of many substeps)."""
+    h = sc.dt
+    sc.set_state(x0, v0)
+    sc.time = sc.frame = 0
+    e_start = sc.measure()[2]
+
+    def advance(n):
+        sc.dt, sc.substeps = h * n, n
+        sc.advance(1)
+        finite, stretch, e = sc.measure()
+        return e if finite and stretch <= sc.cfg.stretch_limit and e <= GROWTH * e_start else None
+
+    def window_max():
+        energies = [advance(1) for _ in range(window)]
+        return None if None in energies else max(energies)
+
+    try:
+        first = window_max()
+        if first is None:
+            return False
+        for _ in range((steps - 2 * window) // chunk):
+            if advance(chunk) is None:
+                return False
+        last = window_max()
+        return last is not None and last <= first
+    finally:
+        sc.dt, sc.substeps = h, 1
+
+
+def measured_limit(sc, x0, v0, guess, hi=1.0, rel=5e-3):
+    """Largest stable h: scan up from `guess` by 25 % steps to the first unstable one, then bisect."""
+
+    def stable(h):
+        sc.dt = h
+        return measured_stable(sc, x0, v0)
+
+    lo = min(guess, hi)
+    while not stable(lo):
+        lo /= 2
+        if lo < 1e-6:
+            return 0.0
+    up = lo * 1.25
+    while stable(up):
+        if up >= hi:
+            return math.inf
+        lo, up = up, min(up * 1.25, hi)
+    while up - lo > rel * lo:
+        mid = 0.5 * (lo + up)
+        lo, up = (mid, up) if stable(mid) else (lo, mid)
+    return lo
+
+
+def stability_rows(
+    scenes, methods=registry.NAMES, ks=(100, 300, 1000, 3000, 10000), cs=(1, 2.5, 5, 10, 20), progress=None
+):
+    """Rows: scene, method, k, c, measured largest stable dt, theory's, ratio."""
+    rows, cache = [], {}
+    sweeps = [(k, 5.0, "k") for k in ks] + [(300.0, c, "c") for c in cs]
+    for name in scenes:
+        for k, c, swept in sweeps:
+            cfg, x_eq, push, kick, pinned = stability_scene(name, k, c)
+            jx, jv = linearise(cfg, x_eq, pinned)
+            for method in methods:
+                run_cfg = dataclasses.replace(cfg, integrator=method, substeps=1, stretch_limit=1.5)
+                guess = cheap_guess(run_cfg)  # from the cheap bound on ω_max: no knowledge of the theory's answer
+                theory = theory_limit(method, jx, jv, start=0.8 * guess)
+                sc = _scene_for(cache, run_cfg)
+                measured = measured_limit(sc, x_eq + push, kick, guess)
+                rows.append(
+                    dict(
+                        scene=name,
+                        knots=cfg.knots,
+                        method=method,
+                        swept=swept,
+                        k=k,
+                        c=c,
+                        measured_dt=measured,
+                        theory_dt=theory,
+                        ratio=measured / theory if math.isfinite(theory) and theory > 0 else math.nan,
+                    )
+                )
+                if progress:
+                    progress()
+    return rows

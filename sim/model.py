@@ -1,0 +1,133 @@
+"""What a scene is, apart from where its knots are: the Model (topology, rest lengths, pins, compile-time switches and
+the run-time constants) and the State (x and v only), in the manner of warp.sim / Newton.
+
+`Model.accel(X, V, i)` is the one acceleration: every explicit stage, the large-net lanes (the same term functions
+over lane vectors), the implicit solver's right-hand side and the energy all build on the same term functions
+in forces.py. The sphere contact is not a force but a projection after each step (`Model.settle`), and pins
+are applied there too.
+"""
+
+import taichi as ti
+
+from . import forces, runtime, topology
+
+
+@ti.data_oriented
+class State:
+    """Positions and velocities: all that a step changes."""
+
+    def __init__(self, fs, dim, n):
+        real = runtime.real()
+        self.x = fs.vector(dim, real, n)  # position (world units)
+        self.v = fs.vector(dim, real, n)  # velocity (units/s)
+
+
+@ti.data_oriented
+class Model:
+    def __init__(self, cfg, fs):
+        real = runtime.real()
+        self.dim, self.n, self.active = cfg.dim, cfg.knots, cfg.active
+        self.net = cfg.scene == "net"
+        self.ni, self.nj = cfg.size if self.net else (1, self.n)
+        self.stencil = topology.full_stencil(cfg) if self.net else []  # (di, dj, rest) of every spring a knot has
+        self.half = topology.half_stencil(cfg) if self.net else []  # each spring once (energy)
+        # compile-time switches: a scene compiles only the terms it models
+        self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
+        self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)
+        self.friction = self.contact and cfg.friction > 0
+        # run-time constants: 0-D fields, so that sliders need no recompile
+        self.k = fs.scalar(real)  # stiffness
+        self.c = fs.scalar(real)  # damper coefficient
+        self.m = fs.scalar(real)  # knot mass
+        self.l0 = fs.scalar(real)  # polyline rest length
+        self.g = fs.vector(self.dim, real, 1)  # gravity (g[0])
+        self.drag = fs.scalar(real)  # air drag rate
+        self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
+        self.pin = fs.scalar(ti.i32, self.n)  # 1 fixed, 2 held by the mouse: either keeps the knot still
+
+    def set_params(self, cfg, k=None, c=None, m=None, g=None, l0=None):
+        self.k[None] = cfg.k if k is None else k
+        self.c[None] = cfg.c if c is None else c
+        self.m[None] = cfg.m if m is None else m
+        self.l0[None] = cfg.l0 if l0 is None else l0
+        self.g[0] = list(cfg.g if g is None else g)
+        self.drag[None] = cfg.drag
+        self.ball[0] = (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction]
+
+    # ---- the terms, per knot -----------------------------------------------------------------------------
+    @ti.func
+    def spring_sum(self, i, X: ti.template(), V: ti.template(), W: ti.template(), what: ti.template(), h=0.0):
+        """Σ over knot i's springs of one per-spring term (forces.FORCE, .STIFF, .MATVEC at step h), from its
+        neighbours j: d = X_i - X_j, dv = V_i - V_j, dw = W_i - W_j. The one place that knows a knot's springs."""
+        total = X[i] * 0
+        if ti.static(self.net):
+            r, q = i // self.nj, i % self.nj
+            for o in ti.static(self.stencil):
+                rr, qq = r + o[0], q + o[1]
+                if 0 <= rr < self.ni and 0 <= qq < self.nj:
+                    j = rr * self.nj + qq
+                    total += self._term(X[i] - X[j], V[i] - V[j], W[i] - W[j], o[2], what, h)
+        else:
+            rest = self.l0[None]
+            if i >= 1:
+                total += self._term(X[i] - X[i - 1], V[i] - V[i - 1], W[i] - W[i - 1], rest, what, h)
+            if i + 1 < self.active:
+                total += self._term(X[i] - X[i + 1], V[i] - V[i + 1], W[i] - W[i + 1], rest, what, h)
+        return total
+
+    @ti.func
+    def _term(self, d, dv, dw, rest, what: ti.template(), h):
+        k, c = self.k[None], self.c[None]
+        out = d * 0
+        if ti.static(what == forces.FORCE):
+            out = vec(forces.spring(parts(d), parts(dv), 1, k, rest, c, self.damped, self.axial))
+        elif ti.static(what == forces.STIFF):
+            out = forces.stiffness_times(d, rest, k, dw)
+        else:  # MATVEC: (h·c·C + h²·S)·dw, the implicit step's matrix without the mass
+            out = h * h * forces.stiffness_times(d, rest, k, dw)
+            if ti.static(self.damped):
+                out += h * forces.damping_times(d, c, dw, self.axial)
+        return out
+
+    @ti.func
+    def accel_of(self, f: ti.template(), v: ti.template()):
+        """The acceleration from the spring forces f and the velocity v (components: scalars or lane vectors):
+        f/m, gravity, air drag."""
+        acc = [f[a] / self.m[None] for a in ti.static(range(len(f)))]
+        for a in ti.static(range(len(f))):
+            if ti.static(self.gravity):
+                acc[a] += self.g[0][a]
+            if ti.static(self.dragged):
+                acc[a] -= self.drag[None] * v[a]
+        return acc
+
+    @ti.func
+    def accel(self, X: ti.template(), V: ti.template(), i):
+        """The acceleration of knot i at the state (X, V); zero for a pinned knot."""
+        a = X[i] * 0
+        if self.pin[i] == 0:
+            a = vec(self.accel_of(parts(self.spring_sum(i, X, V, X, forces.FORCE)), parts(V[i])))
+        return a
+
+    @ti.func
+    def settle(self, i, x0, xn, vn):
+        """After a step of knot i from x0 to (xn, vn): a pinned knot stays at x0 with zero velocity; a free one
+        inside the sphere goes back to its surface (and loses its inward velocity, with friction)."""
+        x, v = xn, vn
+        if self.pin[i] != 0:
+            x, v = x0, vn * 0
+        elif ti.static(self.contact):
+            xc, vc = forces.sphere_contact(parts(xn), parts(vn), self.ball[0], self.friction)
+            x, v = vec(xc), vec(vc)
+        return x, v
+
+
+@ti.func
+def parts(u):
+    """A vector's components as a list (the form the term functions take, shared with the lanes)."""
+    return [u[a] for a in ti.static(range(u.n))]
+
+
+@ti.func
+def vec(p: ti.template()):
+    return ti.Vector([p[a] for a in ti.static(range(len(p)))])
