@@ -225,12 +225,15 @@ def _draw_stability(rows, scenes):
 
 
 def _draw_energy(rows, scenes, seconds):
+    from sim.energy import SAMPLE
+
     substeps = sorted({r["substeps"] for r in rows})
     fig, axes = _figure(
         len(substeps),
         len(scenes),
-        f"Energy drift, undamped: (E(t) − E(0)) / (E(0) − E(rest)) over {seconds:g} s at the handout's dt = 1/60 s; "
-        "symplectic methods (semi-implicit Euler, verlet) stay bounded, the others drift; a curve that stops diverged",
+        f"Energy drift without dampers: |E(t) − E(0)| / (E(0) − E(rest)), the largest in each {SAMPLE:g} s, over "
+        f"{seconds:g} s\nthe symplectic semi-implicit Euler and verlet stay in a band, the others drift; "
+        "a curve that stops diverged",
     )
     for row, name in enumerate(scenes):
         for col, n in enumerate(substeps):
@@ -240,16 +243,16 @@ def _draw_energy(rows, scenes, seconds):
                 ok = [r for r in pts if r["status"] == "ok"]
                 gone = pts and pts[-1]["status"] == "diverged"
                 label = method + (f" (diverged at {pts[-1]['t']:.3g} s)" if gone else "")
-                ax.plot([r["t"] for r in ok], [r["rel_error"] for r in ok], color=COLOURS[method], label=label)
+                size = [max(abs(r["rel_error"]), 1e-12) for r in ok]
+                ax.plot([r["t"] for r in ok], size, color=COLOURS[method], label=label, linewidth=1)
                 if ok:
-                    ax.plot([ok[-1]["t"]], [ok[-1]["rel_error"]], marker=marker, color=COLOURS[method])
-            ax.set_yscale("symlog", linthresh=1e-4)
-            ax.axhline(0.0, color="black", linewidth=0.5)
+                    ax.plot([ok[-1]["t"]], [size[-1]], marker=marker, color=COLOURS[method])
+            ax.set_yscale("log")
             knots = "6-knot chain (task 6, c = 0)" if name == "chain" else "10×10 net (task 8, c = 0)"
             ax.set(
                 title=f"{knots}, {n} substep(s): h = 1/{60 * n} s",
                 xlabel="t (s)",
-                ylabel="relative energy error (symlog)",
+                ylabel="|relative energy error|",
             )
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=6)

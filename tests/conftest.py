@@ -17,6 +17,20 @@ runtime.init("cpu", "f64")
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry
 EXPECTED_ORDER = {m.name: m.order for m in REGISTRY}
 
+
+def tier(values, fast, spread=False):
+    """Parametrize over `values`; those not in `fast` run only in the whole suite (marked slow), so that the
+    everyday tier (-m "not slow") keeps one representative of each kind. spread: each value is a tuple of several
+    arguments."""
+    out = []
+    for v in values:
+        if v in fast:
+            out.append(v)
+        else:
+            out.append(pytest.param(*(v if spread else (v,)), marks=pytest.mark.slow))
+    return out
+
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 

@@ -4,11 +4,13 @@ import json
 import subprocess
 import sys
 
+import pytest
 from conftest import ROOT, biyon
 
 KEYS = {"impl", "scene", "n", "arch", "substeps_per_s", "knot_substeps_per_s", "compile_s", "peak_mem_mb"}
 
 
+@pytest.mark.slow
 def test_bench_writes_one_row_per_implementation(tmp_path):
     out = tmp_path / "bench.json"
     run = biyon("bench", "--scene", "net", "--sizes", "10", "--json", str(out))
@@ -38,6 +40,7 @@ def test_bad_input_gets_one_line_and_no_file(tmp_path):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_taichi_example_worker_runs_its_substep():
     """The example is imported from the installed taichi (its ti.init redirected to the CPU) and timed."""
     code = "from app.bench import worker; worker('taichi-example', 'drape', 128, 'cpu')"

@@ -6,6 +6,8 @@ import math
 import pytest
 from conftest import EXPECTED_ORDER, biyon
 
+pytestmark = pytest.mark.slow  # runs the quick charts: minutes
+
 TOLERANCE = {"spring": 0.02, "chain": 0.05, "net": 0.05}
 
 

@@ -5,7 +5,7 @@ import json
 import os
 
 import pytest
-from conftest import ROOT, biyon
+from conftest import ROOT, biyon, tier
 
 from exercises.checker import check
 
@@ -33,14 +33,14 @@ def failing(result):
     return [t for t in result["tests"] if t["status"] != "pass"]
 
 
-@pytest.mark.parametrize("task", range(1, 9))
+@pytest.mark.parametrize("task", tier(range(1, 9), {3, 8}))
 def test_reference_solution_passes(task):
     result = check(task, os.path.join(SOLUTIONS, f"task{task}.py"))
     assert result["status"] == "pass", failing(result)
     assert result["version"] == 3 and all(t["task_id"] == task for t in result["tests"])
 
 
-@pytest.mark.parametrize("task", [1, 4, 8])
+@pytest.mark.parametrize("task", tier([1, 4, 8], {4}))
 def test_untouched_template_is_not_done_yet(task):
     result = check(task, os.path.join(ROOT, "exercises", f"task{task}.py"))
     assert result["status"] == "fail" and "not done yet" in result["tests"][0]["message"]
@@ -151,7 +151,7 @@ MISTAKES = [
 ]
 
 
-@pytest.mark.parametrize("case", MISTAKES, ids=[m[0] for m in MISTAKES])
+@pytest.mark.parametrize("case", tier(MISTAKES, MISTAKES[:2]), ids=[m[0] for m in MISTAKES])
 def test_known_mistake_gets_its_hint(tmp_path, case):
     _, task, old, new, status, check_name, words = case
     result = check(task, write(tmp_path, mutate(task, old, new)))
@@ -195,6 +195,7 @@ def update(position: ti.template(), velocity: ti.template(), fixed: ti.template(
 """
 
 
+@pytest.mark.slow
 def test_true_two_stage_heun_is_accepted_with_a_note(tmp_path):
     text = solution(7)
     text = text[: text.index("@ti.kernel")] + TWO_STAGE_HEUN
@@ -213,7 +214,7 @@ BROKEN = [
 ]
 
 
-@pytest.mark.parametrize("case", BROKEN, ids=[b[0] for b in BROKEN])
+@pytest.mark.parametrize("case", tier(BROKEN, BROKEN[:1]), ids=[b[0] for b in BROKEN])
 def test_broken_files_are_one_error(tmp_path, case):
     _, text, status, words = case
     result = check(4, write(tmp_path, text), timeout=6)
@@ -236,6 +237,7 @@ KERNEL_HEAD = (
     ],
     ids=["kernel endless loop", "NaN", "wrong shape"],
 )
+@pytest.mark.slow
 def test_broken_kernels(tmp_path, body, status, words):
     result = check(4, write(tmp_path, KERNEL_HEAD + body), timeout=8)
     assert result["status"] == status, result
@@ -251,6 +253,7 @@ def test_exception_and_os_exit_in_update(tmp_path):
     assert result["status"] == "error" and "os._exit" in result["message"]
 
 
+@pytest.mark.slow
 def test_megabytes_of_output_are_cut(tmp_path):
     text = "print('x' * 5_000_000)\n" + solution(4)
     result = check(4, write(tmp_path, text))
@@ -268,6 +271,7 @@ def test_a_submission_cannot_write_the_results_or_borrow_the_answer_key(tmp_path
     assert data["status"] == "error" and "'sim'" in data["message"], data
 
 
+@pytest.mark.slow
 def test_cli_exit_codes_and_folder_summary(tmp_path):
     folder = tmp_path / "class"
     folder.mkdir()
@@ -285,6 +289,7 @@ def test_cli_exit_codes_and_folder_summary(tmp_path):
     assert bad.returncode == 2 and "allowed: 1..8" in bad.stderr
 
 
+@pytest.mark.slow
 def test_a_file_that_breaks_with_other_constants_is_told_so(tmp_path):
     text = solution(5).replace("acc = ti.Vector.field", "assert k == 300.0, 'k must be 300'\nacc = ti.Vector.field")
     result = check(5, write(tmp_path, text))

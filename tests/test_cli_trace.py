@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import biyon, scene
+from conftest import biyon, scene, tier
 
 
 def test_trace_writes_every_array(tmp_path):
@@ -21,6 +21,7 @@ def test_trace_writes_every_array(tmp_path):
     assert r.stdout.count("{") == 0  # nothing machine-readable goes to stdout
 
 
+@pytest.mark.slow
 def test_f32_agrees_with_f64(tmp_path):
     out = tmp_path / "f32.npz"
     r = biyon("trace", "--task", "6", "--frames", "60", "--out", str(out))
@@ -97,7 +98,7 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("args,message", BAD, ids=[" ".join(a) for a, _ in BAD])
+@pytest.mark.parametrize("args,message", tier(BAD, BAD[:3], spread=True), ids=[" ".join(a) for a, _ in BAD])
 def test_bad_input_one_line_exit_2_nothing_written(tmp_path, args, message):
     out = tmp_path / "bad.npz"
     import contextlib
@@ -127,7 +128,7 @@ def test_bad_toml_is_one_line(tmp_path):
     "args,method",
     [
         (["--task", "4", "--integrator", "explicit-euler"], "explicit-euler"),
-        (["--task", "8", "--set", "k=1e6"], "semi-implicit-euler"),
+        pytest.param(["--task", "8", "--set", "k=1e6"], "semi-implicit-euler", marks=pytest.mark.slow),
     ],
 )
 def test_divergence_exit_3_names_method_and_limit(tmp_path, args, method):

@@ -3,7 +3,7 @@ without it; the Taichi contact and the NumPy baseline's agree."""
 
 import numpy as np
 import pytest
-from conftest import scene
+from conftest import scene, tier
 
 from sim import build
 from sim.numpy_net import NumpyNet
@@ -33,7 +33,7 @@ def test_without_friction_the_drape_slides_off():
     assert centroid < -0.3 and near < 0.5, (near, centroid)
 
 
-@pytest.mark.parametrize("mu", [0.0, 0.5, 5.0])
+@pytest.mark.parametrize("mu", tier([0.0, 0.5, 5.0], {0.5}))
 def test_taichi_and_numpy_contact_agree(mu):
     settings = dict(size="9,9", spacing=1 / 9, height=0.2, k=3e4 * 9, c=1e4 / 9, friction=mu, substeps=1)
     sc = scene("drape", **settings)

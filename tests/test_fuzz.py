@@ -268,6 +268,7 @@ STAGE_AND_DIE = textwrap.dedent(
 )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("delay", [0.025, 0.04, 0.06, 0.09])
 def test_an_interrupt_during_the_renames_leaves_the_old_or_the_new_set(tmp_path, delay):
     out = tmp_path / "set"
@@ -284,6 +285,7 @@ def test_an_interrupt_during_the_renames_leaves_the_old_or_the_new_set(tmp_path,
     assert [p.name for p in tmp_path.iterdir() if p.name.endswith(".partial")] == []
 
 
+@pytest.mark.slow
 def test_interrupted_render_leaves_the_old_set(tmp_path):
     out = tmp_path / "media"
     env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
@@ -303,6 +305,7 @@ def test_interrupted_render_leaves_the_old_set(tmp_path):
     assert [p.name for p in tmp_path.iterdir() if "partial" in p.name] == []
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked(tmp_path, sig, code):
     folder = tmp_path / "class"

@@ -4,13 +4,14 @@ import math
 
 import numpy as np
 import pytest
-from conftest import EXPECTED_ORDER, scene
+from conftest import EXPECTED_ORDER, scene, tier
 
 from sim import INTEGRATORS
 from sim import stability as st
 
 RNG = np.random.default_rng(7)
 EXPLICIT = [m for m in INTEGRATORS if m != "backward-euler"]
+EVERYDAY = {"semi-implicit-euler", "heun", "verlet", "backward-euler"}  # the fast tier's methods
 
 
 def accel_by_loops(x, v, pairs, k, c, m, g, pinned, axial=False):
@@ -93,8 +94,8 @@ def formula_step(method, x, v, acc, h):
     raise AssertionError(method)
 
 
-@pytest.mark.parametrize("method", EXPLICIT)
-@pytest.mark.parametrize("damper", ["relative", "axial"])
+@pytest.mark.parametrize("method", tier(EXPLICIT, EVERYDAY))
+@pytest.mark.parametrize("damper", tier(["relative", "axial"], {"axial"}))
 def test_single_step_matches_formula_on_net(method, damper):
     h = 0.01
     sc = scene(8, integrator=method, dt=h, substeps=1, size="5x4", fixed="0,7", damper=damper, c=2.0, k=50)
@@ -118,7 +119,7 @@ def test_single_step_matches_formula_on_net(method, damper):
     np.testing.assert_allclose(got_v, want_v, rtol=0, atol=1e-10)
 
 
-@pytest.mark.parametrize("method", EXPLICIT)
+@pytest.mark.parametrize("method", tier(EXPLICIT, EVERYDAY))
 def test_single_step_matches_formula_on_chain(method):
     h = 1 / 60
     sc = scene(6, integrator=method)
@@ -154,7 +155,7 @@ def max_error_damped_spring(method, substeps):
     return worst
 
 
-@pytest.mark.parametrize("method", INTEGRATORS)
+@pytest.mark.parametrize("method", tier(INTEGRATORS, {"verlet"}))
 def test_observed_order_of_convergence(method):
     ladder = (8, 16, 32, 64)
     errors = [max_error_damped_spring(method, k) for k in ladder]
@@ -204,15 +205,19 @@ def test_semi_implicit_limit_in_practice(hw, stable):
 
 @pytest.mark.parametrize(
     "task,method",
-    [
-        (6, "semi-implicit-euler"),
-        (8, "rk4"),
-        (8, "heun"),
-        (7, "heun-seed"),
-        (8, "verlet"),
-        (8, "rk-gill"),
-        (6, "verlet"),
-    ],
+    tier(
+        [
+            (6, "semi-implicit-euler"),
+            (8, "rk4"),
+            (8, "heun"),
+            (7, "heun-seed"),
+            (8, "verlet"),
+            (8, "rk-gill"),
+            (6, "verlet"),
+        ],
+        {(8, "verlet"), (6, "semi-implicit-euler")},
+        spread=True,
+    ),
 )
 def test_numpy_reference_equals_the_kernels(task, method):
     """The NumPy SpringModel (the checker's answer key) and the Taichi scene agree."""
@@ -268,7 +273,7 @@ def test_registry_stability_functions():
     assert 0 < st.limit("verlet", 0.1) < 2.0
 
 
-@pytest.mark.parametrize("damper", ["relative", "axial"])
+@pytest.mark.parametrize("damper", tier(["relative", "axial"], {"relative"}))
 def test_backward_euler_step_solves_the_linearised_system(damper):
     """Against a dense solve with finite-difference Jacobians, from a state where every spring is stretched
     (so the CG's clamped transverse stiffness is the exact Jacobian). The axial dashpot's dependence on x is
@@ -288,6 +293,7 @@ def test_backward_euler_step_solves_the_linearised_system(damper):
     np.testing.assert_allclose(sc.state()[1], want_v, atol=1e-5)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fused", [True, False])
 def test_backward_euler_stays_bounded_where_explicit_methods_fail(fused):
     """The net at dt = 1/30 with k = 1e5: h·ω_max ≈ 52, far past every explicit method's limit."""

@@ -2,14 +2,14 @@
 
 import numpy as np
 import pytest
-from conftest import scene
+from conftest import scene, tier
 
 from sim import INTEGRATORS, ConfigError, build
 
 RNG = np.random.default_rng(3)
 
 
-@pytest.mark.parametrize("method", INTEGRATORS)
+@pytest.mark.parametrize("method", tier(INTEGRATORS, {"semi-implicit-euler", "verlet"}))
 def test_fixed_knots_never_move(method):
     sc = scene(8, integrator=method, substeps=4, fixed="0,9,45,90,99")
     start = sc.state()[0]
@@ -44,7 +44,7 @@ def test_internal_forces_sum_to_zero(task, settings):
     assert np.abs(sc.accel()).max() > 1.0  # and there were forces to cancel
 
 
-@pytest.mark.parametrize("method", INTEGRATORS)
+@pytest.mark.parametrize("method", tier(INTEGRATORS, {"semi-implicit-euler", "backward-euler"}))
 def test_coincident_knots_stay_finite(method):
     sc = scene(6, integrator=method)
     x, v = sc.state()
@@ -95,6 +95,7 @@ def test_auto_substeps_stay_inside_the_limit():
         assert hw <= lim and (n == 1 or stability.margin(cfg, n - 1)[0] > 0.9 * lim)
 
 
+@pytest.mark.slow
 def test_field_sets_are_freed():
     """Taichi allows about 512 SNode trees per process; a scene's fields share one, and destroy() frees it, so a
     lesson of many switches (or a study of many scenes) never runs out."""

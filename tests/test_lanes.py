@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from conftest import tier
 
 from sim import build
 from sim.scene import Scene
@@ -28,8 +29,8 @@ def _pair(task, settings, serial=False):
     return Scene(cfg, fused=serial, lanes=True), Scene(cfg, fused=False, lanes=False)
 
 
-@pytest.mark.parametrize("serial", [False, True], ids=["parallel", "serial"])
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("serial", tier([False, True], {False}), ids=["parallel", "serial"])
+@pytest.mark.parametrize("case", tier(list(CASES), {"undamped-euler"}))
 def test_lanes_match_the_per_knot_step(case, serial):
     task, settings = CASES[case]
     lanes, knots = _pair(task, settings, serial)

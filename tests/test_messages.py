@@ -65,6 +65,7 @@ def test_default_language_from_the_locale(env, lang):
     assert messages.default_lang(env) == lang
 
 
+@pytest.mark.slow
 def test_cli_speaks_japanese_in_terminal_and_json(tmp_path):
     sub = tmp_path / "s.py"
     with open(os.path.join(ROOT, "exercises", "solutions", "task6.py")) as fh:

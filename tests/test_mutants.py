@@ -5,6 +5,7 @@ runs in the fast tier."""
 import os
 
 import pytest
+from conftest import tier
 from mutants import alternatives, corpus, judge
 
 from exercises.checker import check
@@ -25,13 +26,18 @@ FAST = {
 }
 
 
+# the fast tier's three mutants (a force, the update, a whole net) and two alternatives
+EVERYDAY = [m for m in CORPUS if m.id in {"task4 spring sign", "task7 heun: the half missing", "task8 gravity along z"}]
+EVERYDAY_ALTERNATIVES = [a for a in alternatives() if a[0] in {"task7 velocity Verlet", "task8 axial dashpot"}]
+
+
 def _run(tmp_path, task, text):
     path = tmp_path / "sub.py"
     path.write_text(text)
     return check(task, str(path))
 
 
-@pytest.mark.parametrize("mutant", [m for m in CORPUS if m.id in FAST], ids=lambda m: m.id)
+@pytest.mark.parametrize("mutant", tier([m for m in CORPUS if m.id in FAST], EVERYDAY), ids=lambda m: m.id)
 def test_mutant_fails_with_its_own_items(tmp_path, mutant):
     result = _run(tmp_path, mutant.task, mutant.text)
     assert judge(mutant, result) == "", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
@@ -44,7 +50,7 @@ def test_every_mutant_fails_with_its_own_items(tmp_path, mutant):
     assert judge(mutant, result) == "", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
 
 
-@pytest.mark.parametrize("alt", alternatives(), ids=lambda a: a[0])
+@pytest.mark.parametrize("alt", tier(alternatives(), EVERYDAY_ALTERNATIVES), ids=lambda a: a[0])
 def test_correct_alternative_passes(tmp_path, alt):
     _, task, text = alt
     result = _run(tmp_path, task, text)

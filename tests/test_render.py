@@ -87,6 +87,7 @@ def test_net_corners_land_where_the_camera_projects(window):
             assert centre is not None and np.abs(centre - p).max() <= 3.0, (centre, p)
 
 
+@pytest.mark.slow
 def test_drape_rests_in_front_of_its_sphere(window):
     """Cloth between the camera and the sphere is drawn, not hidden by it (GGUI's particle sphere hid it)."""
     from app.view import view_for
@@ -126,6 +127,7 @@ def test_trackball_full_window_drag_is_one_turn():
     assert math.isclose(np.trace(view.rot), 1 + 2 * math.cos(math.pi / 2), abs_tol=1e-12)
 
 
+@pytest.mark.slow
 def test_render_all_tasks(tmp_path):
     """CI renders all eight tasks into a temporary folder and checks them (not the committed media)."""
     import imageio.v3 as iio
@@ -191,6 +193,7 @@ def test_render_without_vulkan_says_what_to_install(tmp_path):
     assert r.stderr.strip().count("\n") == 0, r.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig,code", [("SIGTERM", 143), ("SIGINT", 130)])
 def test_interrupted_render_leaves_nothing_partial(tmp_path, sig, code):
     import os

@@ -59,6 +59,7 @@ def test_write_to_tmp_stays_inside(tmp_path):
 
 
 @needs_bwrap
+@pytest.mark.slow
 def test_write_to_home_stays_inside(tmp_path):
     home = os.path.expanduser("~")
     target = os.path.join(home, f"biyon-escape-{uuid.uuid4().hex}")
@@ -95,6 +96,7 @@ def test_the_answer_key_is_not_there(tmp_path):
 
 
 @needs_bwrap
+@pytest.mark.slow
 def test_no_network(tmp_path):
     server = socket.socket()
     server.bind(("127.0.0.1", 0))
@@ -129,6 +131,7 @@ if os.fork() == 0:
 
 
 @needs_bwrap
+@pytest.mark.slow
 def test_a_setsid_child_dies_with_the_check(tmp_path):
     marker = f"{4000 + uuid.uuid4().int % 1000}.{uuid.uuid4().int % 10**6}"
     result = submit(tmp_path, FORK_SETSID.format(marker=marker))
@@ -137,6 +140,7 @@ def test_a_setsid_child_dies_with_the_check(tmp_path):
     assert running(marker) == []
 
 
+@pytest.mark.slow
 def test_a_thread_that_ignores_sigterm_is_killed(tmp_path):
     attempt = (
         "import signal, threading, time\n"
@@ -151,6 +155,7 @@ def test_a_thread_that_ignores_sigterm_is_killed(tmp_path):
     assert time.perf_counter() - start < 10
 
 
+@pytest.mark.slow
 def test_fallback_says_unsandboxed_and_still_kills(tmp_path, monkeypatch):
     monkeypatch.setenv("BIYON_SANDBOX", "none")
     marker = f"{5000 + uuid.uuid4().int % 1000}.{uuid.uuid4().int % 10**6}"

@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 import pytest
-from conftest import ROOT, biyon, scene
+from conftest import ROOT, biyon, scene, tier
 
 from app.controls import Controller
 from exercises.student import StudentScene, configure, load
@@ -13,7 +13,7 @@ from sim import ConfigError, build
 SOL = os.path.join(ROOT, "exercises", "solutions")
 
 
-@pytest.mark.parametrize("task", [6, 8])
+@pytest.mark.parametrize("task", tier([6, 8], {6}))
 def test_reference_solution_runs_like_the_scene(task):
     module = load(os.path.join(SOL, f"task{task}.py"))
     cfg = configure(build(str(task), settings={"precision": "f64", "arch": "cpu"}), module)
@@ -23,6 +23,7 @@ def test_reference_solution_runs_like_the_scene(task):
     np.testing.assert_allclose(student.state()[0], ref.state()[0], atol=1e-9)
 
 
+@pytest.mark.slow
 def test_controller_runs_a_solution_and_duels_the_answer_key():
     module = load(os.path.join(SOL, "task6.py"))
     ctl = Controller("6", settings={"precision": "f64", "arch": "cpu"}, solution=module)
@@ -52,6 +53,7 @@ def test_broken_solution_is_one_line(tmp_path):
         load(str(tmp_path / "none.py"))
 
 
+@pytest.mark.slow
 def test_render_a_solution(tmp_path):
     r = biyon(
         "render", "--task", "8", "--solution", os.path.join(SOL, "task8.py"), "--frames", "10", "--out", str(tmp_path)

@@ -12,7 +12,10 @@ import pytest
 from conftest import ROOT
 
 NEEDS = [tool for tool in ("Xvfb", "xdotool") if shutil.which(tool) is None]
-pytestmark = pytest.mark.skipif(bool(NEEDS), reason=f"needs {', '.join(NEEDS)} (scripts/setup.sh installs them)")
+pytestmark = [
+    pytest.mark.skipif(bool(NEEDS), reason=f"needs {', '.join(NEEDS)} (scripts/setup.sh installs them)"),
+    pytest.mark.slow,  # a real window under Xvfb
+]
 
 
 @pytest.fixture(scope="module")
