@@ -5,12 +5,12 @@ The window (demo.py) turns GGUI events into these calls; tests call them directl
 
 import dataclasses
 import math
+import time
 
 import numpy as np
 
 from sim import INTEGRATORS, PRESETS, build
 from sim.run import Diverged, check
-from sim.stability import margin
 
 from .grab import Grabber, pick, toggle_fixed
 from .view import view_for
@@ -18,6 +18,7 @@ from .view import view_for
 TASKS = list(PRESETS)  # the handout's 1..8, then any scenes beyond it
 CACHE_SCENES = 24  # compiled scenes kept for instant switching
 CLICK_PX = 3.0  # a right press and release closer than this is a click (toggle), further a drag (turn)
+METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
 
 CONTROLS = (
     ("Left drag", "move a knot (held still while dragged)"),
@@ -49,6 +50,8 @@ class Controller:
         self.grabber = Grabber()
         self._cache = {}
         self._right = None  # (press pixel, knot under it or None, last pixel)
+        self._metered = -math.inf  # when the stability meter last ran (monotonic s)
+        self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
 
     # ---- configs and scenes --------------------------------------------------------------------------
@@ -146,8 +149,10 @@ class Controller:
                 sc.set_state(x, v)
                 sc.pin.from_numpy(pin)
                 sc.time, sc.frame = t, f
+                sc.replan()  # the meter at the carried state (substeps=auto re-plans from it)
             else:
                 sc.reset()
+        self._metered = time.monotonic()
 
     # ---- keys ----------------------------------------------------------------------------------------
     def key(self, name, shift=False):
@@ -276,10 +281,17 @@ class Controller:
     def energy(self):
         return self.scenes[0].energy()
 
-    def margin(self):
-        """(h·ω_max, the method's limit) of the main scene."""
+    def meter(self, now=None):
+        """(h, the meter's Estimate) of the main scene: refreshed at most every METER_EVERY s of wall time (a few
+        times a second), at once after a change of task, method or constant; substeps=auto re-plans with it."""
         sc = self.scenes[0]
-        return margin(sc.cfg, sc.substeps)
+        now = time.monotonic() if now is None else now
+        if sc.last_estimate is None or now - self._metered >= max(METER_EVERY, 10 * self._meter_cost):
+            start = time.perf_counter()
+            sc.replan()
+            self._meter_cost = time.perf_counter() - start  # the meter stays under a tenth of the window's time
+            self._metered = now
+        return sc.h, sc.last_estimate
 
     def distance(self):
         """Largest distance between the duel's two knots of the same index."""

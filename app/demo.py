@@ -191,10 +191,12 @@ class Window:
             sc = ctl.scenes[0]
             w.text(f"t = {sc.time:.2f} s   {self.fps:.0f} fps")
             w.text(f"energy {ctl.energy():.5g}")
-            hw, lim = ctl.margin()
-            colour = OK if hw <= 0.8 * lim else WARN if hw <= lim else FAIL
-            lim_text = "never stable undamped" if lim == 0 else f"limit {lim:.3g}"
-            w.text(f"h*w_max {hw:.3g} / {lim_text}", color=colour)
+            h, est = ctl.meter()
+            stable = est.stable_dt
+            colour = OK if h <= 0.8 * stable else WARN if h <= stable else FAIL
+            w.text(f"w_max {est.omega_max:.4g} rad/s ({'at the state' if est.source == 'lanczos' else 'bound'})")
+            lim_text = "never stable undamped" if stable == 0 else f"stable up to {stable:.3g} s"
+            w.text(f"h {h:.3g} s / {lim_text}", color=colour)
             ctl.set("k", w.slider_float("k", p["k"], 0.0, 3000.0))
             ctl.set("c", w.slider_float("c", p["c"], 0.0, 50.0))
             ctl.set("m", max(1e-3, w.slider_float("m", p["m"], 0.01, 10.0)))

@@ -11,9 +11,10 @@ from .files import atomic_path, check_file
 def add_parser(sub):
     p = sub.add_parser(
         "trace",
-        help="run a scene headless and write t, x, v, fixed, energy to .npz",
-        description="Run a scene with no window and write t (F+1,), x and v (F+1, P, D), fixed (P,) and "
-        "energy (F+1,) (kinetic + spring + gravity potential). Net knots are row-major, index i*nj + j.",
+        help="run a scene headless and write t, x, v, fixed, energy and the stability meter to .npz",
+        description="Run a scene with no window and write t (F+1,), x and v (F+1, P, D), fixed (P,), "
+        "energy (F+1,) (kinetic + spring + gravity potential), and the stability meter of each frame: omega_max, "
+        "stable_dt and substeps (F+1,). Net knots are row-major, index i*nj + j.",
         epilog=SETTINGS_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -27,7 +28,7 @@ def record(scene, frames):
     """Run `frames` frames; returns the arrays that trace writes."""
     from sim.run import simulate
 
-    t, xs, vs, energy = [], [], [], []
+    t, xs, vs, energy, meter = [], [], [], [], []
 
     def on_frame(sc):
         x, v = sc.state()
@@ -35,9 +36,21 @@ def record(scene, frames):
         xs.append(x)
         vs.append(v)
         energy.append(sc.energy())
+        est = sc.replan()  # the meter at this frame's state; substeps=auto re-plans the next frame's substeps
+        meter.append((est.omega_max, est.stable_dt, sc.substeps))
 
     simulate(scene, frames, on_frame)
-    return dict(t=np.array(t), x=np.stack(xs), v=np.stack(vs), fixed=scene.pinned(), energy=np.array(energy))
+    omega, stable, substeps = (np.array(col) for col in zip(*meter, strict=True))
+    return dict(
+        t=np.array(t),
+        x=np.stack(xs),
+        v=np.stack(vs),
+        fixed=scene.pinned(),
+        energy=np.array(energy),
+        omega_max=omega,
+        stable_dt=stable,
+        substeps=substeps.astype(np.int32),
+    )
 
 
 def run(args):

@@ -2,7 +2,7 @@
 
 import taichi as ti
 
-FORCE, STIFF, MATVEC = 0, 1, 2  # which per-spring term a sum over a knot's springs gathers
+FORCE, STIFF, MATVEC, DAMP = 0, 1, 2, 3  # which per-spring term a sum over a knot's springs gathers
 
 
 @ti.func

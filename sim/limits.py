@@ -10,6 +10,7 @@ import numpy as np
 
 from . import build, reference, stability, topology
 from . import methods as registry
+from .stability import spectral_radius, system_eigenvalues, theory_limit  # noqa: F401  (the study's theory)
 from .study import _scene_for
 
 
@@ -54,50 +55,6 @@ def linearise(cfg, x_eq, pinned):
         return model.accel(x, v, pinned)[free]
 
     return reference.jacobians(accel, x_eq[free], np.zeros_like(x_eq[free]))
-
-
-def spectral_radius(method, jx, jv, h, eig=None):
-    """Largest |eigenvalue| of one step's map: from R(h·μ) on the system's eigenvalues μ where the method is a
-    Runge–Kutta polynomial (its tableau), else from the matrix of its own step (reference.one_step_matrix)."""
-    m = registry.get(method)
-    if m.kind == registry.IMPLICIT:
-        return 0.0 if h > 0 else 1.0  # every mode decays (limit ∞)
-    poly = m.polynomial()
-    if poly is not None:
-        mu = eig if eig is not None else system_eigenvalues(jx, jv)
-        z = h * mu
-        r = np.zeros_like(z)
-        for p, coef in enumerate(poly):
-            r = r + coef * z**p
-        return float(np.abs(r).max())
-    return float(np.abs(np.linalg.eigvals(reference.one_step_matrix(method, jx, jv, h))).max())
-
-
-def system_eigenvalues(jx, jv):
-    n = len(jx)
-    return np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [jx, jv]]))
-
-
-def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3):
-    """Largest h with spectral radius ≤ 1, scanning up from `start` (a step known to be stable), then bisecting;
-    inf past `hi`."""
-    if method == "backward-euler":
-        return math.inf
-    eig = system_eigenvalues(jx, jv) if registry.get(method).polynomial() is not None else None
-    tol = 1e-9
-
-    def stable(h):
-        return spectral_radius(method, jx, jv, h, eig) <= 1 + tol
-
-    lo, h = 0.0, start
-    while h < hi and stable(h):
-        lo, h = h, h * 1.25
-    if h >= hi:
-        return math.inf
-    while h - lo > rel * h:
-        mid = 0.5 * (lo + h)
-        lo, h = (mid, h) if stable(mid) else (lo, mid)
-    return lo
 
 
 def cheap_guess(cfg):
@@ -196,3 +153,53 @@ def stability_rows(
                 if progress:
                     progress()
     return rows
+
+
+# ---- the meter against the scene: the step where a damped scene from rest starts to gain energy --------------
+
+
+def gains_energy(sc, frames, tol=1e-9):
+    """Run `frames` frames from the start. True when a coordinate stops being finite, or the energy of the second
+    half of the run rises past the start's, or the last twentieth's rises past the twentieth before the half
+    (a late growth). A damped scene from rest never does either once its first steps are past; forward Euler's
+    first step alone gains h²|a|²/2 (it moves v, not x), which is why the first half is not judged."""
+    sc.reset()
+    energies = [sc.energy()]
+    for _ in range(frames):
+        sc.advance(1)
+        finite, _, e = sc.measure()
+        if not finite:
+            return True
+        energies.append(e)
+    e = np.array(energies)
+    scale = tol * max(np.abs(e).max(), 1.0)
+    half, part = len(e) // 2, max(1, len(e) // 20)
+    return bool(e[half:].max() > e[0] + scale or e[-part:].max() > e[half - part : half].max() + scale)
+
+
+def energy_limit(sc, cfg, lo, hi, frames, rel=5e-3, by_substeps=False):
+    """The largest step at which `cfg`'s scene (from its start, at rest) does not gain energy over `frames` frames,
+    by bisection between lo (stable) and hi (not): over dt with one substep, or (by_substeps) over whole substeps
+    of cfg.dt (h = dt/n), whose resolution is then 1/n."""
+
+    def stable(h):
+        if by_substeps:
+            n = math.ceil(cfg.dt / h - 1e-9)
+            sc.retune(dataclasses.replace(cfg, substeps=n))
+        else:
+            sc.retune(dataclasses.replace(cfg, dt=h, substeps=1))
+        return not gains_energy(sc, frames)
+
+    if not stable(lo):
+        return 0.0
+    while stable(hi):
+        lo, hi = hi, hi * 1.5
+    while hi - lo > rel * lo:
+        mid = 0.5 * (lo + hi)
+        if by_substeps and math.ceil(cfg.dt / mid - 1e-9) in (
+            math.ceil(cfg.dt / lo - 1e-9),
+            math.ceil(cfg.dt / hi - 1e-9),
+        ):
+            break
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+    return cfg.dt / math.ceil(cfg.dt / lo - 1e-9) if by_substeps else lo

@@ -57,7 +57,7 @@ class Model:
     # ---- the terms, per knot -----------------------------------------------------------------------------
     @ti.func
     def spring_sum(self, i, X: ti.template(), V: ti.template(), W: ti.template(), what: ti.template(), h=0.0):
-        """Σ over knot i's springs of one per-spring term (forces.FORCE, .STIFF, .MATVEC at step h), from its
+        """Σ over knot i's springs of one per-spring term (forces.FORCE, .STIFF, .DAMP, .MATVEC at step h), from its
         neighbours j: d = X_i - X_j, dv = V_i - V_j, dw = W_i - W_j. The one place that knows a knot's springs."""
         total = X[i] * 0
         if ti.static(self.net):
@@ -83,6 +83,9 @@ class Model:
             out = vec(forces.spring(parts(d), parts(dv), 1, k, rest, c, self.damped, self.axial))
         elif ti.static(what == forces.STIFF):
             out = forces.stiffness_times(d, rest, k, dw)
+        elif ti.static(what == forces.DAMP):
+            if ti.static(self.damped):
+                out = forces.damping_times(d, c, dw, self.axial)
         else:  # MATVEC: (h·c·C + h²·S)·dw, the implicit step's matrix without the mass
             out = h * h * forces.stiffness_times(d, rest, k, dw)
             if ti.static(self.damped):

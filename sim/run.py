@@ -11,12 +11,16 @@ class Diverged(RuntimeError):
 
 def divergence_message(scene, why):
     cfg = scene.cfg
-    hw, lim = stability.margin(cfg, scene.substeps)
-    limit_text = "never stable without damping" if lim == stability.NEVER else f"this method's limit {lim:.3g}"
+    est = getattr(scene, "last_estimate", None) or stability.estimate_bound(cfg)
+    if est.stable_dt == 0:
+        limit_text = "never stable without damping"
+    else:
+        limit_text = f"this method's limit h = {est.stable_dt:.3g} s"
+    source = "the meter at the last measured state" if est.source == "lanczos" else "the cheap bound"
     return (
         f"diverged at t={scene.time:.4g} s (frame {scene.frame}): {why}; integrator {cfg.integrator}, "
         f"dt={cfg.dt:.6g} s with {scene.substeps} substep(s) (h={scene.h:.4g} s); "
-        f"estimated h·ω_max = {hw:.3g} against {limit_text}"
+        f"estimated h·ω_max = {scene.h * est.omega_max:.3g} ({source}) against {limit_text}"
     )
 
 

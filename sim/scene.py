@@ -18,6 +18,7 @@ from . import methods, runtime, stability, topology
 from .integrators import Explicit
 from .lanes import Lanes
 from .lanes import fits as lanes_fit
+from .meter import Estimate, Meter
 from .model import Model, State
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
@@ -58,20 +59,46 @@ class Scene:
             self.solver = self.step = Solver(model, fs)
         else:
             self.step = Explicit(self.method, model, fs)
+        self.meter = Meter(model, self.states[0], fs)  # the stability estimate at the state
         fs.finalize()
         self.primed = False  # verlet: the integrator's `a` holds the acceleration its next step reuses
         self.time = 0.0
         self.frame = 0
-        self.retune(cfg)
+        self.substeps = 1
+        self.last_estimate = None  # the meter's last Estimate (a diverged state has none of its own)
+        self.retune(cfg, plan=False)
         self.reset()
 
     # ---- host-side API -------------------------------------------------------------------------------
-    def retune(self, cfg):
+    def retune(self, cfg, plan=True):
         """New constants (k, c, m, g, l0, dt, substeps) for the same compiled structure; no recompile."""
         self.cfg = cfg
-        self.substeps = stability.auto_substeps(cfg) if cfg.substeps == "auto" else cfg.substeps
         self.dt = cfg.dt  # time per frame
         self.set_params()
+        if cfg.substeps != "auto":
+            self.substeps = cfg.substeps
+        elif plan:
+            self.replan()
+
+    def estimate(self):
+        """The stability meter's Estimate (omega_max, stable_dt, source) at the state as it is now."""
+        if self.cfg.motion != "physics":
+            est = Estimate(0.0, math.inf, "lanczos")
+        else:
+            try:
+                est = self.meter.estimate(self.cfg)
+            except (ArithmeticError, np.linalg.LinAlgError):
+                est = self.meter.fallback(self.cfg)
+        self.last_estimate = est
+        return est
+
+    def replan(self):
+        """substeps=auto: the fewest substeps whose step stays under AUTO_SAFETY × the meter's stable step here
+        (the cheap bound's plan if the meter has no answer); returns the estimate."""
+        est = self.estimate()
+        if self.cfg.substeps == "auto":
+            self.substeps = stability.substeps_for(self.cfg, est.stable_dt)
+        return est
 
     def set_params(self, k=None, c=None, m=None, g=None, l0=None):
         self.model.set_params(self.cfg, k, c, m, g, l0)
@@ -83,6 +110,8 @@ class Scene:
         pin[list(self.cfg.fixed_indices)] = 1
         self.pin.from_numpy(pin)
         self.time, self.frame = 0.0, 0
+        if self.cfg.substeps == "auto":
+            self.replan()
 
     def set_state(self, x, v):
         dtype = runtime.np_real()

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 
+from . import methods as registry
 from . import reference, topology
 
 NEVER = 0.0  # a method that is unstable for every h > 0 on this mode
@@ -63,8 +64,26 @@ def margin(cfg, substeps):
     return cfg.dt / substeps * w, limit(cfg.integrator, round(zeta_at(cfg, w), 6))
 
 
+def estimate_bound(cfg):
+    """The cheap bound's (omega_max, stable_dt, source) from the config alone: the meter's fallback."""
+    from .meter import Estimate
+
+    w = omega_max(cfg)
+    lim = limit(cfg.integrator, round(zeta_at(cfg, w), 6))
+    return Estimate(w, lim / w if w > 0 else math.inf, "bound")
+
+
 AUTO_SAFETY = 0.9
 AUTO_CAP = 1000
+
+
+def substeps_for(cfg, stable_dt) -> int:
+    """The fewest substeps whose step dt/n stays under AUTO_SAFETY × stable_dt (capped; at least 1)."""
+    if cfg.motion != "physics" or stable_dt == math.inf:
+        return 1
+    if not stable_dt > 0:
+        return AUTO_CAP
+    return max(1, min(AUTO_CAP, math.ceil(cfg.dt / (AUTO_SAFETY * stable_dt))))
 
 
 def auto_substeps(cfg) -> int:
@@ -76,3 +95,65 @@ def auto_substeps(cfg) -> int:
     if lim == NEVER:
         return AUTO_CAP
     return max(1, min(AUTO_CAP, math.ceil(cfg.dt * w / (AUTO_SAFETY * lim))))
+
+
+# ---- a small linear system's exact theory (the charts' lines, the meter's reduced modes) ------------------
+
+
+def spectral_radius(method, jx, jv, h, eig=None, blocks=False):
+    """Largest |eigenvalue| of one step's map: from R(h·μ) on the system's eigenvalues μ where the method is a
+    Runge–Kutta polynomial (its tableau), else from the matrix of its own step (reference.one_step_matrix).
+    blocks: jx, jv are diagonal (uncoupled modes), so the map's eigenvalues are those of each mode's block."""
+    m = registry.get(method)
+    if m.kind == registry.IMPLICIT:
+        return 0.0 if h > 0 else 1.0  # every mode decays (limit ∞)
+    poly = m.polynomial()
+    if poly is not None:
+        mu = eig if eig is not None else system_eigenvalues(jx, jv)
+        z = h * mu
+        r = np.zeros_like(z)
+        for p, coef in enumerate(poly):
+            r = r + coef * z**p
+        return float(np.abs(r).max())
+    g = reference.one_step_matrix(method, jx, jv, h)
+    if blocks:  # mode i's entries: x_i, v_i (and a_i), B apart
+        n = len(jx)
+        idx = np.arange(n)[:, None] + n * np.arange(len(g) // n)[None, :]
+        return float(np.abs(np.linalg.eigvals(g[idx[:, :, None], idx[:, None, :]])).max())
+    return float(np.abs(np.linalg.eigvals(g)).max())
+
+
+def system_eigenvalues(jx, jv):
+    n = len(jx)
+    return np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [jx, jv]]))
+
+
+def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3, blocks=False, floor=False):
+    """Largest h with spectral radius ≤ 1, scanning up from `start` (a step known to be stable), then bisecting;
+    inf past `hi`. blocks: see spectral_radius. floor: a start that is not stable means never stable (0)."""
+    if method == "backward-euler":
+        return math.inf
+    eig = system_eigenvalues(jx, jv) if registry.get(method).polynomial() is not None else None
+    tol = 1e-9
+
+    def stable(h):
+        return spectral_radius(method, jx, jv, h, eig, blocks) <= 1 + tol
+
+    if floor and not stable(start):
+        return NEVER
+    lo, h = 0.0, start
+    while h < hi and stable(h):
+        lo, h = h, h * 1.25
+    if h >= hi:
+        return math.inf
+    while h - lo > rel * h:
+        mid = 0.5 * (lo + h)
+        lo, h = (mid, h) if stable(mid) else (lo, mid)
+    return lo
+
+
+@functools.lru_cache(maxsize=64)
+def damping_limit(method):
+    """Largest h·γ with no growth on a mode of pure damping, v' = -γ·v (no stiffness): 2 for the Eulers and the
+    RK2s, 2.79 for RK4; inf for backward Euler."""
+    return theory_limit(method, np.zeros((1, 1)), -np.ones((1, 1)), start=1e-3, hi=100.0, rel=1e-9)

@@ -14,6 +14,9 @@ def test_trace_writes_every_array(tmp_path):
     assert d["x"].shape == (13, 100, 3) and d["v"].shape == (13, 100, 3)
     assert d["fixed"].shape == (100,) and list(np.flatnonzero(d["fixed"])) == [0, 9, 90, 99]
     assert d["energy"].shape == (13,)
+    for name in ("omega_max", "stable_dt", "substeps"):  # the stability meter, frame by frame
+        assert d[name].shape == (13,), name
+    assert np.all(d["substeps"] == 1) and np.all(d["omega_max"] > 50) and np.all(d["stable_dt"] > 1 / 60)
     ref = scene(8)  # same scene in this process (f64)
     ref.advance(12)
     np.testing.assert_allclose(d["x"][-1], ref.state()[0], atol=1e-12)

@@ -163,8 +163,15 @@ def test_duel_runs_two_integrators_and_measures_their_distance(ctl):
     assert len(ctl.scenes) == 1
 
 
-def test_margin_readout(ctl):
-    ctl.set_task("6")
-    hw, lim = ctl.margin()
-    assert hw == pytest.approx(2 * 17.3205 / 60, rel=1e-4)  # the bound: 2·sqrt(k/m) for a chain
-    assert 0 < lim < 2
+def test_meter_readout(ctl):
+    """The panel's meter: the Lanczos estimate at the state, refreshed on a clock, and the cheap bound above it."""
+    from sim import stability
+
+    ctl.set_task("8")
+    h, est = ctl.meter()
+    assert est.source == "lanczos" and h == pytest.approx(1 / 60)
+    assert est.omega_max == pytest.approx(53.63, rel=2e-3)  # the linearised net's top mode (issue 13)
+    assert est.stable_dt == pytest.approx(0.0190, rel=0.02) and h < est.stable_dt
+    bound = stability.estimate_bound(ctl.scenes[0].cfg)
+    assert bound.source == "bound" and bound.omega_max > est.omega_max and bound.stable_dt < h
+    assert ctl.meter(now=ctl._metered + 0.01)[1] is est  # not refreshed before METER_EVERY

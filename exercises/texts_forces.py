@@ -1,0 +1,172 @@
+"""The checker's judgements of the springs, gravity and the damper (English, Japanese): merged by messages.py."""
+
+FORCES = {
+    # ---- springs ------------------------------------------------------------------------------------------
+    "spring.ok.segment": ("k = {k}, rest length l0 = {rest}, along e", "k = {k}、自然長 l0 = {rest}、向き e"),
+    "spring.ok.structural": ("k = {k}, rest length h = {rest}, every direction", "k = {k}、自然長 h = {rest}、全方向"),
+    "spring.ok.shear": ("k = {k}, rest length √2·h = {rest}, every direction", "k = {k}、自然長 √2·h = {rest}、全方向"),
+    "spring.ok.bending": ("k = {k}, rest length 2·h = {rest}, every direction", "k = {k}、自然長 2·h = {rest}、全方向"),
+    "spring.extra": (
+        "{a} feels a spring to {b}, which task {task} does not have",
+        "{a} が {b} とのばねの力を受けています。課題{task}にそのばねはありません",
+    ),
+    "spring.missing.segment": (
+        "the springs are missing: the points feel no spring force",
+        "ばねがありません：点にばねの力がかかっていません",
+    ),
+    "spring.missing.structural": (
+        "the structural springs are missing: springs to the next knot along rows and columns, rest length h",
+        "構造ばねがありません：行と列の隣の質点とのばね、自然長 h",
+    ),
+    "spring.missing.shear": (
+        "the shear springs are missing: springs along both diagonals, rest length √2·h",
+        "せん断ばねがありません：両対角線方向のばね、自然長 √2·h",
+    ),
+    "spring.missing.bending": (
+        "the bending springs are missing: springs to the second neighbour along rows and columns, rest length 2·h",
+        "曲げばねがありません：行と列で1つ飛ばしの質点とのばね、自然長 2·h",
+    ),
+    "spring.one_way": (
+        "the springs act one way only: {b} feels no spring towards {dirs} (to {a}), though {a} feels the same "
+        "spring; every spring pulls both of its ends (Newton's third law)",
+        "ばねが片方向にしか働いていません：{b} は {dirs} 方向（{a} とのばね）の力を受けていませんが、{a} は同じばねの"
+        "力を受けています。ばねは両端を引きます（作用・反作用の法則）",
+    ),
+    "spring.ends": (
+        "the end points feel no spring: position[0] feels the spring to position[1], and position[points − 1] "
+        "the one to position[points − 2]",
+        "両端の点にばねの力がかかっていません：position[0] は position[1] とのばね、position[points − 1] は "
+        "position[points − 2] とのばねの力を受けます",
+    ),
+    "spring.missing_one": ("{a} feels no spring to {b}", "{a} に {b} とのばねの力がかかっていません"),
+    "spring.unnormalised": (
+        "the spring force grows as (l − l0)·d: e = d/l is missing (the direction must be a unit vector: divide by l)",
+        "ばねの力が (l − l0)·d に比例しています：e = d/l の正規化がありません（向きは単位ベクトル：l で割る）",
+    ),
+    "spring.sign": (
+        "the spring force has the wrong sign: fs = −k·x pulls the points together when the spring is stretched "
+        "(x = l − l0 > 0)",
+        "ばねの力の符号が逆です：fs = −k·x は、ばねが伸びている（x = l − l0 > 0）とき点を引き寄せます",
+    ),
+    "spring.sign_or_update": (
+        "the spring force has the wrong sign: fs = −k·x pulls the points together when the spring is stretched "
+        "(x = l − l0 > 0); or, if the force is right, the update has v −= a·dt (with the spring as the only "
+        "force, the two look the same)",
+        "ばねの力の符号が逆です：fs = −k·x は、ばねが伸びている（x = l − l0 > 0）とき点を引き寄せます。力が正しい"
+        "なら、更新が v −= a·dt になっています（力がばねだけのときは、この2つは同じに見えます）",
+    ),
+    "spring.k.half": (
+        "k behaves as {k}, half the handout's {want}",
+        "k が {k} として働いています。資料の {want} の半分です",
+    ),
+    "spring.k.twice": (
+        "k behaves as {k}, twice the handout's {want}",
+        "k が {k} として働いています。資料の {want} の2倍です",
+    ),
+    "spring.k.other": (
+        "k behaves as {k}; the handout's k = {want}",
+        "k が {k} として働いています。資料では k = {want}",
+    ),
+    "spring.k.negative": (
+        "the spring force has the wrong sign: fs = −k·x",
+        "ばねの力の符号が逆です：fs = −k·x",
+    ),
+    "spring.k_at": (
+        "the spring between {a} and {b} behaves as k = {k}; the handout's k = {want}",
+        "{a} と {b} の間のばねが k = {k} として働いています。資料では k = {want}",
+    ),
+    "spring.rest.segment": (
+        "the spring's rest length is {rest}{as_}; it should be l0 = {want}",
+        "ばねの自然長が {rest}{as_} です。l0 = {want} のはずです",
+    ),
+    "spring.rest.structural": (
+        "the structural springs' rest length is {rest}{as_}; it should be h = {want}",
+        "構造ばねの自然長が {rest}{as_} です。h = {want} のはずです",
+    ),
+    "spring.rest.shear": (
+        "the shear springs' rest length is {rest}{as_}; it should be √2·h = {want} (a diagonal is √2·h long)",
+        "せん断ばねの自然長が {rest}{as_} です。√2·h = {want} のはずです（対角線の長さは √2·h）",
+    ),
+    "spring.rest.bending": (
+        "the bending springs' rest length is {rest}{as_}; it should be 2·h = {want}",
+        "曲げばねの自然長が {rest}{as_} です。2·h = {want} のはずです",
+    ),
+    # ---- gravity ------------------------------------------------------------------------------------------
+    "gravity.ok": ("g = {g}", "g = {g}"),
+    "gravity.not_yet": (
+        "task {task} has no gravity yet (measured {g}); task 5 adds a = f/m + g",
+        "課題{task}にはまだ重力はありません（測定値 {g}）。重力は課題5で a = f/m + g として加えます",
+    ),
+    "gravity.at": (
+        "{a} feels gravity {g}; every point feels g = {want}",
+        "{a} の重力が {g} です。すべての点に g = {want} がかかります",
+    ),
+    "gravity.missing": ("gravity is missing: a = f/m + g with g = {want}", "重力がありません：a = f/m + g、g = {want}"),
+    "gravity.up": ("gravity points up: measured {g}, expected {want}", "重力が上向きです：測定値 {g}、正しくは {want}"),
+    "gravity.axis": (
+        "gravity measured {g}, expected {want}: y is up",
+        "重力の測定値 {g}、正しくは {want}：y 軸が上です",
+    ),
+    "gravity.size.half": (
+        "gravity measured {g}, half the handout's {want}",
+        "重力の測定値 {g}：資料の {want} の半分です",
+    ),
+    "gravity.size.twice": (
+        "gravity measured {g}, twice the handout's {want}",
+        "重力の測定値 {g}：資料の {want} の2倍です",
+    ),
+    "gravity.size.negative": (
+        "gravity points up: measured {g}, expected {want}",
+        "重力が上向きです：測定値 {g}、正しくは {want}",
+    ),
+    "gravity.size.other": ("gravity measured {g}, expected {want}", "重力の測定値 {g}、正しくは {want}"),
+    "gravity.other": ("gravity measured {g}, expected {want}", "重力の測定値 {g}、正しくは {want}"),
+    # ---- the damper ---------------------------------------------------------------------------------------
+    "damper.not_yet": (
+        "task {task} has no damper yet; task 6 adds it",
+        "課題{task}にはまだダンパーはありません。ダンパーは課題6で加えます",
+    ),
+    "damper.missing": (
+        "the damper is missing: the force on p1 is f − c·(v1 − v0) with c = {c}",
+        "ダンパーがありません：p1 にかかる力は f − c·(v1 − v0)、c = {c}",
+    ),
+    "damper.absolute": (
+        "the damper acts on the absolute velocity (−c·v1); the handout's damper acts on the relative velocity: "
+        "f − c·(v1 − v0)",
+        "ダンパーが絶対速度（−c·v1）にかかっています。資料のダンパーは相対速度にかかります：f − c·(v1 − v0)",
+    ),
+    "damper.axial": (
+        "the damper acts only along the spring; the handout's damper −c·(v1 − v0) acts on the whole relative velocity",
+        "ダンパーがばねの方向にしか働いていません。資料のダンパー −c·(v1 − v0) は相対速度全体にかかります",
+    ),
+    "damper.axial_ok": (
+        "an axial dashpot (projected on each spring), c = {c}: accepted",
+        "ばね方向に射影したダンパー、c = {c}：可",
+    ),
+    "damper.ok": ("c = {c}, on the relative velocity", "c = {c}、相対速度にかかる"),
+    "damper.sign": (
+        "the damper adds energy: the force on p1 must be f − c·(v1 − v0)",
+        "ダンパーがエネルギーを増やしています：p1 にかかる力は f − c·(v1 − v0) です",
+    ),
+    "damper.c.half": (
+        "c behaves as {cm}, half the handout's {c}",
+        "c が {cm} として働いています。資料の {c} の半分です",
+    ),
+    "damper.c.twice": (
+        "c behaves as {cm}, twice the handout's {c}",
+        "c が {cm} として働いています。資料の {c} の2倍です",
+    ),
+    "damper.c.negative": (
+        "the damper adds energy: the force on p1 must be f − c·(v1 − v0)",
+        "ダンパーがエネルギーを増やしています：p1 にかかる力は f − c·(v1 − v0) です",
+    ),
+    "damper.c.other": ("c behaves as {cm}; the handout's c = {c}", "c が {cm} として働いています。資料では c = {c}"),
+    "damper.one_way": (
+        "{a} feels no damper towards {b}, though the spring is there: each spring's damper acts on both ends",
+        "{a} に {b} とのダンパーの力がかかっていません。ダンパーはばねの両端に働きます",
+    ),
+    "damper.other": (
+        "the damper does not match f − c·(v1 − v0) with c = {c}",
+        "ダンパーが f − c·(v1 − v0)（c = {c}）と一致しません",
+    ),
+}

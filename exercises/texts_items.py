@@ -1,0 +1,233 @@
+"""The checker's item names, shared words, tasks 1 and 2 and its own messages (English, Japanese);
+messages.py merges them."""
+
+ITEMS = {
+    # ---- item names ---------------------------------------------------------------------------------------
+    "item.star.closed": ("the star is one closed polyline of 6 points", "星形は6点の閉じた折れ線"),
+    "item.star.regular": ("the five points form a regular pentagram", "5点が正五芒星をなす"),
+    "item.star.place": (
+        "radius 80, centred on the origin, top at (0, 80) (the handout's picture)",
+        "半径80、原点中心、頂点 (0, 80)（資料の図のとおり）",
+    ),
+    "item.turn.moves": ("the star moves", "星形が動く"),
+    "item.turn.matrix": (
+        "one frame is the handout's matrix x' = cos(2π·dt)x + sin(2π·dt)y, y' = −sin(2π·dt)x + cos(2π·dt)y",
+        "1フレームが資料の回転行列 x' = cos(2π·dt)x + sin(2π·dt)y, y' = −sin(2π·dt)x + cos(2π·dt)y",
+    ),
+    "item.turn.dt": ("the angle follows dt (2π·dt a frame)", "回転角が dt に従う（1フレーム 2π·dt）"),
+    "item.turn.size": ("the star keeps its size", "星形の大きさが変わらない"),
+    "item.turn.period": (
+        "one turn per second: back at the start after 60 frames",
+        "1秒で1回転：60フレーム後に元の位置へ戻る",
+    ),
+    "item.moves.p1": ("p1 moves", "p1 が動く"),
+    "item.moves.chain": ("the chain moves", "鎖が動く"),
+    "item.moves.net": ("the net moves", "網が動く"),
+    "item.others_stay": (
+        "p0 and the other four points stay where they are",
+        "p0 と残りの4点は動かない",
+    ),
+    "item.measure": ("measuring the forces", "力の測定"),
+    "item.spring.law": (
+        "the spring force fs = −k·(l − l0) along e = (p1 − p0)/l",
+        "ばねの力 fs = −k·(l − l0)、向き e = (p1 − p0)/l",
+    ),
+    "item.spring.segments": (
+        "every segment is a spring; the ends feel one",
+        "各線分がばね：両端の点は1本のばねを受ける",
+    ),
+    "item.spring.structural": (
+        "structural springs (rows and columns, rest length h)",
+        "構造ばね（行と列、自然長 h）",
+    ),
+    "item.spring.shear": ("shear springs (both diagonals, rest length √2·h)", "せん断ばね（両対角線、自然長 √2·h）"),
+    "item.spring.bending": (
+        "bending springs (second neighbours, rest length 2·h)",
+        "曲げばね（1つ飛ばしの隣、自然長 2·h）",
+    ),
+    "item.gravity": ("gravity: a = f/m + g", "重力：a = f/m + g"),
+    "item.damper": (
+        "the damper on the relative velocity: f − c·(v1 − v0)",
+        "相対速度にかかるダンパー：f − c·(v1 − v0)",
+    ),
+    "item.mass": ("a = f/m (the mass)", "a = f/m（質量）"),
+    "item.constants": (
+        "the constants at the top of the file, and the physics follows them",
+        "ファイル冒頭の定数と、物理がそれに従うこと",
+    ),
+    "item.forces_first": ("all forces before any point moves", "すべての力を計算してから点を動かす"),
+    "item.update": ("the update: v = v1 + a·dt, then p = p1 + v·dt", "更新：v = v1 + a·dt、次に p = p1 + v·dt"),
+    "item.update.heun": (
+        "the modified Euler (Heun) step: p(t+dt) = p(t) + ½(v(t) + v(t+dt))·dt",
+        "修正オイラー法（ホイン法）：p(t+dt) = p(t) + ½(v(t) + v(t+dt))·dt",
+    ),
+    "item.update.net": ("the time step", "時間刻みの更新"),
+    "item.fixed": ("fixed points stay where they are, with zero velocity", "固定点は動かず、速度は0のまま"),
+    "item.trajectory.handout": (
+        "{frames} frames from the handout's start match the answer key",
+        "資料の初期状態から{frames}フレームが模範解答と一致",
+    ),
+    "item.trajectory.star": (
+        "{frames} frames from the star match the answer key",
+        "星形から{frames}フレームが模範解答と一致",
+    ),
+    "item.trajectory.net": (
+        "{frames} frames from the net match the answer key",
+        "網の初期状態から{frames}フレームが模範解答と一致",
+    ),
+    "item.meet": ("no NaN when two points meet (l = 0)", "2点が重なっても（l = 0）NaN にならない"),
+    "item.reading": ("reading the results", "結果の読み取り"),
+    "item.whole_run": ("the whole run", "実行全体"),
+    # ---- shared -------------------------------------------------------------------------------------------
+    "not_done": (
+        "not done yet: nothing moved in one frame; fill in update() (see the TODOs)",
+        "まだ手つかず：1フレームで何も動いていません。update() を書いてください（TODO を参照）",
+    ),
+    "probe.raised": ("update() raised an error: {error}", "update() でエラーが起きました：{error}"),
+    "probe.unusable": (
+        "update() gave no usable positions (wrong field shapes or types?)",
+        "update() の結果が使えません（フィールドの形や型の誤り？）",
+    ),
+    "moves.ok": ("the update moves the knots", "更新で点が動く"),
+    "stay.ok": ("only p1 moves", "p1 だけが動く"),
+    "stay.moved": (
+        "points other than p1 moved by up to {d}; in task 3 only p1 = position[1] moves",
+        "p1 以外の点が最大 {d} 動きました。課題3で動くのは p1 = position[1] だけです",
+    ),
+    "measure.failed": (
+        "the forces could not be measured: update() gave no usable numbers on the checker's states {error}",
+        "力を測定できませんでした：チェッカーの状態で update() が使える数値を返しませんでした {error}",
+    ),
+    "measure.nan": (
+        "update() gives NaN or Inf (or moves no free point) on the checker's states, so its forces cannot be measured",
+        "チェッカーの状態で update() が NaN や Inf を返す（または自由な点が動かない）ため、力を測定できません",
+    ),
+    # ---- tasks 1 and 2 ------------------------------------------------------------------------------------
+    "star.points_bad": ("position must be a list of (x, y) points", "position は (x, y) の点のリストにしてください"),
+    "star.not_done": (
+        "not done yet: position still holds the handout's two starting points; put the star's 6 points there",
+        "まだ手つかず：position が資料の最初の2点のままです。星形の6点を入れてください",
+    ),
+    "star.count": (
+        "expected 6 points with the last equal to the first; found {n} points, first {first}, last {last}",
+        "最後が最初と同じ6点のはずが、{n}点でした（最初 {first}、最後 {last}）",
+    ),
+    "star.closed_ok": ("6 points, the last closes the polyline", "6点、最後の点で折れ線が閉じる"),
+    "star.radii": (
+        "the points are not on one circle around their centre: radii {radii}",
+        "点が中心の周りの1つの円の上にありません：半径 {radii}",
+    ),
+    "star.regular_ok": (
+        "each line joins every second vertex of a regular pentagon",
+        "正五角形の頂点を1つおきに結んでいる",
+    ),
+    "star.pentagon": (
+        "that is a pentagon: a star joins every second vertex (steps of 144°)",
+        "それは五角形です：星形は頂点を1つおきに結びます（144°ずつ）",
+    ),
+    "star.turns": (
+        "the turns between points should all be 144°; found {steps}°",
+        "点と点の間の角度はすべて144°のはずが、{steps}°でした",
+    ),
+    "star.place_ok": ("as in the handout's screenshot", "資料のスクリーンショットのとおり"),
+    "star.place": (
+        "the handout's star has radius 80 centred on the origin with its top at (0, 80); yours has radius {r} "
+        "centred at {c}, top {top}",
+        "資料の星形は半径80、原点中心、頂点 (0, 80) です。あなたのは半径 {r}、中心 {c}、頂点 {top}",
+    ),
+    "turn.moves_ok": ("it turns", "回っている"),
+    "turn.ok": ("the precomputed matrix, applied to the previous state", "あらかじめ求めた行列を前の状態に掛けている"),
+    "turn.in_place": (
+        "in place: y' was computed from the already-updated x' (so the star shrinks); keep the old x",
+        "その場で更新しています：更新済みの x' から y' を計算しています（星形が縮みます）。元の x を残してください",
+    ),
+    "turn.ccw": (
+        "it turns counter-clockwise: the handout's matrix turns clockwise (+sin·y in x', −sin·x in y')",
+        "反時計回りです：資料の行列は時計回りです（x' に +sin·y、y' に −sin·x）",
+    ),
+    "turn.degrees": (
+        "the angle is in degrees: ti.cos and ti.sin take radians, 2π·dt per frame",
+        "角度が度になっています：ti.cos と ti.sin はラジアンを取ります。1フレーム 2π·dt です",
+    ),
+    "turn.to_degrees": (
+        "the angle was converted to degrees: 2π·dt is already in radians",
+        "角度を度に変換しています：2π·dt はもともとラジアンです",
+    ),
+    "turn.in_place_ccw": (
+        "in place and counter-clockwise: keep the old x for y', and turn clockwise",
+        "その場で更新していて、しかも反時計回りです：y' には元の x を使い、時計回りにしてください",
+    ),
+    "turn.angle": (
+        "one frame turns the star by {deg}°; one turn per second at dt = 1/60 is {want}° a frame",
+        "1フレームで {deg}° 回っています。dt = 1/60 で1秒1回転なら1フレーム {want}° です",
+    ),
+    "turn.other": (
+        "after one frame point 0 should be at {want}; found {got}",
+        "1フレーム後、点0は {want} のはずが {got} でした",
+    ),
+    "turn.dt_value": (
+        "your file's dt = {dt}; the handout's dt = {want}",
+        "ファイルでは dt = {dt} です。資料では dt = {want}",
+    ),
+    "turn.dt_ok": ("the angle is 2π·dt: it follows dt", "回転角は 2π·dt：dt に従う"),
+    "size.ok": ("every point keeps its distance from the origin", "どの点も原点からの距離が変わらない"),
+    "size.shrinks": (
+        "the top point's distance from the origin went from {r0} to {r60} in 60 frames (computing y' from the "
+        "already-updated x shrinks the star)",
+        "頂点の原点からの距離が60フレームで {r0} から {r60} に変わりました（更新済みの x から y' を計算すると星形が"
+        "縮みます）",
+    ),
+    "period.ok": ("every point is back after 60 frames (1 s)", "60フレーム（1秒）後にすべての点が元の位置"),
+    "period.off": (
+        "after 60 frames (1 s) the star should be back at its start; point 0 is off by {off} (turned {deg}°)",
+        "60フレーム（1秒）後に星形は元の位置に戻るはずですが、点0が {off} ずれています（{deg}° 回転）",
+    ),
+    # ---- the checker itself -------------------------------------------------------------------------------
+    "error.load": ("{path} does not load: {error}", "{path} を読み込めません：{error}"),
+    "error.no_update": (
+        "the file has no update(position, velocity, fixed) kernel",
+        "ファイルに update(position, velocity, fixed) カーネルがありません",
+    ),
+    "error.silent": (
+        "the check process ended without a word (it crashed?)",
+        "チェック用のプロセスが何も返さずに終わりました（クラッシュ？）",
+    ),
+    "error.judge": ("the results could not be judged: {error}", "結果を判定できませんでした：{error}"),
+    "error.output": ("output: {output}", "出力：{output}"),
+    "problem.timeout": (
+        "timed out after {s} s (an endless loop, or a kernel that never ends?)",
+        "{s} 秒で時間切れ（無限ループ、または終わらないカーネル？）",
+    ),
+    "problem.killed": (
+        "the check process was killed by {sig} (out of memory, or a crash in a kernel?)",
+        "チェック用のプロセスが {sig} で強制終了しました（メモリ不足、またはカーネル内のクラッシュ？）",
+    ),
+    "problem.exit": (
+        "the file exited with code {code} before the checks finished (sys.exit or os._exit?)",
+        "チェックが終わる前にファイルが終了コード {code} で終了しました（sys.exit や os._exit？）",
+    ),
+    "problem.early": (
+        "the file stopped the checks early (sys.exit or os._exit?)",
+        "ファイルがチェックを途中で止めました（sys.exit や os._exit？）",
+    ),
+    "status.pass": ("PASS", "合格"),
+    "status.fail": ("FAIL", "不合格"),
+    "status.error": ("ERROR", "エラー"),
+    "cli.unsandboxed": (
+        "biyon check: warning: bwrap is missing or user namespaces are off (apt-get install bubblewrap); "
+        "submissions run unsandboxed",
+        "biyon check: 警告：bwrap がないか、ユーザー名前空間が使えません（apt-get install bubblewrap）。"
+        "提出物はサンドボックスなしで実行されます",
+    ),
+    "cli.results": (
+        "results: {out}/ (one .json per file, summary.csv)",
+        "結果：{out}/（ファイルごとの .json と summary.csv）",
+    ),
+    "cli.interrupted_summary": (
+        "interrupted: summary.csv written for the files checked so far ({n})",
+        "中断しました：ここまでにチェックしたファイル（{n}個）の summary.csv を書きました",
+    ),
+    "cli.interrupted_nothing": ("interrupted: nothing written", "中断しました：何も書いていません"),
+    "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),
+    "sandbox.none": ("unsandboxed", "サンドボックスなし"),
+}

@@ -1,0 +1,159 @@
+"""The checker's judgements of the mass and constants, the update and the fixed points (English, Japanese);
+messages.py merges them."""
+
+UPDATE = {
+    # ---- mass and constants -------------------------------------------------------------------------------
+    "mass.ok": ("the forces are divided by m, gravity is not", "力は m で割られ、重力は割られていない"),
+    "mass.times": (
+        "the forces are multiplied by m: a = f/m, not f·m (seen with m = {m})",
+        "力に m を掛けています：a = f·m ではなく a = f/m です（m = {m} で確認）",
+    ),
+    "mass.unused": (
+        "the forces are not divided by m: a = f/m (with m = {m} the springs did not weaken; is 1 written where m "
+        "belongs?)",
+        "力が m で割られていません：a = f/m（m = {m} にしてもばねが弱まりませんでした。m のところに 1 と書いて"
+        "いませんか？）",
+    ),
+    "mass.gravity_divided": (
+        "gravity is divided by m: g is already an acceleration, a = f/m + g (seen with m = {m})",
+        "重力を m で割っています：g はもともと加速度です。a = f/m + g（m = {m} で確認）",
+    ),
+    "mass.gravity_times": (
+        "gravity is multiplied by m: a = f/m + g (seen with m = {m})",
+        "重力に m を掛けています：a = f/m + g（m = {m} で確認）",
+    ),
+    "constants.ok": (
+        "{names} are set at the top, and the physics follows them",
+        "{names} が冒頭で定義され、物理がそれに従う",
+    ),
+    "constants.missing": (
+        "the file does not set {name} at the top as the template does (the checker changes it there to see that "
+        "the physics follows)",
+        "テンプレートのように冒頭で {name} を定義していません（チェッカーはそこを変えて、物理が従うか確かめます）",
+    ),
+    "constants.value": (
+        "{name} = {value} in your file; the handout's {name} is {want}",
+        "ファイルでは {name} = {value} です。資料では {name} = {want}",
+    ),
+    "constants.changed_failed": (
+        "with its constants changed (k, c, m, l0 or h, g, dt) the file no longer runs, so the checker cannot see the "
+        "physics follow them or measure a = f/m: {error}",
+        "定数（k, c, m, l0 または h, g, dt）を変えるとファイルが動かなくなるため、物理が定数に従うか、a = f/m かを"
+        "確かめられません：{error}",
+    ),
+    "constants.literal": (
+        "{value} is written where {name} belongs: when the checker changed {name}, the physics did not follow",
+        "{name} のところに {value} と直接書かれています：チェッカーが {name} を変えても、物理が変わりませんでした",
+    ),
+    # ---- the update ---------------------------------------------------------------------------------------
+    "loop.ok": ("forces first, then moves", "力を先に、移動は後"),
+    "loop.moved": (
+        "points are moved inside the force loop, so later points feel forces from already-moved ones: compute "
+        "every force first, then move every point (two loops)",
+        "力のループの中で点を動かしているので、後の点が移動済みの点からの力を受けます：先にすべての力を計算し、"
+        "それからすべての点を動かしてください（ループを2つに）",
+    ),
+    "update.half_missing": (
+        "p moves by (v(t) + v(t+dt))·dt: the ½ is missing",
+        "p が (v(t) + v(t+dt))·dt 動いています：½ が抜けています",
+    ),
+    "update.x_no_dt": (
+        "p += v: dt is missing (p = p1 + v·dt)",
+        "p += v になっています：dt が抜けています（p = p1 + v·dt）",
+    ),
+    "update.v_no_dt": (
+        "v += a: dt is missing (v = v1 + a·dt)",
+        "v += a になっています：dt が抜けています（v = v1 + a·dt）",
+    ),
+    "update.x_sign": (
+        "p −= v·dt: the points move against their velocity (p = p1 + v·dt)",
+        "p −= v·dt になっています：点が速度と逆向きに動きます（p = p1 + v·dt）",
+    ),
+    "update.v_sign": (
+        "v −= a·dt: the velocity changes against the force (v = v1 + a·dt)",
+        "v −= a·dt になっています：速度が力と逆向きに変化します（v = v1 + a·dt）",
+    ),
+    "update.x_dt_twice": ("p moves by v·dt²: dt is used twice", "p が v·dt² 動いています：dt を2回掛けています"),
+    "update.v_dt_twice": ("v changes by a·dt²: dt is used twice", "v が a·dt² 変化しています：dt を2回掛けています"),
+    "update.x_dt": (
+        "p moves by v·{tau}; it should be v·dt with dt = {dt}",
+        "p が v·{tau} 動いています。dt = {dt} で v·dt のはずです",
+    ),
+    "update.v_dt": (
+        "v changes by a·{tau}; it should be a·dt with dt = {dt}",
+        "v が a·{tau} 変化しています。dt = {dt} で a·dt のはずです",
+    ),
+    "update.gamma": (
+        "p moves by v(t)·dt + {ratio}·Δv·dt: no method the checker knows (semi-implicit Euler: 1, forward Euler: "
+        "0, Heun: ½)",
+        "p が v(t)·dt + {ratio}·Δv·dt 動いています：知られた方法ではありません（半陰的オイラー法：1、前進オイラー法："
+        "0、修正オイラー法：½）",
+    ),
+    "update.unknown": (
+        "with your own forces, one frame matches no method the checker knows: {a} should be at {want} (the "
+        "handout's update), found {got}",
+        "あなたの力を使っても、1フレームがどの方法とも一致しません：{a} は（資料の更新なら）{want} のはずが {got} "
+        "でした",
+    ),
+    "update.looped": (
+        "semi-implicit Euler (but see: all forces before any point moves)",
+        "半陰的オイラー法（ただし「すべての力を計算してから点を動かす」を参照）",
+    ),
+    "update.dt_value": (
+        "your file steps dt = {dt}; the handout's dt = {want}",
+        "ファイルの時間刻みは dt = {dt} です。資料では dt = {want}",
+    ),
+    "update.not.7.semi-implicit-euler": (
+        "that is semi-implicit Euler: v was overwritten before averaging; keep v(t) and average it with "
+        "v(t + dt) = v(t) + a(t)·dt",
+        "それは半陰的オイラー法です：平均する前に v を上書きしています。v(t) を残し、v(t + dt) = v(t) + a(t)·dt と"
+        "平均してください",
+    ),
+    "update.not.7.explicit-euler": (
+        "that is forward Euler p += v(t)·dt; Heun averages v(t) and v(t + dt)",
+        "それは前進オイラー法 p += v(t)·dt です。修正オイラー法は v(t) と v(t + dt) を平均します",
+    ),
+    "method.semi-implicit-euler": (
+        "semi-implicit Euler: v = v1 + a·dt, then p = p1 + v·dt with the new v (the handout's code)",
+        "半陰的オイラー法：v = v1 + a·dt、次に新しい v で p = p1 + v·dt（資料のコード）",
+    ),
+    "method.heun-seed": (
+        "the handout's modified Euler (Heun) with a evaluated once, at t",
+        "資料の修正オイラー法（ホイン法）、a は時刻 t で1回だけ評価",
+    ),
+    # ---- fixed points, trajectories, l = 0 ----------------------------------------------------------------
+    "fixed.ok": ("fixed points stay, velocity 0", "固定点は動かず、速度は0"),
+    "fixed.moved": (
+        "a fixed (blue) point moved by {d}; fixed points do not move",
+        "固定点（青）が {d} 動きました。固定点は動きません",
+    ),
+    "fixed.velocity": (
+        "fixed points' velocity keeps integrating (it reached {s}): skip fixed points when updating velocity too; "
+        "their velocity stays 0",
+        "固定点の速度が積分され続けています（{s} に達しました）：速度の更新でも固定点を飛ばしてください。"
+        "速度は0のままです",
+    ),
+    "fixed.stuck": (
+        "{a} is free (fixed = 0) but never moves: decide with fixed[i], not with a fixed index",
+        "{a} は固定されていない（fixed = 0）のに動きません：番号ではなく fixed[i] で判断してください",
+    ),
+    "trajectory.off": (
+        "frame {f}: {a} should be at {want}, found {got}",
+        "フレーム{f}：{a} は {want} のはずが {got} でした",
+    ),
+    "trajectory.ok": (
+        "{method}, every frame within {tol} of the answer key",
+        "{method}：全フレームで模範解答との差が {tol} 以内",
+    ),
+    "trajectory.ok.handout": (
+        "{method}, every frame within {tol} of the answer key; p1's y stays within [{lo}, {hi}] (the handout's "
+        "constants: [9.789, 50.211])",
+        "{method}：全フレームで模範解答との差が {tol} 以内。p1 の y は [{lo}, {hi}] の範囲（資料の定数なら "
+        "[9.789, 50.211]）",
+    ),
+    "meet.ok": ("two knots on top of each other stay finite", "2つの質点が重なっても有限のまま"),
+    "meet.nan": (
+        "NaN when two knots meet: e = (p1 − p0)/l divides by zero when l = 0; give no spring force then",
+        "2つの質点が重なると NaN になります：l = 0 のとき e = (p1 − p0)/l はゼロ除算です。そのときはばねの力を0に",
+    ),
+}

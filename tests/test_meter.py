@@ -1,0 +1,76 @@
+"""The stability meter (sim/meter.py): ω_max of the linearised scene at its state, its method's stable step, and
+substeps=auto planned from them."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import scene
+
+from sim import limits, reference, stability
+
+
+def _dense(sc):
+    """(∂a/∂x, ∂a/∂v) of the free coordinates at the scene's state, from the NumPy answer key."""
+    x, v = sc.state()
+    pinned = sc.pinned()
+    model = reference.SpringModel.of(sc.cfg)
+    free = ~pinned
+
+    def accel(xf, vf):
+        xx, vv = x.copy(), v.copy()
+        xx[free], vv[free] = xf, vf
+        return model.accel(xx, vv, pinned)[free]
+
+    return reference.jacobians(accel, x[free], v[free])
+
+
+@pytest.mark.parametrize("method", ["semi-implicit-euler", "verlet"])
+def test_the_meter_agrees_with_the_dense_theory_on_task_8(method):
+    """At task 8's start (at rest, every spring at its rest length), against the eigenvalues and the exact linear
+    theory of the dense linearised net."""
+    sc = scene(8, integrator=method)
+    est = sc.estimate()
+    jx, jv = _dense(sc)
+    omega = math.sqrt(np.linalg.eigvalsh(-(jx + jx.T) / 2).max())
+    assert est.source == "lanczos" and est.omega_max == pytest.approx(omega, rel=1e-3)
+    assert omega == pytest.approx(53.63, abs=0.01)  # issue 13: the cheap bound said 84.9
+    assert est.stable_dt == pytest.approx(stability.theory_limit(method, jx, jv), rel=0.02)
+    assert stability.estimate_bound(sc.cfg).stable_dt < 0.7 * est.stable_dt  # the bound is far too cautious
+
+
+def test_auto_substeps_follow_the_meter_and_replan_on_a_change():
+    sc = scene(8, substeps="auto", k=3000)
+    est = sc.last_estimate
+    assert est is not None and sc.substeps == stability.substeps_for(sc.cfg, est.stable_dt)
+    assert sc.h <= stability.AUTO_SAFETY * est.stable_dt < sc.dt / (sc.substeps - 1)
+    before = sc.substeps
+    sc.retune(sc.cfg.with_settings({"k": "12000"}))  # four times as stiff: twice the frequency
+    assert sc.substeps >= 2 * before - 1
+
+
+def test_undamped_forward_euler_is_never_stable():
+    est = scene(8, integrator="explicit-euler", c=0).estimate()
+    assert est.stable_dt == 0.0
+
+
+@pytest.mark.slow
+def test_the_drape_plans_at_most_75_substeps_and_stays_on_its_sphere():
+    """Issue 13: the cheap bound planned 98 substeps a frame; 55 diverge, 70 hold."""
+    sc = scene("drape", substeps="auto")
+    assert 56 <= sc.substeps <= 75, sc.substeps
+    for _ in range(120):
+        sc.advance(1)
+    finite, stretch = sc.health()
+    assert finite and stretch < 1.5
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("task", ["6", "8"])
+@pytest.mark.parametrize("method", ["semi-implicit-euler", "heun-seed", "verlet", "rk4"])
+def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, method):
+    """From rest, the largest step at which the damped scene does not gain energy over 3000 frames (bisection)."""
+    sc = scene(task, integrator=method)
+    est = sc.estimate()
+    got = limits.energy_limit(sc, sc.cfg, 0.5 * est.stable_dt, 1.5 * est.stable_dt, 3000)
+    assert est.stable_dt == pytest.approx(got, rel=0.05), (est.stable_dt, got)
