@@ -32,6 +32,7 @@ CONTROLS = (
     ("r", "reset the task"),
     ("g", "gravity on/off"),
     ("d", "damper on/off"),
+    ("p", "fold / unfold the panel (the view re-centres)"),
     ("h", "this help"),
     ("Esc / q", "quit"),
 )
@@ -39,9 +40,19 @@ CONTROLS = (
 
 class Controller:
     def __init__(
-        self, task="1", integrator=None, file=None, settings=None, compare=None, size=(640, 480), solution=None
+        self,
+        task="1",
+        integrator=None,
+        file=None,
+        settings=None,
+        compare=None,
+        size=(640, 480),
+        solution=None,
+        panel_px=0.0,
     ):
         self.file, self.settings, self.size = file, dict(settings or {}), size
+        self.panel_px = panel_px  # how wide the panel is when shown (pixels); the view frames the rest
+        self.panel = panel_px > 0  # shown
         self.solution = solution  # a student's module: its update() drives the main scene, on its task only
         self.tasks = [str(task)] if solution else TASKS
         self.task_index = self.tasks.index(str(task)) if str(task) in self.tasks else 0
@@ -103,7 +114,7 @@ class Controller:
             gravity=gmag > 0,
             damper=cfg.c > 0,
         )
-        self.view = view_for(cfg, self.size)
+        self.view = view_for(cfg, self.size, self.left)
         self.scenes = []
         self.rebuild(carry=False)
         self.banner = None
@@ -177,9 +188,21 @@ class Controller:
             self.set("damper", not self.params["damper"])
         elif name == "h":
             self.help = not self.help
+        elif name == "p":
+            self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
             self.set_compare(None if self.compare else self.integrator if self.solution else self.next_integrator(1))
         return True
+
+    @property
+    def left(self):
+        """Pixels the panel covers on the window's left (0 when folded)."""
+        return self.panel_px if self.panel else 0.0
+
+    def fold_panel(self, fold=True):
+        """Fold the panel away (or back): the view re-centres on the free area, keeping its rotation."""
+        self.panel = self.panel_px > 0 and not fold
+        self.view = view_for(self.scenes[0].cfg, self.size, self.left, rot=getattr(self.view, "rot", None))
 
     def next_integrator(self, step):
         return INTEGRATORS[(INTEGRATORS.index(self.integrator) + step) % len(INTEGRATORS)]

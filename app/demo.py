@@ -15,6 +15,7 @@ from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene
 from .controls import CONTROLS, TASKS, Controller
 
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
+FOLDED = (0.0, 0.0, 0.12, 0.08)  # the folded panel: a button that unfolds it
 OK, WARN, FAIL = (0.2, 0.8, 0.3), (1.0, 0.75, 0.1), (1.0, 0.25, 0.2)
 
 
@@ -29,6 +30,9 @@ def add_parser(sub):
     add_scene_args(p)
     p.add_argument("--compare", metavar="A,B", help="integrator duel: two methods side by side")
     p.add_argument("--size", default="960x540", help="window size WxH (default 960x540)")
+    p.add_argument(
+        "--knots", choices=("squares", "spheres"), default="squares", help="3D knots: 7-px squares or shaded spheres"
+    )
     p.add_argument(
         "--solution", metavar="FILE.py", type=input_path, help="run a student's exercise file (its update()) live"
     )
@@ -90,9 +94,10 @@ def run(args):
 
         runtime.init(settings.get("arch", "auto"), settings.get("precision", "f32"))
         solution = load(args.solution)
-    ctl = Controller(task, integrator, args.config, settings, compare, size, solution=solution)
+    panel_px = PANEL[2] * size[0]
+    ctl = Controller(task, integrator, args.config, settings, compare, size, solution=solution, panel_px=panel_px)
     ctl.paused = args.paused
-    return Window(window, ctl, size).loop(args.frames, stats)
+    return Window(window, ctl, size, args.knots).loop(args.frames, stats)
 
 
 def headless_fallback(args, first):
@@ -113,10 +118,10 @@ def headless_fallback(args, first):
 class Window:
     """GGUI events in, controller calls out; draws the scene, the panel, the banner and the help."""
 
-    def __init__(self, window, ctl, size):
+    def __init__(self, window, ctl, size, knots="squares"):
         import taichi as ti
 
-        self.ti, self.window, self.ctl, self.size = ti, window, ctl, size
+        self.ti, self.window, self.ctl, self.size, self.knots = ti, window, ctl, size, knots
         self.fps, self._last = 0.0, time.perf_counter()
         self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": []}
         self._drawings_for = None
@@ -126,6 +131,10 @@ class Window:
         return (x * self.size[0], y * self.size[1])
 
     def over_panel(self, px):
+        """Whether a click at px falls on the panel (or, folded, on its small unfold button)."""
+        if not self.ctl.panel:
+            x0, y0, w, h = FOLDED
+            return px[0] <= (x0 + w) * self.size[0] and px[1] >= (1 - y0 - h) * self.size[1]
         x0, _, w, _ = PANEL
         return px[0] <= (x0 + w) * self.size[0]
 
@@ -169,14 +178,24 @@ class Window:
             for old in getattr(self, "_drawings", []):
                 old.destroy()  # free its fields: a lesson switches scenes many times
             colours = (BLACK, (0.95, 0.5, 0.0))
-            self._drawings = [Drawing(sc, self.ctl.view, c) for sc, c in zip(self.ctl.scenes, colours, strict=False)]
+            self._drawings = [
+                Drawing(sc, self.ctl.view, c, self.knots) for sc, c in zip(self.ctl.scenes, colours, strict=False)
+            ]
             self._drawings_for = key
         return self._drawings
 
     def panel(self):
         ctl, gui = self.ctl, self.window.get_gui()
         p = ctl.params
+        if not ctl.panel:
+            with gui.sub_window("biyon", *FOLDED) as w:
+                if w.button("panel (p)"):
+                    ctl.key("p")
+            self._dialogs(gui)
+            return
         with gui.sub_window("biyon", *PANEL) as w:
+            if w.button("fold the panel (p)"):
+                ctl.key("p")
             w.text(f"task {ctl.task}: {TASK_TITLES.get(ctl.task, ctl.task)}")
             if w.button("previous task"):
                 ctl.key("Left")
@@ -221,6 +240,10 @@ class Window:
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
             w.text("h: help")
+        self._dialogs(gui)
+
+    def _dialogs(self, gui):
+        ctl = self.ctl
         if ctl.banner:
             with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
                 b.text(ctl.banner[:110], color=FAIL)

@@ -1,7 +1,9 @@
 """Drawing a scene with Taichi GGUI, the same whether a window shows it or not.
 
 The original helpers' look: white background, black lines between structural neighbours, knots as 7-px
-marks, red free and blue fixed. 2D draws on the canvas; 3D draws in a GGUI scene with the helper's camera.
+squares, red free and blue fixed, in 2D and 3D alike (3D: projected by the view and drawn on the canvas over the
+GGUI scene, so they keep their size at any depth; `knots="spheres"` draws shaded world-size spheres instead).
+2D draws on the canvas; 3D draws its lines in a GGUI scene with the view's camera.
 Vertex buffers are filled by kernels straight from the scene's fields (no NumPy round trip per frame).
 """
 
@@ -19,6 +21,7 @@ from .view import View3D
 WHITE, BLACK = (1.0, 1.0, 1.0), (0.0, 0.0, 0.0)
 RED, BLUE = (0.9, 0.05, 0.05), (0.05, 0.2, 0.95)
 KNOT_PX = 7.0
+KNOT_STYLES = ("squares", "spheres")
 SURFACE_KNOTS = 1024
 CLOTH = ((0.22, 0.72, 0.52), (1.0, 0.33, 0.52))
 BALL = (0.5, 0.42, 0.8)
@@ -74,8 +77,9 @@ def _quiet_stderr():
 class Drawing:
     """Draws `knots` (anything with fields x, pin and a cfg) into a window with `view` (View2D or View3D)."""
 
-    def __init__(self, knots, view, line_color=BLACK):
+    def __init__(self, knots, view, line_color=BLACK, knot_style="squares"):
         self.knots, self.view, self.cfg = knots, view, knots.cfg
+        self.knot_style = knot_style
         n, self.dim = self.cfg.knots, self.cfg.dim
         self.line_color = line_color
         self.small = n <= 4096
@@ -85,12 +89,16 @@ class Drawing:
         self.indices = fs.scalar(ti.i32, max(len(pairs), 2))
         self.has_lines = len(pairs) > 0
         self.rot = fs.matrix(3, 3, ti.f32)  # the 3D view's rotation
-        if self.dim == 2:
-            self.verts = fs.vector(2, ti.f32, n)  # canvas coordinates [0, 1]²
+        self.pivot = fs.vector(3, ti.f32, 1)  # ... about this point (pivot[0])
+        self.squares_3d = self.dim == 3 and not self.surface and knot_style == "squares"
+        if self.dim == 2 or self.squares_3d:
             # Two triangles per knot, free knots first, then fixed ones on top (the star's closing point lies
             # on point 0): each pass collapses the other kind's squares to a point.
+            self.screen = fs.vector(2, ti.f32, n)  # canvas coordinates [0, 1]² of each knot
             self.squares = fs.vector(2, ti.f32, 12 * n)
             self.square_colors = fs.vector(3, ti.f32, 12 * n)
+        if self.dim == 2:
+            self.verts = self.screen
         else:
             self.verts = fs.vector(3, ti.f32, n)  # rotated world positions
             self.colors = fs.vector(3, ti.f32, n)
@@ -116,12 +124,13 @@ class Drawing:
         self.fields.destroy()
 
     @ti.kernel
-    def _fill2d(self, sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
+    def _fill2d(self, src: ti.template(), sx: ti.f32, sy: ti.f32, ox: ti.f32, oy: ti.f32, hx: ti.f32, hy: ti.f32):
+        """Each knot's square around src[i]·(sx, sy) + (ox, oy) (canvas coordinates), half-sizes hx, hy."""
         ti.loop_config(serialize=self.small)  # a parallel loop's thread wake-up costs more than a small scene
         for i in range(self.cfg.knots):
-            p = self.knots.x[i]
+            p = src[i]
             c = ti.Vector([p[0] * sx + ox, p[1] * sy + oy], ti.f32)
-            self.verts[i] = c
+            self.screen[i] = c
             fixed = self.knots.pin[i] != 0
             for layer in ti.static(range(2)):  # 0: free (red), 1: fixed (blue)
                 base = 6 * (layer * self.cfg.knots + i)
@@ -135,7 +144,7 @@ class Drawing:
     def _fill3d(self):
         ti.loop_config(serialize=self.small)
         for i in range(self.cfg.knots):
-            self.verts[i] = self.rot[None] @ ti.cast(self.knots.x[i], ti.f32)
+            self.verts[i] = self.rot[None] @ (ti.cast(self.knots.x[i], ti.f32) - self.pivot[0]) + self.pivot[0]
             if ti.static(not self.surface):
                 self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
 
@@ -145,14 +154,15 @@ class Drawing:
     def add(self, canvas, scene):
         """Queue this drawing's lines and knots (scene: the GGUI 3D scene, for a net)."""
         v = self.view
+        w, h = v.width, v.height
         if self.dim == 2:
-            w, h = v.width, v.height
-            self._fill2d(v.scale / w, v.scale / h, 0.5, 0.5, KNOT_PX / 2 / w, KNOT_PX / 2 / h)
+            self._fill2d(self.knots.x, v.scale / w, v.scale / h, v.cx / w, 0.5, KNOT_PX / 2 / w, KNOT_PX / 2 / h)
             if self.has_lines:
                 canvas.lines(self.verts, width=1.2 / h, indices=self.indices, color=self.line_color)
             canvas.triangles(self.squares, per_vertex_color=self.square_colors)
             return
         self.rot[None] = v.rot.astype(np.float32)
+        self.pivot[0] = [float(c) for c in v.target]
         self._fill3d()
         if self.surface:
             scene.mesh(self.verts, indices=self.triangles, per_vertex_color=self.colors, two_sided=True)
@@ -163,13 +173,26 @@ class Drawing:
                     normals = self._ball_unit @ v.rot.T
                     self.ball_normals.from_numpy(normals.astype(np.float32))
                     # a shade smaller than the contact sphere, so the cloth resting on it stays in front
-                    centre = v.rot @ np.array([cx, cy, cz])
+                    centre = v.turned([cx, cy, cz])[0]
                     self.ball_verts.from_numpy((0.98 * r * normals + centre).astype(np.float32))
                 scene.mesh(self.ball_verts, indices=self.ball_triangles, normals=self.ball_normals, color=BALL)
             return
         scene.lines(self.verts, width=1.0, indices=self.indices, color=self.line_color)
+        if self.squares_3d:  # drawn by add_overlay, after the scene, on top of it
+            return
         depth = float(np.linalg.norm(np.asarray(v.eye) - np.asarray(v.target)))
         scene.particles(self.verts, radius=_radius_for_pixels(v, KNOT_PX, depth), per_vertex_color=self.colors)
+
+    def add_overlay(self, canvas):
+        """3D knots as constant-size squares at their projections (after canvas.scene: on top of the 3D view)."""
+        if not self.squares_3d:
+            return
+        v = self.view
+        px = v.project(self.knots.x.to_numpy())
+        px = np.where(np.isfinite(px), px, -1e4)  # behind the eye: off the canvas
+        self.screen.from_numpy((px / [v.width, v.height]).astype(np.float32))
+        self._fill2d(self.screen, 1.0, 1.0, 0.0, 0.0, KNOT_PX / 2 / v.width, KNOT_PX / 2 / v.height)
+        canvas.triangles(self.squares, per_vertex_color=self.square_colors)
 
 
 _camera = {}
@@ -185,7 +208,7 @@ def draw_all(window, drawings):
         scene = window.get_scene()
         cam = _camera.setdefault("camera", ti.ui.Camera())
         cam.position(*view.eye)
-        cam.lookat(*view.target)
+        cam.lookat(*view.lookat())
         cam.up(*view.up)
         cam.fov(view.fov)
         scene.set_camera(cam)
@@ -198,6 +221,8 @@ def draw_all(window, drawings):
         d.add(canvas, scene)
     if scene is not None:
         canvas.scene(scene)
+        for d in drawings:
+            d.add_overlay(canvas)
 
 
 def _triangles(ni, nj):

@@ -58,7 +58,7 @@ def stride_for(fps, dt):
     return max(1, math.ceil(1.0 / (min(fps, MAX_GIF_FPS) * dt) - 1e-9))
 
 
-def render_task(cfg, frames, fps, size, window, progress=None, solution=None):
+def render_task(cfg, frames, fps, size, window, progress=None, solution=None, knots="squares"):
     """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
     from sim.run import check
     from sim.scene import Scene
@@ -73,7 +73,7 @@ def render_task(cfg, frames, fps, size, window, progress=None, solution=None):
         scene = StudentScene(cfg, solution)
     else:
         scene = Scene(cfg)
-    drawing = Drawing(scene, view_for(cfg, size))
+    drawing = Drawing(scene, view_for(cfg, size), knot_style=knots)
     stride = stride_for(fps, cfg.dt)
     images = []
     for f in range(frames + 1):

@@ -1,7 +1,8 @@
 """Views: world to pixel mappings of the original helpers, and the trackball. Plain NumPy, no window:
 the drawing, the picker and the tests all use these.
 
-Pixels here are (px, py) with the origin at the bottom-left and y up, as GGUI's image buffer has them.
+Pixels here are (px, py) with the origin at the bottom-left and y up, as GGUI's image buffer has them. `left` is
+how many pixels the panel covers on the window's left: a view centres its scene in the rest (the free area).
 """
 
 import math
@@ -12,20 +13,25 @@ import numpy as np
 
 @dataclass
 class View2D:
-    """Origin at the window centre, y up, 2.4 px per world unit (the 2D helper)."""
+    """Origin at the free area's centre, y up, 2.4 px per world unit (the 2D helper)."""
 
     width: int = 640
     height: int = 480
     scale: float = 2.4
+    left: float = 0.0
+
+    @property
+    def cx(self):
+        return self.left + (self.width - self.left) / 2
 
     def project(self, points):
         """World (N, 2) to pixels (N, 2)."""
         p = np.asarray(points, dtype=float).reshape(-1, 2)
-        return np.stack([self.width / 2 + self.scale * p[:, 0], self.height / 2 + self.scale * p[:, 1]], axis=1)
+        return np.stack([self.cx + self.scale * p[:, 0], self.height / 2 + self.scale * p[:, 1]], axis=1)
 
     def unproject(self, pixel, depth=None):
         px, py = pixel
-        return np.array([(px - self.width / 2) / self.scale, (py - self.height / 2) / self.scale])
+        return np.array([(px - self.cx) / self.scale, (py - self.height / 2) / self.scale])
 
 
 def rotation(axis, angle):
@@ -42,7 +48,7 @@ def rotation(axis, angle):
 @dataclass
 class View3D:
     """The 3D helper's camera (40° vertical field of view, eye (6, 2, 20), looking at the origin, y up) and the
-    net's display rotation: the view turns, not the physics."""
+    net's display rotation about `target`: the view turns, not the physics."""
 
     width: int = 640
     height: int = 480
@@ -51,10 +57,25 @@ class View3D:
     up: tuple = (0.0, 1.0, 0.0)
     fov: float = 40.0
     rot: np.ndarray = field(default_factory=lambda: np.eye(3))
+    left: float = 0.0
 
-    def basis(self):
+    def lookat(self):
+        """Where the camera looks so that `target` lands on the free area's centre, left/2 pixels right of the
+        window's (GGUI's camera has a centred frustum: the view direction turns left instead)."""
         eye, target = np.asarray(self.eye, float), np.asarray(self.target, float)
         f = target - eye
+        dist = np.linalg.norm(f)
+        f /= dist
+        if not self.left:
+            return target
+        s = np.cross(f, np.asarray(self.up, float))
+        s /= np.linalg.norm(s)
+        a = math.atan(self.left / 2 / (self.height / 2) * math.tan(math.radians(self.fov) / 2))
+        return eye + dist * (math.cos(a) * f - math.sin(a) * s)
+
+    def basis(self):
+        eye = np.asarray(self.eye, float)
+        f = self.lookat() - eye
         f /= np.linalg.norm(f)
         s = np.cross(f, np.asarray(self.up, float))
         s /= np.linalg.norm(s)
@@ -63,8 +84,13 @@ class View3D:
     def to_camera(self, points):
         """World (N, 3) to camera coordinates (right, up, depth) after the display rotation."""
         eye, s, u, f = self.basis()
-        d = np.asarray(points, float).reshape(-1, 3) @ self.rot.T - eye
+        d = self.turned(points) - eye
         return np.stack([d @ s, d @ u, d @ f], axis=1)
+
+    def turned(self, points):
+        """World (N, 3) after the display rotation about the target (what the drawing shows)."""
+        pivot = np.asarray(self.target, float)
+        return (np.asarray(points, float).reshape(-1, 3) - pivot) @ self.rot.T + pivot
 
     def project(self, points):
         """World (N, 3) to pixels (N, 2); points behind the eye get NaN."""
@@ -85,7 +111,8 @@ class View3D:
         cx = (pixel[0] - self.width / 2) / (self.height / 2) * t * depth
         cy = (pixel[1] - self.height / 2) / (self.height / 2) * t * depth
         world = eye + cx * s + cy * u + depth * f
-        return self.rot.T @ world
+        pivot = np.asarray(self.target, float)
+        return self.rot.T @ (world - pivot) + pivot
 
     def turn(self, dx, dy):
         """Trackball: a drag of (dx, dy) pixels (y up) turns about the screen axis (-dy, dx, 0) by 2π × drag
@@ -99,10 +126,38 @@ class View3D:
         self.rot = rotation(axis, 2 * math.pi * length) @ self.rot
 
 
-EYES = {"drape": (0.0, 0.6, 2.6)}  # scenes beyond the handout, framed for their size
+LOOK = {"drape": (0.0, 0.6, 2.6)}  # the direction a scene is seen from (the handout's: its eye (6, 2, 20))
+MARGIN = 1.1  # the framed sphere's radius, times this, fills the free area's smaller half-angle
 
 
-def view_for(cfg, size=(640, 480)):
+def view_for(cfg, size=(640, 480), left=0.0, rot=None):
+    """The scene's view for a window of `size` whose left `left` pixels the panel covers. 3D: the handout's
+    camera direction and field of view, aimed at and distanced to frame every knot from the start to where a
+    hanging net sags (half its width below its start) and any sphere, in the free area."""
     if cfg.dim == 2:
-        return View2D(*size)
-    return View3D(*size, eye=EYES.get(cfg.task, View3D.eye))
+        return View2D(*size, left=left)
+    centre, radius = _extent(cfg)
+    w, h = size[0] - left, size[1]
+    t = math.tan(math.radians(View3D.fov) / 2)
+    half = min(math.atan(t), math.atan(w / h * t))  # the free area's smaller half-angle
+    direction = np.asarray(LOOK.get(cfg.task, View3D.eye), float)
+    eye = centre + direction / np.linalg.norm(direction) * MARGIN * radius / math.sin(half)
+    view = View3D(*size, eye=tuple(eye), target=tuple(centre), left=left)
+    if rot is not None:
+        view.rot = rot
+    return view
+
+
+def _extent(cfg):
+    """(centre, radius) of a sphere around every knot's start, the same knots half the net's width lower (a
+    pinned net under gravity sags about a third of that), and the contact sphere."""
+    from sim import topology
+
+    x = topology.start_positions(cfg)
+    lo, hi = x.min(axis=0), x.max(axis=0)
+    sag = 0.5 * max(hi[0] - lo[0], hi[2] - lo[2])
+    lo = lo - np.array([0.0, sag, 0.0])
+    if cfg.sphere:
+        c, r = np.asarray(cfg.sphere[:3]), cfg.sphere[3]
+        lo, hi = np.minimum(lo, c - r), np.maximum(hi, c + r)
+    return (lo + hi) / 2, float(np.linalg.norm(hi - lo) / 2)
