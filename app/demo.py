@@ -39,6 +39,7 @@ def add_parser(sub):
     p.add_argument("--paused", action="store_true", help="start paused (space runs)")
     p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
     p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
+    p.add_argument("--screenshot", metavar="FILE.png", help="with --frames: save the last frame as PNG")
     p.add_argument("--out", default="out/demo", help="where the headless fallback renders (default out/demo)")
     p.set_defaults(run=run)
 
@@ -58,6 +59,13 @@ def run(args):
         from .files import check_file
 
         stats = check_file(args.stats, "--stats", (".json",))
+    shot = None
+    if args.screenshot is not None:
+        from .files import check_file
+
+        if not args.frames:
+            raise UsageError("--screenshot: needs --frames N (the frame it saves is the last one)")
+        shot = check_file(args.screenshot, "--screenshot", (".png",))
     task = args.task or "1"
     if task not in TASKS:
         raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")
@@ -97,7 +105,7 @@ def run(args):
     panel_px = PANEL[2] * size[0]
     ctl = Controller(task, integrator, args.config, settings, compare, size, solution=solution, panel_px=panel_px)
     ctl.paused = args.paused
-    return Window(window, ctl, size, args.knots).loop(args.frames, stats)
+    return Window(window, ctl, size, args.knots).loop(args.frames, stats, shot)
 
 
 def headless_fallback(args, first):
@@ -253,16 +261,18 @@ class Window:
                 for k, v in CONTROLS:
                     h.text(f"{k:<16} {v}")
 
-    def loop(self, max_frames=0, stats_path=None):
-        from .draw import draw_all
+    def loop(self, max_frames=0, stats_path=None, screenshot=None):
+        from .draw import draw_all, frame_rgb
 
-        frames, durations = 0, {}
+        frames, durations, image = 0, {}, None
         while self.window.running:
             if not self.events():
                 break
             self.ctl.step()
             draw_all(self.window, self.drawings())
             self.panel()
+            if screenshot and frames == max_frames - 1:
+                image = frame_rgb(self.window)  # the scene as drawn (the panel is added by show)
             self.window.show()
             now = time.perf_counter()
             dt, self._last = now - self._last, now
@@ -275,9 +285,19 @@ class Window:
         self.stats["fixed_at_exit"] = [int(i) for i in self.ctl.scenes[0].pinned().nonzero()[0]]
         self.stats["task_at_exit"], self.stats["integrator_at_exit"] = self.ctl.task, self.ctl.integrator
         if self.ctl.scenes[0].n <= 1000:
-            self.stats["x_at_exit"] = self.ctl.scenes[0].x.to_numpy().tolist()
+            x = self.ctl.scenes[0].x.to_numpy()
+            self.stats["x_at_exit"] = x.tolist()
+            self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
+        self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
         # median frame time per task: compile and switch hiccups do not count
         self.stats["fps_by_task"] = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
+        if screenshot and image is not None:
+            import imageio.v3 as iio
+
+            from .files import atomic_path
+
+            with atomic_path(screenshot) as tmp:
+                iio.imwrite(tmp, image, extension=".png")
         if stats_path:
             from .files import atomic_path
 

@@ -127,7 +127,9 @@ class View3D:
 
 
 LOOK = {"drape": (0.0, 0.6, 2.6)}  # the direction a scene is seen from (the handout's: its eye (6, 2, 20))
-MARGIN = 1.1  # the framed sphere's radius, times this, fills the free area's smaller half-angle
+MARGIN = 1.05  # the framed sphere's radius, times this, fills the free area's smaller half-angle at first
+FILL = 0.85  # ... then the camera comes closer until the farthest framed point is at 85 % of the way to an edge
+SAG = 0.4  # a pinned net under gravity hangs about a third of its width below its start (task 8: 3.1 of 9)
 
 
 def view_for(cfg, size=(640, 480), left=0.0, rot=None):
@@ -136,28 +138,35 @@ def view_for(cfg, size=(640, 480), left=0.0, rot=None):
     hanging net sags (half its width below its start) and any sphere, in the free area."""
     if cfg.dim == 2:
         return View2D(*size, left=left)
-    centre, radius = _extent(cfg)
+    points = _extent(cfg)
+    centre = (points.min(axis=0) + points.max(axis=0)) / 2
+    radius = float(np.linalg.norm(points - centre, axis=1).max())
     w, h = size[0] - left, size[1]
     t = math.tan(math.radians(View3D.fov) / 2)
     half = min(math.atan(t), math.atan(w / h * t))  # the free area's smaller half-angle
     direction = np.asarray(LOOK.get(cfg.task, View3D.eye), float)
-    eye = centre + direction / np.linalg.norm(direction) * MARGIN * radius / math.sin(half)
-    view = View3D(*size, eye=tuple(eye), target=tuple(centre), left=left)
+    direction /= np.linalg.norm(direction)
+    distance = MARGIN * radius / math.sin(half)  # the bounding sphere fits: then come closer while all fits
+    for _ in range(3):
+        view = View3D(*size, eye=tuple(centre + distance * direction), target=tuple(centre), left=left)
+        px = view.project(points)
+        span = np.nanmax(np.abs(px - [left + w / 2, h / 2]), axis=0) / [w / 2, h / 2]
+        distance *= max(span.max() / FILL, 1e-3) if np.all(np.isfinite(px)) else 1.5
+    view = View3D(*size, eye=tuple(centre + distance * direction), target=tuple(centre), left=left)
     if rot is not None:
         view.rot = rot
     return view
 
 
 def _extent(cfg):
-    """(centre, radius) of a sphere around every knot's start, the same knots half the net's width lower (a
-    pinned net under gravity sags about a third of that), and the contact sphere."""
+    """The points to frame: every knot's start, the same knots SAG × the net's width lower (where a hanging net
+    reaches), and the contact sphere's extremes."""
     from sim import topology
 
     x = topology.start_positions(cfg)
     lo, hi = x.min(axis=0), x.max(axis=0)
-    sag = 0.5 * max(hi[0] - lo[0], hi[2] - lo[2])
-    lo = lo - np.array([0.0, sag, 0.0])
+    points = [x, x - np.array([0.0, SAG * max(hi[0] - lo[0], hi[2] - lo[2]), 0.0])]
     if cfg.sphere:
         c, r = np.asarray(cfg.sphere[:3]), cfg.sphere[3]
-        lo, hi = np.minimum(lo, c - r), np.maximum(hi, c + r)
-    return (lo + hi) / 2, float(np.linalg.norm(hi - lo) / 2)
+        points.append(c + r * np.vstack([np.eye(3), -np.eye(3)]))
+    return np.vstack(points)

@@ -19,7 +19,10 @@ runtime.init("cpu", "f64")
 from sim.limits import energy_limit  # noqa: E402
 from sim.scene import Scene  # noqa: E402
 
-SCENES = {"chain": ("6", 3000), "net": ("8", 3000), "drape": ("drape", 300)}
+SCENES = {"chain": ("6", 3000), "net": ("8", 3000), "drape": ("drape", 120)}
+# the drape's 16384 knots make each trial slow (forward Euler there needs thousands of substeps a frame): its
+# one-stage symplectic default, the handout's Heun, verlet and RK4 only
+DRAPE_METHODS = ("semi-implicit-euler", "heun-seed", "verlet", "rk4")
 
 
 def main(names):
@@ -28,7 +31,7 @@ def main(names):
     for name in names:
         task, frames = SCENES[name]
         for m in methods.REGISTRY:
-            if not m.explicit:
+            if not m.explicit or (name == "drape" and m.name not in DRAPE_METHODS):
                 continue
             cfg = build(task, settings=dict(precision="f64", arch="cpu", integrator=m.name, substeps=1))
             sc = Scene(cfg)

@@ -77,8 +77,9 @@ def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
 
 def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     # window 960x540, origin at its centre, 2.4 px per unit, xdotool's y runs down
-    def pixel(x, y):
-        return str(round(480 + 2.4 * x)), str(round(270 - 2.4 * y))
+    def pixel(x, y):  # the helper's 2.4 px a unit, centred in the area right of the panel (27 % of 960 px)
+        left = 0.27 * 960
+        return str(round(left + (960 - left) / 2 + 2.4 * x)), str(round(270 - 2.4 * y))
 
     proc, env, wid, stats = start_demo(display, tmp_path, "--task", "4", "--paused")
     xdo(env, "mousemove", "--window", wid, *pixel(-76.08, 24.72))  # star point 2
