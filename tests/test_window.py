@@ -99,3 +99,27 @@ def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     assert data["fixed_at_exit"] == [0, 2]
     x3 = data["x_at_exit"][3]
     assert abs(x3[0] - 90.0) < 0.5 and abs(x3[1] - 70.0) < 0.5, x3
+
+
+def test_task8_in_the_window_is_framed_right_of_the_panel(display, tmp_path):
+    """The real window's screenshot: every knot of the hanging net in the area right of the panel, 7-px squares."""
+    import imageio.v3 as iio
+    import numpy as np
+    from test_framing import inside, square_size
+
+    shot = tmp_path / "task8.png"
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8", "--frames", "150", "--screenshot", str(shot))
+    out, err = proc.communicate(timeout=180)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    left, width = data["free_area_px"]
+    assert left == pytest.approx(0.27 * 960) and width == 960
+    px = np.array(data["knots_px_at_exit"])
+    assert inside(px, left)
+    img = iio.imread(shot)
+    assert img.shape[:2] == (540, 960)
+    gaps = np.linalg.norm(px[:, None] - px[None], axis=2) + 1e9 * np.eye(len(px))
+    for i in np.flatnonzero(gaps.min(axis=1) > 12)[:4]:
+        fixed = i in data["fixed_at_exit"]
+        w, h = square_size(img, px[i], "blue" if fixed else "red")
+        assert 6 <= w <= 8 and 6 <= h <= 8, (i, w, h)
