@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import scene
+from conftest import scene, tier
 
 from sim import limits, reference, stability
 
@@ -25,18 +25,28 @@ def _dense(sc):
     return reference.jacobians(accel, x[free], v[free])
 
 
-@pytest.mark.parametrize("method", ["semi-implicit-euler", "verlet"])
-def test_the_meter_agrees_with_the_dense_theory_on_task_8(method):
-    """At task 8's start (at rest, every spring at its rest length), against the eigenvalues and the exact linear
-    theory of the dense linearised net."""
-    sc = scene(8, integrator=method)
+def test_the_meter_finds_task_8s_highest_mode():
+    """At task 8's start (at rest, every spring at its rest length), against the dense linearised net."""
+    sc = scene(8)
     est = sc.estimate()
-    jx, jv = _dense(sc)
+    jx, _ = _dense(sc)
     omega = math.sqrt(np.linalg.eigvalsh(-(jx + jx.T) / 2).max())
     assert est.source == "lanczos" and est.omega_max == pytest.approx(omega, rel=1e-3)
     assert omega == pytest.approx(53.63, abs=0.01)  # issue 13: the cheap bound said 84.9
-    assert est.stable_dt == pytest.approx(stability.theory_limit(method, jx, jv), rel=0.02)
     assert stability.estimate_bound(sc.cfg).stable_dt < 0.7 * est.stable_dt  # the bound is far too cautious
+
+
+@pytest.mark.parametrize("method", tier(["semi-implicit-euler", "verlet", "heun-seed"], {"verlet"}))
+def test_the_meter_agrees_with_the_dense_theory(method):
+    """On a 6×6 net pulled out of shape (stretched springs: a transverse stiffness), against the exact linear
+    theory of the dense linearised system (every mode, coupled). The RK methods' estimate is the pure-damping
+    bound there, up to 11 % under the coupled theory (cautious): they are held to the measured limits below."""
+    sc = scene(8, integrator=method, size="6x6", fixed="corners")
+    x, v = sc.state()
+    sc.set_state(x * [1.15, 1.0, 1.1], v)
+    est = sc.estimate()
+    jx, jv = _dense(sc)
+    assert est.stable_dt == pytest.approx(stability.theory_limit(method, jx, jv), rel=0.02)
 
 
 def test_auto_substeps_follow_the_meter_and_replan_on_a_change():
@@ -66,8 +76,11 @@ def test_the_drape_plans_at_most_75_substeps_and_stays_on_its_sphere():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("task", ["6", "8"])
-@pytest.mark.parametrize("method", ["semi-implicit-euler", "heun-seed", "verlet", "rk4"])
+@pytest.mark.parametrize(
+    "task,method",
+    [("6", m) for m in ("semi-implicit-euler", "heun-seed", "verlet", "rk-gill")]
+    + [("8", m) for m in ("semi-implicit-euler", "heun-seed", "verlet", "heun", "rk4")],
+)
 def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, method):
     """From rest, the largest step at which the damped scene does not gain energy over 3000 frames (bisection)."""
     sc = scene(task, integrator=method)
