@@ -168,10 +168,11 @@ def test_meter_readout(ctl):
     from sim import stability
 
     ctl.set_task("8")
-    h, est = ctl.meter()
+    h, est = ctl.meter(now=1e9)
     assert est.source == "lanczos" and h == pytest.approx(1 / 60)
     assert est.omega_max == pytest.approx(53.63, rel=2e-3)  # the linearised net's top mode (issue 13)
     assert est.stable_dt == pytest.approx(0.0190, rel=0.02) and h < est.stable_dt
     bound = stability.estimate_bound(ctl.scenes[0].cfg)
     assert bound.source == "bound" and bound.omega_max > est.omega_max and bound.stable_dt < h
-    assert ctl.meter(now=ctl._metered + 0.01)[1] is est  # not refreshed before METER_EVERY
+    assert ctl.meter(now=1e9 + 0.01)[1] is est  # not refreshed before METER_EVERY
+    assert ctl.meter(now=1e9 + 60)[1] is not est  # and refreshed after
