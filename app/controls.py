@@ -160,7 +160,8 @@ class Controller:
                 sc.set_state(x, v)
                 sc.pin.from_numpy(pin)
                 sc.time, sc.frame = t, f
-                sc.replan()  # the meter at the carried state (substeps=auto re-plans from it)
+                if sc.cfg.substeps == "auto":
+                    sc.replan()  # the meter at the carried state (the panel's next refresh does it otherwise)
             else:
                 sc.reset()
         self._metered = time.monotonic()
