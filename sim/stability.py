@@ -86,17 +86,6 @@ def substeps_for(cfg, stable_dt) -> int:
     return max(1, min(AUTO_CAP, math.ceil(cfg.dt / (AUTO_SAFETY * stable_dt))))
 
 
-def auto_substeps(cfg) -> int:
-    """Fewest substeps that keep h·ω_max under the method's limit with a safety margin (capped)."""
-    w = omega_max(cfg)
-    if w == 0.0 or cfg.motion != "physics":
-        return 1
-    lim = limit(cfg.integrator, round(zeta_at(cfg, w), 6))
-    if lim == NEVER:
-        return AUTO_CAP
-    return max(1, min(AUTO_CAP, math.ceil(cfg.dt * w / (AUTO_SAFETY * lim))))
-
-
 # ---- a small linear system's exact theory (the charts' lines, the meter's reduced modes) ------------------
 
 

@@ -90,9 +90,9 @@ def test_auto_substeps_stay_inside_the_limit():
 
     for method in ("semi-implicit-euler", "rk4", "explicit-euler"):
         cfg = build("8", settings={"k": "1e4", "integrator": method, "substeps": "auto"})
-        n = stability.auto_substeps(cfg)
-        hw, lim = stability.margin(cfg, n)
-        assert hw <= lim and (n == 1 or stability.margin(cfg, n - 1)[0] > 0.9 * lim)
+        stable = stability.estimate_bound(cfg).stable_dt  # the meter's fallback plan
+        n = stability.substeps_for(cfg, stable)
+        assert cfg.dt / n <= stability.AUTO_SAFETY * stable and (n == 1 or cfg.dt / (n - 1) > 0.9 * stable)
 
 
 @pytest.mark.slow
