@@ -11,7 +11,7 @@ import numpy as np
 from . import build, reference, stability, topology
 from . import methods as registry
 from .stability import spectral_radius, system_eigenvalues, theory_limit  # noqa: F401  (the study's theory)
-from .study import _scene_for
+from .study import scene_for
 
 
 def stability_scene(name, k=300.0, c=5.0, seed=3):
@@ -135,7 +135,7 @@ def stability_rows(
                 run_cfg = dataclasses.replace(cfg, integrator=method, substeps=1, stretch_limit=1.5)
                 guess = cheap_guess(run_cfg)  # from the cheap bound on ω_max: no knowledge of the theory's answer
                 theory = theory_limit(method, jx, jv, start=0.8 * guess)
-                sc = _scene_for(cache, run_cfg)
+                sc = scene_for(cache, run_cfg)
                 measured = measured_limit(sc, x_eq + push, kick, guess)
                 rows.append(
                     dict(

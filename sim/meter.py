@@ -89,10 +89,10 @@ class Meter:
         method = registry.get(cfg.integrator)
         free = self._free()
         if method.kind == registry.IMPLICIT or not free.any():
-            return Estimate(self.omega_bound(cfg), math.inf, "lanczos")
+            return Estimate(stability.omega_max(cfg), math.inf, "lanczos")
         theta, s, basis = self.lanczos(forces.STIFF, STEPS_K, free)
         if not np.all(np.isfinite(theta)):
-            return self.fallback(cfg)
+            return stability.estimate_bound(cfg)
         omega = np.sqrt(np.maximum(theta, 0.0))
         damped = self.md.damped or self.md.dragged
         zeta = np.zeros_like(omega)
@@ -107,15 +107,6 @@ class Meter:
             if gamma > 0:
                 best = min(best, stability.damping_limit(cfg.integrator) / gamma)
         return Estimate(float(omega.max()), float(best), "lanczos")
-
-    @staticmethod
-    def omega_bound(cfg):
-        return stability.omega_max(cfg)
-
-    @staticmethod
-    def fallback(cfg):
-        """The cheap bound's estimate (from the config alone)."""
-        return stability.estimate_bound(cfg)
 
 
 def mode_limit(method, omega, zeta):

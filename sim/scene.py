@@ -88,7 +88,7 @@ class Scene:
             try:
                 est = self.meter.estimate(self.cfg)
             except (ArithmeticError, np.linalg.LinAlgError):
-                est = self.meter.fallback(self.cfg)
+                est = stability.estimate_bound(self.cfg)
         self.last_estimate = est
         return est
 

@@ -51,7 +51,7 @@ def exact_spring_velocity(t, x0=20.0, k=300.0, c=5.0, m=1.0):
 # ---- work against precision ---------------------------------------------------------------------------------
 
 
-def _scene_for(cache, cfg):
+def scene_for(cache, cfg):
     key = cfg.structure()
     if key not in cache:
         cache[key] = Scene(cfg)
@@ -115,13 +115,13 @@ def work_precision(scenes, methods=registry.NAMES, ladder=(1, 2, 4, 8, 16, 32, 6
             truth, ref_err = None, 0.0
         else:  # fine-step RK4, checked against itself at half the step (Richardson: its own error)
             fine = 16 * max(ladder)
-            ref = run_to(_scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=fine)), frames)
-            ref2 = run_to(_scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=2 * fine)), frames)
+            ref = run_to(scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=fine)), frames)
+            ref2 = run_to(scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=2 * fine)), frames)
             truth, ref_err = ref2, phase_error(*ref, *ref2, omega) * 16 / 15
         for method in methods:
             for n in ladder:
                 cfg = dataclasses.replace(base, integrator=method, substeps=n)
-                sc = _scene_for(cache, cfg)
+                sc = scene_for(cache, cfg)
                 got = run_to(sc, frames)
                 if got is None or not np.all(np.isfinite(got[0])):
                     err, status = math.nan, "diverged"
