@@ -17,6 +17,8 @@ from .controls import CONTROLS, TASKS, Controller
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
 FOLDED = (0.0, 0.0, 0.12, 0.08)  # the folded panel: a button that unfolds it
 OK, WARN, FAIL = (0.2, 0.8, 0.3), (1.0, 0.75, 0.1), (1.0, 0.25, 0.2)
+# a frame, in order: events + the substeps (+ meter, divergence check), vertex buffers, the imgui panel, render
+PHASES = ("physics", "buffers", "panel", "show")
 
 
 def add_parser(sub):
@@ -264,17 +266,26 @@ class Window:
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
         from .draw import draw_all, frame_rgb
 
-        frames, durations, image = 0, {}, None
+        frames, durations, phases, image = 0, {}, {}, None
         while self.window.running:
+            marks = [time.perf_counter()]
             if not self.events():
                 break
             self.ctl.step()
+            self.ti.sync()  # so that the simulation's time is not billed to drawing
+            marks.append(time.perf_counter())
             draw_all(self.window, self.drawings())
+            marks.append(time.perf_counter())
             self.panel()
+            marks.append(time.perf_counter())
             if screenshot and frames == max_frames - 1:
                 image = frame_rgb(self.window)  # the scene as drawn (the panel is added by show)
             self.window.show()
             now = time.perf_counter()
+            marks.append(now)
+            split = phases.setdefault(self.ctl.task, {p: [] for p in PHASES})
+            for p, a, b in zip(PHASES, marks[:-1], marks[1:], strict=True):
+                split[p].append(b - a)
             dt, self._last = now - self._last, now
             self.fps = 1 / dt if not self.fps else 0.9 * self.fps + 0.1 / max(dt, 1e-6)
             durations.setdefault(self.ctl.task, []).append(dt)
@@ -291,6 +302,11 @@ class Window:
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
         # median frame time per task: compile and switch hiccups do not count
         self.stats["fps_by_task"] = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
+        self.stats["frame_ms_by_task"] = {  # median ms of each phase of a frame (see PHASES)
+            t: {p: 1000 * sorted(d)[len(d) // 2] for p, d in split.items()}
+            for t, split in phases.items()
+            if len(split["physics"]) > 2
+        }
         if screenshot and image is not None:
             import imageio.v3 as iio
 

@@ -23,6 +23,9 @@ RED, BLUE = (0.9, 0.05, 0.05), (0.05, 0.2, 0.95)
 KNOT_PX = 7.0
 KNOT_STYLES = ("squares", "spheres")
 SURFACE_KNOTS = 1024
+# a surface is drawn through at most this many knots a side: lavapipe's cost grows with the vertices
+# (~0.6 µs each), and a 64² mesh of a smooth cloth looks like the 128² one
+SURFACE_GRID = 64
 CLOTH = ((0.22, 0.72, 0.52), (1.0, 0.33, 0.52))
 BALL = (0.5, 0.42, 0.8)
 
@@ -100,11 +103,18 @@ class Drawing:
         if self.dim == 2:
             self.verts = self.screen
         else:
-            self.verts = fs.vector(3, ti.f32, n)  # rotated world positions
-            self.colors = fs.vector(3, ti.f32, n)
+            drawn = n
             if self.surface:
-                ni, nj = self.cfg.size
-                self.triangles = fs.scalar(ti.i32, 6 * (ni - 1) * (nj - 1))
+                rows, cols = (_every(m, SURFACE_GRID) for m in self.cfg.size)
+                self.grid, drawn = (len(rows), len(cols)), len(rows) * len(cols)
+                knot_of = (rows[:, None] * self.cfg.size[1] + cols[None, :]).ravel()
+                self.knot_of = fs.scalar(ti.i32, drawn)  # the knot each drawn vertex shows
+                self.triangles = fs.scalar(ti.i32, 6 * (len(rows) - 1) * (len(cols) - 1))
+                # given, not left to GGUI: its own normals pass costs lavapipe several ms a frame
+                self.normals = fs.vector(3, ti.f32, drawn)
+            self.verts = fs.vector(3, ti.f32, drawn)  # rotated world positions
+            self.colors = fs.vector(3, ti.f32, drawn)
+            if self.surface:
                 if self.cfg.sphere:  # a mesh, not a particle: GGUI's particle impostor hides cloth lying on it
                     self._ball_unit, ball_triangles = _sphere_mesh()
                     self._ball_rot = None  # the view rotation the uploaded sphere was turned by
@@ -115,8 +125,9 @@ class Drawing:
         if len(pairs):
             self.indices.from_numpy(pairs)
         if self.dim == 3 and self.surface:
-            self.triangles.from_numpy(_triangles(*self.cfg.size))
-            self.colors.from_numpy(_checker(*self.cfg.size))
+            self.knot_of.from_numpy(knot_of.astype(np.int32))
+            self.triangles.from_numpy(_triangles(*self.grid))
+            self.colors.from_numpy(_checker(*self.grid))  # squares 4 drawn vertices wide: crisp when interpolated
             if self.cfg.sphere:
                 self.ball_triangles.from_numpy(ball_triangles)
 
@@ -143,10 +154,20 @@ class Drawing:
     @ti.kernel
     def _fill3d(self):
         ti.loop_config(serialize=self.small)
-        for i in range(self.cfg.knots):
-            self.verts[i] = self.rot[None] @ (ti.cast(self.knots.x[i], ti.f32) - self.pivot[0]) + self.pivot[0]
+        for i in self.verts:
+            k = i
+            if ti.static(self.surface):
+                k = self.knot_of[i]
+            self.verts[i] = self.rot[None] @ (ti.cast(self.knots.x[k], ti.f32) - self.pivot[0]) + self.pivot[0]
             if ti.static(not self.surface):
-                self.colors[i] = ti.Vector(RED) if self.knots.pin[i] == 0 else ti.Vector(BLUE)
+                self.colors[i] = ti.Vector(RED) if self.knots.pin[k] == 0 else ti.Vector(BLUE)
+        if ti.static(self.surface):
+            ni, nj = ti.static(self.grid)
+            for r, q in ti.ndrange(ni, nj):  # the surface normal from the neighbours across (one-sided at edges)
+                i = r * nj + q
+                du = self.verts[ti.min(r + 1, ni - 1) * nj + q] - self.verts[ti.max(r - 1, 0) * nj + q]
+                dv = self.verts[r * nj + ti.min(q + 1, nj - 1)] - self.verts[r * nj + ti.max(q - 1, 0)]
+                self.normals[i] = du.cross(dv).normalized(1e-12)
 
     def draw(self, window):
         draw_all(window, [self])
@@ -165,7 +186,9 @@ class Drawing:
         self.pivot[0] = [float(c) for c in v.target]
         self._fill3d()
         if self.surface:
-            scene.mesh(self.verts, indices=self.triangles, per_vertex_color=self.colors, two_sided=True)
+            scene.mesh(
+                self.verts, indices=self.triangles, normals=self.normals, per_vertex_color=self.colors, two_sided=True
+            )
             if self.cfg.sphere:
                 if not np.array_equal(v.rot, self._ball_rot):  # upload only when the view has turned
                     self._ball_rot = v.rot.copy()
@@ -230,6 +253,12 @@ def _triangles(ni, nj):
     i, j = np.meshgrid(np.arange(ni - 1), np.arange(nj - 1), indexing="ij")
     a, b, c, d = i * nj + j, (i + 1) * nj + j, i * nj + j + 1, (i + 1) * nj + j + 1
     return np.stack([a, b, c, d, c, b], axis=-1).astype(np.int32).ravel()
+
+
+def _every(m, most):
+    """At most `most` indices of 0 .. m - 1, evenly strided, first and last included."""
+    stride = -(-(m - 1) // (most - 1)) if m > most else 1
+    return np.unique(np.append(np.arange(0, m, stride), m - 1))
 
 
 def _sphere_mesh(rings=24, segments=48):
