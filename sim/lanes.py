@@ -31,8 +31,11 @@ def fits(ni, nj):
 
 @ti.data_oriented
 class Lanes:
-    def __init__(self, method, model, state, fs):
+    def __init__(self, method, model, state, fs, once=False):
         self.method, self.md, self.st = method, model, state
+        # once: each spring evaluated once a substep, by the knot that owns it (towards +i/+j), into a buffer that
+        # a second pass gathers with both signs; else from both ends (twice the spring arithmetic, one pass)
+        self.once = once
         self.ni, self.nj = model.ni, model.nj
         self.seg = -(-self.nj // LANES)  # S: columns per segment = data blocks per row
         shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
@@ -48,6 +51,9 @@ class Lanes:
         # 1 where a lane holds a knot (0 in pad rows, past the row's end and beyond the net's sides): a
         # neighbour's mask is a load, like its position, so LLVM cannot fold it differently lane by lane
         self.E = fs.vector(LANES, ti.i32, shape)
+        # S[q][c][R, B]: component c of the force on knot (R, B) from its owned spring q (md.half[q]); the
+        # other end gets minus it. Pad rows stay 0, and halo copies a lane over, like X
+        self.S = [coords() for _ in model.half] if once else []
 
     @ti.func
     def _store(self, F: ti.template(), R, b, values: ti.template(), wrap: ti.template()):
@@ -117,7 +123,11 @@ class Lanes:
 
     @ti.kernel
     def _step(self, s: ti.template(), h: float):
-        """One substep from copy s into the other, in parallel over blocks."""
+        """One substep from copy s into the other, in parallel over blocks (a pass for the owned springs
+        first, when once)."""
+        if ti.static(self.once):
+            for r, b in ti.ndrange(self.ni, self.seg):
+                self._own(s, r, b)
         for r, b in ti.ndrange(self.ni, self.seg):
             self._block(s, r, b, h)
 
@@ -127,11 +137,56 @@ class Lanes:
         ti.loop_config(serialize=True)
         for n in range(count):
             if n % 2 == 0:
-                for r, b in ti.ndrange(self.ni, self.seg):
-                    self._block(0, r, b, h)
+                self._sweep(0, h)
             else:
-                for r, b in ti.ndrange(self.ni, self.seg):
-                    self._block(1, r, b, h)
+                self._sweep(1, h)
+
+    @ti.func
+    def _sweep(self, s: ti.template(), h):
+        """One serial substep, row by row. Row r's owned springs reach rows r .. r + 2, so once they are done
+        row r has all its forces: it advances at once, while the rows it needs are still in cache."""
+        for r in range(self.ni):
+            if ti.static(self.once):
+                for b in range(self.seg):
+                    self._own(s, r, b)
+            for b in range(self.seg):
+                self._block(s, r, b, h)
+
+    @ti.func
+    def _own(self, s: ti.template(), r, b):
+        """The forces of the springs that block b of row r owns (md.half, towards +i/+j), into S."""
+        X, V = ti.static(self.X[s], self.V[s])
+        md = self.md
+        R, B = r + HALO, b + HALO
+        x = [X[a][R, B] for a in ti.static(range(3))]
+        v = [V[a][R, B] for a in ti.static(range(3))]
+        here = self.E[R, B] != 0  # lanes past the row's end own no spring
+        for q, o in ti.static(enumerate(md.half)):
+            ok = here & (self.E[R + o[0], B + o[1]] != 0)
+            d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
+            self._store(self.S[q], R, b, fs, 0)
+
+    @ti.func
+    def _forces(self, s: ti.template(), R, B, x, v):
+        """The sum of the spring forces on block (R, B) at copy s."""
+        X, V = ti.static(self.X[s], self.V[s])
+        md = self.md
+        f = [x[0] * 0, x[0] * 0, x[0] * 0]
+        if ti.static(self.once):
+            for q, o in ti.static(enumerate(md.half)):  # its own springs, and its neighbours' towards it
+                for a in ti.static(range(3)):
+                    f[a] += self.S[q][a][R, B] - self.S[q][a][R - o[0], B - o[1]]
+        else:
+            for o in ti.static(md.stencil):  # the order of Model.spring_sum, so sums round alike
+                ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
+                d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+                w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+                fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
+                for a in ti.static(range(3)):
+                    f[a] += fs[a]
+        return f
 
     @ti.func
     def _block(self, s: ti.template(), r, b, h):
@@ -141,14 +196,7 @@ class Lanes:
         R, B = r + HALO, b + HALO
         x = [X[a][R, B] for a in ti.static(range(3))]
         v = [V[a][R, B] for a in ti.static(range(3))]
-        f = [x[0] * 0, x[0] * 0, x[0] * 0]
-        for o in ti.static(md.stencil):  # the order of Model.spring_sum, so sums round alike
-            ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
-            d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-            w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-            fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
-            for a in ti.static(range(3)):
-                f[a] += fs[a]
+        f = self._forces(s, R, B, x, v)
         free = self.P[R, B] == 0
         acc = md.accel_of(f, v)
         xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]

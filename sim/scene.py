@@ -49,7 +49,8 @@ class Scene:
         on_cpu = runtime.current()["arch"] == "cpu"
         if lanes is None:  # large nets of one-stage methods on the CPU: L knots per iteration (see lanes.py)
             lanes = on_cpu and self.net and record.kind == methods.ONE_STAGE and lanes_fit(model.ni, model.nj)
-        self.lanes = Lanes(self.method, model, self.states[0], fs) if lanes else None
+        # lanes="once": each spring once into a buffer, gathered by a second pass (measured slower: lanes.py)
+        self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once") if lanes else None
         if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
             fused = on_cpu and self.n <= (LANES_SERIAL_MAX_KNOTS if self.lanes else FUSE_MAX_KNOTS)
         self.fused = fused

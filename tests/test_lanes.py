@@ -10,9 +10,12 @@ from sim.scene import Scene
 CASES = {
     # the drape's model: axial dashpot, air drag, sphere contact, all three spring kinds; 19 columns leave
     # lanes past the row's end
-    "drape": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=30)),
+    "drape": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps="auto")),
     # the drape started inside its sphere: contact with Coulomb friction from the first substep
-    "drape-contact": ("drape", dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=30, height=0.29)),
+    "drape-contact": (
+        "drape",
+        dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps="auto", height=0.29),
+    ),
     # the handout's net: relative damper, gravity, pinned corners; the narrowest net that fits (2 columns a lane)
     "net-heun-seed": ("8", dict(size="17,16", integrator="heun-seed", substeps=4)),
     # undamped, weightless, structural springs only, an odd number of substeps (the ping-pong ends on the copy)
@@ -53,6 +56,29 @@ def test_lanes_match_the_per_knot_step(case, serial):
     np.testing.assert_allclose(vl, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
     for i in (5, lanes.n - 3):
         assert np.array_equal(xl[i], x[i]) and not vl[i].any(), "a pinned knot stays still"
+
+
+@pytest.mark.slow
+def test_each_spring_once_matches_the_per_knot_step():
+    """lanes="once" (each spring evaluated by its owner into a buffer, gathered with both signs: issue 14's
+    alternative, kept for `scripts/spring_once.py`) is the same physics to rounding, serial and parallel."""
+    task, settings = CASES["drape-contact"]
+    cfg = build(task, settings=dict(settings, precision="f64", arch="cpu"))
+    knots = Scene(cfg, fused=False, lanes=False)
+    rng = np.random.default_rng(5)
+    x, v = knots.state()
+    x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
+    v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
+    knots.set_state(x, v)
+    knots.advance(1)
+    for serial in (False, True):
+        once = Scene(cfg, fused=serial, lanes="once")
+        assert once.lanes.once
+        once.set_state(x, v)
+        once.advance(1)
+        (xo, vo), (xk, vk) = once.state(), knots.state()
+        np.testing.assert_allclose(xo, xk, rtol=0, atol=1e-11 * max(1.0, np.abs(xk).max()))
+        np.testing.assert_allclose(vo, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
 
 
 def test_pack_then_unpack_is_exact():
