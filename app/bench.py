@@ -18,10 +18,14 @@ import sys
 import tempfile
 import time
 
+from . import bench_chart
 from .args import UsageError
 from .files import atomic_path, check_file
 
-SIZES = (10, 32, 64, 128, 256)
+SIZES = (10, 32, 64, 128, 256)  # the net
+SCALING = (32, 64, 128, 256, 512)  # the drape, for the scaling chart
+NUMPY_MAX = 256  # NumPy's step is left out above (minutes a round)
+BIYON = ("biyon-serial", "biyon-parallel")  # the drape's lanes both ways: where they cross is measured
 RUNS = 7  # interleaved rounds (at least 5)
 MIN_RUN_S = 0.25  # each timed batch lasts at least this long
 
@@ -36,7 +40,8 @@ def add_parser(sub):
     )
     p.add_argument(
         "--sizes",
-        help=f"net sizes n (n×n knots), comma-separated (default {','.join(map(str, SIZES))}; the drape: 128)",
+        help=f"sizes n (n×n knots), comma-separated (default: the net {','.join(map(str, SIZES))}, "
+        f"the drape {','.join(map(str, SCALING))})",
     )
     p.add_argument("--scene", choices=("net", "drape"), help="only this scene")
     p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
@@ -54,8 +59,6 @@ def plan(args):
             ) from None
         if not all(2 <= s <= 1024 for s in sizes):
             raise UsageError(f"--sizes: {args.sizes[:80]!r} is out of range; allowed: N,N,... each 2..1024")
-        if args.scene == "drape" and 128 not in sizes:
-            raise UsageError(f"--sizes: {args.sizes[:80]!r} has no 128; allowed: the drape runs at 128 (include it)")
     from sim.runtime import cuda_present
 
     arches = ["cpu"] + (["cuda"] if cuda_present() else [])
@@ -64,9 +67,10 @@ def plan(args):
         if args.scene in (None, "net"):
             jobs += [(impl, "net", n, arch) for n in sizes for impl in ("biyon", "numpy")]
         if args.scene in (None, "drape"):
-            drape = [n for n in sizes if n == 128] if args.sizes else [128]
-            jobs += [(impl, "drape", n, arch) for n in drape for impl in ("biyon", "numpy", "taichi-example")]
-    return [j for j in jobs if not (j[0] == "numpy" and j[3] != "cpu")]
+            drape = sizes if args.sizes else SCALING
+            impls = (*BIYON, "taichi-example", "numpy")
+            jobs += [(impl, "drape", n, arch) for n in drape for impl in impls]
+    return [j for j in jobs if not (j[0] == "numpy" and (j[3] != "cpu" or j[2] > NUMPY_MAX))]
 
 
 def run(args):
@@ -82,9 +86,18 @@ def run(args):
             print(_line(row), file=sys.stderr, flush=True)
         rows += group
     print(_table(rows))
+    crossing = bench_chart.crossing(rows)
+    if crossing:
+        from sim import machine
+
+        where = machine.record(crossing["lanes_serial_max_knots"], crossing)
+        print(f"biyon bench: {crossing['says']}; scenes here now use it ({where})", file=sys.stderr)
     if out:
+        chart = out[: -len(".json")] + ".png"
         with atomic_path(out) as tmp, open(tmp, "w") as fh:
             json.dump(rows, fh, indent=1)
+        if bench_chart.plot(rows, chart):
+            print(f"biyon bench: wrote {out} and {chart}", file=sys.stderr)
     return 0
 
 
@@ -155,12 +168,13 @@ def _measure_group(scene, n, arch, impls):
         for child in children:
             child.batch()
     rows = [child.finish() for child in children]
-    ours = next((c for c in children if c.row["impl"] == "biyon" and not c.error), None)
+    mine = [c for c in children if c.row["impl"].startswith("biyon") and not c.error]
+    ours = max(mine, key=lambda c: statistics.median(c.rates), default=None)  # the way a scene here runs it
     if ours:
         rows[children.index(ours)]["ratio_to"] = {
             c.row["impl"]: statistics.median([a / b for a, b in zip(ours.rates, c.rates, strict=True)])
             for c in children
-            if c is not ours and not c.error
+            if not c.row["impl"].startswith("biyon") and not c.error
         }
     return rows
 
@@ -202,9 +216,11 @@ def worker(impl, scene, n, arch):
     """One implementation of one workload, in this (child) process: see _serve."""
     from sim import build
 
-    cfg = build("8" if scene == "net" else "drape", settings={"size": n, "precision": "f32", "arch": arch})
-    if scene == "drape":
-        cfg = cfg.with_settings({"spacing": 1 / n, "k": 3e4 * n, "c": 1e4 / n})
+    # substeps fixed, not auto: the meter's planning (its Lanczos basis, 300 MB at 512²) is not the physics
+    settings = {"size": n, "precision": "f32", "arch": arch, "substeps": 100}
+    cfg = build("8" if scene == "net" else "drape", settings=settings)
+    if scene == "drape":  # every size keeps the 128² cloth's springs, so one time step is stable at all
+        cfg = cfg.with_settings({"spacing": 1 / n, "k": 3e4 * 128, "c": 1e4 / 128})
     frame = 100  # substeps per 1/60 s frame, for every scene (the drape's auto count is 98)
     h = 1 / 60 / frame
     if impl == "numpy":
@@ -212,19 +228,19 @@ def worker(impl, scene, n, arch):
 
         net = NumpyNet(cfg)
         _serve(lambda: net.step(h), 1, lambda: None, 0.0)
-    elif impl == "biyon":
+    elif impl.startswith("biyon"):
         import taichi as ti
 
         from sim.scene import Scene
 
-        sc = Scene(cfg)
+        sc = Scene(cfg, fused={"biyon-serial": True, "biyon-parallel": False}.get(impl))
         per_call = max(frame, min(1000, 20000 // (n * n)))  # at least a whole frame, as the window runs it
         sc.substeps, sc.dt = per_call, h * per_call
         _serve(lambda: sc.advance(1), per_call, ti.sync, _compile_time(lambda: sc.advance(1), ti.sync))
     else:
         import taichi as ti
 
-        substep = _taichi_example(arch)
+        substep = _taichi_example(arch, n)
         _serve(substep, 1, ti.sync, _compile_time(substep, ti.sync))
 
 
@@ -240,19 +256,35 @@ def _compile_time(step, sync):
     return max(0.0, first - (time.perf_counter() - start))
 
 
-def _taichi_example(arch):
-    """Import Taichi's cloth example with its ti.init pointed at `arch`; return its substep() (GUI left out)."""
-    import importlib.util
+EXAMPLE_SIZE = {  # its module-level constants at n² knots: 128²'s time step and springs (stable at every n)
+    "n = 128": "n = {n}",
+    "dt = 4e-2 / n": "dt = 4e-2 / 128",
+    "spring_Y = 3e4": "spring_Y = 3e4 * 128 / n",
+    "dashpot_damping = 1e4": "dashpot_damping = 1e4 * n / 128",
+}
+
+
+def _taichi_example(arch, n=128):
+    """Import Taichi's cloth example with its ti.init pointed at `arch` and its net n×n (its source's constants
+    replaced, EXAMPLE_SIZE); return its substep() (GUI left out)."""
+    import types
 
     import taichi as ti
 
     path = os.path.join(os.path.dirname(ti.__file__), "examples", "ggui_examples", "mass_spring_3d_ggui.py")
+    with open(path) as fh:
+        source = fh.read()
+    for old, new in EXAMPLE_SIZE.items():
+        if old not in source:
+            raise RuntimeError(f"Taichi's cloth example has no {old!r} to resize (taichi {ti.__version__})")
+        source = source.replace(old, new.format(n=n), 1)
     real_init = ti.init
     ti.init = lambda *a, **k: real_init(arch=getattr(ti, arch), log_level=ti.WARN)  # it asks for Vulkan/CUDA
     try:
-        spec = importlib.util.spec_from_file_location("taichi_cloth_example", path)
-        example = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(example)  # module level: fields and offsets; main() is not called
+        example = types.ModuleType("taichi_cloth_example")
+        example.__file__ = path
+        sys.modules[example.__name__] = example  # Taichi reads a kernel's source back through its module
+        exec(compile(source, path, "exec"), example.__dict__)  # module level: fields, offsets; main() not called
     finally:
         ti.init = real_init
     example.initialize_mass_points()

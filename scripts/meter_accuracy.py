@@ -2,7 +2,7 @@
 net (task 8) and the drape, the meter's largest stable step at the start state against the largest step at which
 the scene, started at rest, does not gain energy over a long run (bisection). f64 on the CPU.
 
-    .venv/bin/python scripts/meter_accuracy.py [chain] [net] [drape]
+    .venv/bin/python scripts/meter_accuracy.py [chain] [net] [drape] [METHOD ...]
 """
 
 import dataclasses
@@ -20,18 +20,18 @@ from sim.limits import energy_limit  # noqa: E402
 from sim.scene import Scene  # noqa: E402
 
 SCENES = {"chain": ("6", 3000), "net": ("8", 3000), "drape": ("drape", 120)}
-# the drape's 16384 knots make each trial slow (forward Euler there needs thousands of substeps a frame): its
-# one-stage symplectic default, the handout's Heun, verlet and RK4 only
-DRAPE_METHODS = ("semi-implicit-euler", "heun-seed", "verlet", "rk4")
+# the drape's 16384 knots make each trial slow: forward Euler there needs thousands of substeps a frame (a
+# bisection of half an hour), so it is left out
+DRAPE_METHODS = ("semi-implicit-euler", "heun-seed", "heun", "midpoint", "verlet", "rk4", "rk-gill")
 
 
-def main(names):
+def main(names, only=()):
     print("| scene | method | meter (s) | measured (s) | meter / measured |")
     print("|---|---|---|---|---|")
     for name in names:
         task, frames = SCENES[name]
         for m in methods.REGISTRY:
-            if not m.explicit or (name == "drape" and m.name not in DRAPE_METHODS):
+            if not m.explicit or (name == "drape" and m.name not in DRAPE_METHODS) or (only and m.name not in only):
                 continue
             cfg = build(task, settings=dict(precision="f64", arch="cpu", integrator=m.name, substeps=1))
             sc = Scene(cfg)
@@ -52,4 +52,5 @@ def main(names):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or list(SCENES))
+    scenes = [a for a in sys.argv[1:] if a in SCENES]
+    main(scenes or list(SCENES), [a for a in sys.argv[1:] if a not in SCENES])

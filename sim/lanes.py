@@ -1,32 +1,44 @@
-"""A large net's one-stage substeps on the CPU, L knots per loop iteration so that they run as SIMD.
+"""A large net's explicit substeps on the CPU, L knots per loop iteration so that they run as SIMD.
 
 Taichi's CPU backend runs one loop iteration per knot as scalar code. Here a net row of nj knots is cut into
 L segments of S = ceil(nj / L) columns, and lane l of block b holds column l·S + b: each coordinate is a field
-of L-lane vectors. A neighbour dj columns over is then the same lanes of block b + dj, so every neighbour
-is one aligned vector load, and one iteration does the same arithmetic on L lanes, which LLVM's SLP
-vectoriser turns into AVX instructions (see `biyon bench`). Two halo blocks at each end of a row hold the
-neighbouring segments' columns (copies, a lane over), and two pad rows above and below keep row neighbours
-inside the field; out-of-range neighbours are masked.
+of L-lane vectors, L = one AVX register (8 in f32, 4 in f64; 16 f32 lanes, AVX-512, ran 4× slower). A neighbour
+dj columns over is then the same lanes of block b + dj, so every neighbour is one aligned vector load, and one
+iteration does the same arithmetic on L lanes, which LLVM's SLP vectoriser turns into AVX instructions (see
+`biyon bench`). Two halo blocks at each end of a row hold the neighbouring segments' columns (copies, a lane
+over), and two pad rows above and below keep row neighbours inside the field; out-of-range neighbours are masked.
 
-The physics is the per-knot step's, component by component, from the same functions: forces.spring (spring and
-damper), Model.accel_of (gravity, drag), integrators.one_stage and forces.sphere_contact. The scene's state stays
-the state of record: pack() copies it in before a frame's substeps, unpack() out after. Two copies of the lane
-state are ping-ponged, and each block (halo copies included) has one writer, so no iteration reads what another
-writes.
+The physics is the per-knot step's, component by component, from the same functions and the same registry
+records: forces.spring (spring and damper), Model.accel_of (gravity, drag), integrators.one_stage, the RK
+tableaux, verlet's kept acceleration and forces.sphere_contact; the tests hold the two to 1e-11 in f64. A substep
+is one pass over the net per stage (verlet: drift, then kick); every pass reads what its neighbours wrote in the
+pass before and writes elsewhere (stage states alternate between two copies), and each block (halo copies
+included) has one writer, so no iteration reads what another writes. The scene's state stays the state of
+record: pack() copies it in before a frame's substeps, unpack() out after.
+
+Springs are evaluated from both ends. `once=True` evaluates each spring once, by the knot that owns it (towards
++i/+j), into a buffer that a second pass gathers with both signs: half the spring arithmetic, but it measured
+1.5× slower here (the buffer's stores and loads cost more than the arithmetic saved; README, Performance).
 """
 
 import taichi as ti
 
-from . import forces
-from .integrators import one_stage
+from . import forces, methods, runtime
+from .integrators import one_stage, stored_slopes
 
-LANES = 8  # f32 × 8 = one AVX register
+AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 lanes of f32, AVX-512, measured 4× slower)
 HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
 
 
-def fits(ni, nj):
+def lanes_for(real=None):
+    """Lanes per block: one AVX register of the precision."""
+    real = runtime.real() if real is None else real
+    return AVX_BYTES // (8 if real == ti.f64 else 4)
+
+
+def fits(ni, nj, lanes=None):
     """Whether a net can be laid out in lanes: segments at least HALO columns long."""
-    return nj >= HALO * LANES
+    return nj >= HALO * (lanes or lanes_for())
 
 
 @ti.data_oriented
@@ -36,24 +48,42 @@ class Lanes:
         # once: each spring evaluated once a substep, by the knot that owns it (towards +i/+j), into a buffer that
         # a second pass gathers with both signs; else from both ends (twice the spring arithmetic, one pass)
         self.once = once
-        self.ni, self.nj = model.ni, model.nj
-        self.seg = -(-self.nj // LANES)  # S: columns per segment = data blocks per row
-        shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
+        rec = methods.get(method)
+        self.kind, self.stages = rec.kind, rec.stages
+        self.rows = tuple(rec.a) + (tuple(rec.b),)  # RK: stage t's row of a, then the weights b
+        assert self.kind != methods.IMPLICIT and not (once and self.kind != methods.ONE_STAGE)
+        # passes a substep makes over the net: each reads what its neighbours wrote in the pass before
+        self.passes = {methods.ONE_STAGE: 1 + once, methods.VERLET: 2}.get(self.kind, self.stages)
         real = state.x.dtype
+        self.L = lanes_for(real)
+        self.ni, self.nj = model.ni, model.nj
+        self.seg = -(-self.nj // self.L)  # S: columns per segment = data blocks per row
+        shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
 
         def coords():
-            return [fs.vector(LANES, real, shape) for _ in range(3)]
+            return [fs.vector(self.L, real, shape) for _ in range(3)]
 
         # copy s: X[s][c][r + HALO, b + HALO][l] is coordinate c of knot (r, l·S + b), b in -HALO .. S + HALO - 1
         self.X = (coords(), coords())
         self.V = (coords(), coords())
-        self.P = fs.vector(LANES, ti.i32, shape)  # pin; 1 for lanes past the row's end (they never move)
+        self.P = fs.vector(self.L, ti.i32, shape)  # pin; 1 for lanes past the row's end (they never move)
         # 1 where a lane holds a knot (0 in pad rows, past the row's end and beyond the net's sides): a
         # neighbour's mask is a load, like its position, so LLVM cannot fold it differently lane by lane
-        self.E = fs.vector(LANES, ti.i32, shape)
+        self.E = fs.vector(self.L, ti.i32, shape)
         # S[q][c][R, B]: component c of the force on knot (R, B) from its owned spring q (md.half[q]); the
         # other end gets minus it. Pad rows stay 0, and halo copies a lane over, like X
         self.S = [coords() for _ in model.half] if once else []
+        if self.kind in (methods.RK, methods.VERLET):  # stage states, two that alternate (verlet: one)
+            count = 2 if self.kind == methods.RK and self.stages > 2 else 1
+            self.XS = [coords() for _ in range(count)]
+            self.VS = [coords() for _ in range(count)]
+        if self.kind == methods.VERLET:
+            self.A = coords()  # a at the state, kept between steps
+            self.VA = coords()  # v + ½h·a: the half kick the step completes
+        kept = stored_slopes(method)
+        self.slot = tuple(kept.index(j) if j in kept else -1 for j in range(self.stages))  # stage -> its fields
+        self.KX = [coords() for _ in kept]  # stored stage slopes of x
+        self.KV = [coords() for _ in kept]  # ... and of v
 
     @ti.func
     def _store(self, F: ti.template(), R, b, values: ti.template(), wrap: ti.template()):
@@ -66,14 +96,14 @@ class Lanes:
         if b >= self.seg - HALO:  # columns l·S + b are the left halo of segment l + 1
             for a in ti.static(range(len(F))):
                 F[a][R, b - self.seg + HALO] = ti.Vector(
-                    [values[a][(l - 1) % LANES] * ti.static(wrap if l == 0 else 1) for l in ti.static(range(LANES))]
+                    [values[a][(l - 1) % self.L] * ti.static(wrap if l == 0 else 1) for l in ti.static(range(self.L))]
                 )
         if b < HALO:  # ... and the right halo of segment l - 1
             for a in ti.static(range(len(F))):
                 F[a][R, b + self.seg + HALO] = ti.Vector(
                     [
-                        values[a][(l + 1) % LANES] * ti.static(wrap if l == LANES - 1 else 1)
-                        for l in ti.static(range(LANES))
+                        values[a][(l + 1) % self.L] * ti.static(wrap if l == self.L - 1 else 1)
+                        for l in ti.static(range(self.L))
                     ]
                 )
 
@@ -81,11 +111,11 @@ class Lanes:
     def pack(self):
         """Scene x, v, pin → copy 0; which lanes hold knots → E."""
         for r, b in ti.ndrange(self.ni, self.seg):
-            pin = ti.Vector([1] * LANES)
-            there = ti.Vector([0] * LANES)
-            x = [ti.Vector.zero(self.st.x.dtype, LANES) for _ in ti.static(range(3))]
-            v = [ti.Vector.zero(self.st.x.dtype, LANES) for _ in ti.static(range(3))]
-            for l in ti.static(range(LANES)):
+            pin = ti.Vector([1] * self.L)
+            there = ti.Vector([0] * self.L)
+            x = [ti.Vector.zero(self.st.x.dtype, self.L) for _ in ti.static(range(3))]
+            v = [ti.Vector.zero(self.st.x.dtype, self.L) for _ in ti.static(range(3))]
+            for l in ti.static(range(self.L)):
                 q = l * self.seg + b
                 if q < self.nj:
                     i = r * self.nj + q
@@ -102,7 +132,7 @@ class Lanes:
     def unpack(self, s: ti.template()):
         """Copy s → scene x, v."""
         for r, b in ti.ndrange(self.ni, self.seg):
-            for l in ti.static(range(LANES)):
+            for l in ti.static(range(self.L)):
                 q = l * self.seg + b
                 if q < self.nj:
                     i = r * self.nj + q
@@ -110,10 +140,13 @@ class Lanes:
                         self.st.x[i][c] = self.X[s][c][r + HALO, b + HALO][l]
                         self.st.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
 
-    def substeps(self, count, h, serial=False):
+    def substeps(self, count, h, serial=False, prime=False):
         """count substeps of h from the scene's state back into it: one parallel launch per substep, or
-        (serial, for mid-sized nets) all of them in one launch, since a parallel loop's start costs ~0.1 ms."""
+        (serial, for mid-sized nets) all of them in one launch, since a parallel loop's start costs ~0.1 ms.
+        prime (verlet): first take the acceleration its next step reuses, at the state as it now is."""
         self.pack()
+        if prime and self.kind == methods.VERLET:
+            self._prime()
         if serial:
             self._frame(count, h)
         else:
@@ -122,14 +155,19 @@ class Lanes:
         self.unpack(count % 2)
 
     @ti.kernel
-    def _step(self, s: ti.template(), h: float):
-        """One substep from copy s into the other, in parallel over blocks (a pass for the owned springs
-        first, when once)."""
-        if ti.static(self.once):
-            for r, b in ti.ndrange(self.ni, self.seg):
-                self._own(s, r, b)
+    def _prime(self):
         for r, b in ti.ndrange(self.ni, self.seg):
-            self._block(s, r, b, h)
+            R, B = r + HALO, b + HALO
+            acc = self._accel(self.X[0], self.V[0], R, B)
+            for a in ti.static(range(3)):
+                self.A[a][R, B] = acc[a]
+
+    @ti.kernel
+    def _step(self, s: ti.template(), h: float):
+        """One substep from copy s into the other, in parallel over blocks, a loop per pass."""
+        for p in ti.static(range(self.passes)):
+            for r, b in ti.ndrange(self.ni, self.seg):
+                self._pass(p, s, r, b, h)
 
     @ti.kernel
     def _frame(self, count: ti.i32, h: float):
@@ -143,15 +181,37 @@ class Lanes:
 
     @ti.func
     def _sweep(self, s: ti.template(), h):
-        """One serial substep, row by row. Row r's owned springs reach rows r .. r + 2, so once they are done
-        row r has all its forces: it advances at once, while the rows it needs are still in cache."""
-        for r in range(self.ni):
-            if ti.static(self.once):
+        """One serial substep. A pass reads its neighbours' results of the pass before, so each pass sweeps the
+        whole net, except the one-ended springs' buffer: row r's owned springs reach rows r .. r + 2, so once
+        they are done row r has all its forces and advances at once, while the rows it needs are in cache."""
+        if ti.static(self.once):
+            for r in range(self.ni):
                 for b in range(self.seg):
                     self._own(s, r, b)
-            for b in range(self.seg):
-                self._block(s, r, b, h)
+                for b in range(self.seg):
+                    self._pass(1, s, r, b, h)
+        else:
+            for p in ti.static(range(self.passes)):
+                for r, b in ti.ndrange(self.ni, self.seg):
+                    self._pass(p, s, r, b, h)
 
+    @ti.func
+    def _pass(self, p: ti.template(), s: ti.template(), r, b, h):
+        """Pass p of a substep from copy s, at block b of row r."""
+        if ti.static(self.kind == methods.ONE_STAGE):
+            if ti.static(self.once and p == 0):
+                self._own(s, r, b)
+            else:
+                self._one_stage(s, r, b, h)
+        elif ti.static(self.kind == methods.VERLET):
+            if ti.static(p == 0):
+                self._drift(s, r, b, h)
+            else:
+                self._kick(s, r, b, h)
+        else:
+            self._stage(p, s, r, b, h)
+
+    # ---- forces --------------------------------------------------------------------------------------
     @ti.func
     def _own(self, s: ti.template(), r, b):
         """The forces of the springs that block b of row r owns (md.half, towards +i/+j), into S."""
@@ -169,10 +229,12 @@ class Lanes:
             self._store(self.S[q], R, b, fs, 0)
 
     @ti.func
-    def _forces(self, s: ti.template(), R, B, x, v):
-        """The sum of the spring forces on block (R, B) at copy s."""
-        X, V = ti.static(self.X[s], self.V[s])
+    def _accel(self, X: ti.template(), V: ti.template(), R, B):
+        """The acceleration of block (R, B) at the state (X, V): the springs' sum (from both ends, or the
+        buffer of one-ended springs), then Model.accel_of; zero for pinned knots, as Model.accel."""
         md = self.md
+        x = [X[a][R, B] for a in ti.static(range(3))]
+        v = [V[a][R, B] for a in ti.static(range(3))]
         f = [x[0] * 0, x[0] * 0, x[0] * 0]
         if ti.static(self.once):
             for q, o in ti.static(enumerate(md.half)):  # its own springs, and its neighbours' towards it
@@ -186,25 +248,96 @@ class Lanes:
                 fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
                 for a in ti.static(range(3)):
                     f[a] += fs[a]
-        return f
+        acc = md.accel_of(f, v)
+        free = self.P[R, B] == 0
+        return [ti.select(free, acc[a], 0.0) for a in ti.static(range(3))]
 
     @ti.func
-    def _block(self, s: ti.template(), r, b, h):
-        """Advance the L knots of block b of row r from copy s into the other."""
-        X, V, DX, DV = ti.static(self.X[s], self.V[s], self.X[1 - s], self.V[1 - s])
+    def _finish(self, s: ti.template(), R, b, x0, xn, vn):
+        """Model.settle on lanes: contact, then pinned knots stay at x0 with zero velocity; into copy 1 - s."""
         md = self.md
-        R, B = r + HALO, b + HALO
-        x = [X[a][R, B] for a in ti.static(range(3))]
-        v = [V[a][R, B] for a in ti.static(range(3))]
-        f = self._forces(s, R, B, x, v)
-        free = self.P[R, B] == 0
-        acc = md.accel_of(f, v)
-        xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
-        for a in ti.static(range(3)):
-            xn[a], vn[a] = one_stage(self.method, x[a], v[a], acc[a], h)
         if ti.static(md.contact):
             xc, vc = forces.sphere_contact(xn, vn, md.ball[0], md.friction)
             for a in ti.static(range(3)):
                 xn[a], vn[a] = xc[a], vc[a]
-        still = [ti.select(free, xn[a], x[a]) for a in ti.static(range(3))]  # pinned: still, zero velocity
-        self._store(DX + DV, R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))], 1)
+        free = self.P[R, b + HALO] == 0
+        still = [ti.select(free, xn[a], x0[a]) for a in ti.static(range(3))]
+        self._store(
+            self.X[1 - s] + self.V[1 - s], R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))], 1
+        )
+
+    # ---- the methods, from their registry records (as integrators.Explicit) --------------------------
+    @ti.func
+    def _one_stage(self, s: ti.template(), r, b, h):
+        R, B = r + HALO, b + HALO
+        x = [self.X[s][a][R, B] for a in ti.static(range(3))]
+        v = [self.V[s][a][R, B] for a in ti.static(range(3))]
+        acc = self._accel(self.X[s], self.V[s], R, B)
+        xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
+        for a in ti.static(range(3)):
+            xn[a], vn[a] = one_stage(self.method, x[a], v[a], acc[a], h)
+        self._finish(s, R, b, x, xn, vn)
+
+    @ti.func
+    def _drift(self, s: ti.template(), r, b, h):
+        """verlet, pass 0: x + h·v + ½h²·a into the stage state, the predicted velocity v + h·a, the half kick."""
+        R, B = r + HALO, b + HALO
+        x = [self.X[s][a][R, B] for a in ti.static(range(3))]
+        v = [self.V[s][a][R, B] for a in ti.static(range(3))]
+        acc = [self.A[a][R, B] for a in ti.static(range(3))]
+        for a in ti.static(range(3)):
+            self.VA[a][R, B] = v[a] + 0.5 * h * acc[a]
+        xs = [x[a] + h * v[a] + 0.5 * h * h * acc[a] for a in ti.static(range(3))]
+        self._store(self.XS[0] + self.VS[0], R, b, xs + [v[a] + h * acc[a] for a in ti.static(range(3))], 1)
+
+    @ti.func
+    def _kick(self, s: ti.template(), r, b, h):
+        """verlet, pass 1: a(t + h) at the new position and the predicted velocity, kept for the next step."""
+        R, B = r + HALO, b + HALO
+        acc = self._accel(self.XS[0], self.VS[0], R, B)
+        for a in ti.static(range(3)):
+            self.A[a][R, B] = acc[a]
+        x0 = [self.X[s][a][R, B] for a in ti.static(range(3))]
+        xn = [self.XS[0][a][R, B] for a in ti.static(range(3))]
+        vn = [self.VA[a][R, B] + 0.5 * h * acc[a] for a in ti.static(range(3))]
+        self._finish(s, R, b, x0, xn, vn)
+
+    @ti.func
+    def _stage(self, t: ti.template(), s: ti.template(), r, b, h):
+        """Stage t of an explicit RK step from copy s: its slopes (v and a at the stage state), then the next
+        stage state y + h·Σ a_tj·k_j or, at the last stage, y + h·Σ b_j·k_j. Stage states alternate between two
+        copies, so that no pass writes what its neighbours read."""
+        R, B = r + HALO, b + HALO
+        XT, VT = ti.static(self._stage_in(s, t))
+        kx = [VT[a][R, B] for a in ti.static(range(3))]
+        kv = self._accel(XT, VT, R, B)
+        if ti.static(self.slot[t] >= 0):
+            for a in ti.static(range(3)):
+                self.KX[self.slot[t]][a][R, B] = kx[a]
+                self.KV[self.slot[t]][a][R, B] = kv[a]
+        x0 = [self.X[s][a][R, B] for a in ti.static(range(3))]
+        v0 = [self.V[s][a][R, B] for a in ti.static(range(3))]
+        last = ti.static(t == self.stages - 1)
+        coefs = ti.static(self.rows[t])
+        xn = [x0[a] + h * self._sum(coefs, t, R, B, kx[a], self.KX, a) for a in ti.static(range(3))]
+        vn = [v0[a] + h * self._sum(coefs, t, R, B, kv[a], self.KV, a) for a in ti.static(range(3))]
+        if ti.static(last):
+            self._finish(s, R, b, x0, xn, vn)
+        else:
+            self._store(self.XS[t % 2] + self.VS[t % 2], R, b, xn + vn, 1)
+
+    def _stage_in(self, s, t):
+        """The state that stage t reads: copy s, or the stage state that stage t - 1 wrote."""
+        return (self.X[s], self.V[s]) if t == 0 else (self.XS[(t - 1) % 2], self.VS[(t - 1) % 2])
+
+    @ti.func
+    def _sum(self, coefs: ti.template(), t: ti.template(), R, B, now, stored: ti.template(), a: ti.template()):
+        """Σ_j coefs[j]·k_j of component a: k_t is the slope in hand (now); earlier ones are stored."""
+        total = now * 0
+        for j in ti.static(range(len(coefs))):
+            if ti.static(coefs[j] != 0.0):
+                if ti.static(j == t):
+                    total += ti.static(coefs[j]) * now
+                else:
+                    total += ti.static(coefs[j]) * stored[ti.static(self.slot[j])][a][R, B]
+        return total

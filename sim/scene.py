@@ -14,7 +14,7 @@ import math
 import numpy as np
 import taichi as ti
 
-from . import methods, runtime, stability, topology
+from . import machine, methods, runtime, stability, topology
 from .integrators import Explicit
 from .lanes import Lanes
 from .lanes import fits as lanes_fit
@@ -22,9 +22,7 @@ from .meter import Estimate, Meter
 from .model import Model, State
 
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
-# ... and for the SIMD lanes, whose substep costs ~10 ns a knot on one core. On the 2-core machine serial lanes
-# win up to ~300² (the parallel loop gains little there); with many cores the break-even is nearer 128².
-LANES_SERIAL_MAX_KNOTS = 32768
+# ... and for the SIMD lanes up to machine.serial_max_knots(): the crossing `biyon bench` measured on this machine
 
 
 @ti.data_oriented
@@ -47,12 +45,12 @@ class Scene:
         record = methods.get(self.method)
         self.verlet = record.kind == methods.VERLET
         on_cpu = runtime.current()["arch"] == "cpu"
-        if lanes is None:  # large nets of one-stage methods on the CPU: L knots per iteration (see lanes.py)
-            lanes = on_cpu and self.net and record.kind == methods.ONE_STAGE and lanes_fit(model.ni, model.nj)
+        if lanes is None:  # large nets of explicit methods on the CPU: L knots per iteration (see lanes.py)
+            lanes = on_cpu and self.net and record.kind != methods.IMPLICIT and lanes_fit(model.ni, model.nj)
         # lanes="once": each spring once into a buffer, gathered by a second pass (measured slower: lanes.py)
         self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once") if lanes else None
         if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
-            fused = on_cpu and self.n <= (LANES_SERIAL_MAX_KNOTS if self.lanes else FUSE_MAX_KNOTS)
+            fused = on_cpu and self.n <= (machine.serial_max_knots() if self.lanes else FUSE_MAX_KNOTS)
         self.fused = fused
         if record.kind == methods.IMPLICIT:
             from .implicit import Solver
@@ -157,14 +155,16 @@ class Scene:
     def advance(self, frames=1):
         """Advance whole frames of dt (each `substeps` steps of h)."""
         motion = self.cfg.motion
-        if self.verlet and not self.primed and motion == "physics":
+        prime = self.verlet and not self.primed and motion == "physics"
+        if prime and not self.lanes:
             self._prime()  # the a that verlet's first step reuses, at the state as it now is
-            self.primed = True
+        self.primed = self.primed or prime
         for _ in range(frames):
             if motion == "physics" and self.method == "backward-euler":
                 self.solver.frame(self.states[0], self.substeps, self.h, self.fused)
             elif motion == "physics" and self.lanes:
-                self.lanes.substeps(self.substeps, self.h, serial=self.fused)
+                self.lanes.substeps(self.substeps, self.h, serial=self.fused, prime=prime)  # the lanes keep their a
+                prime = False
             elif motion == "physics" and self.fused:
                 self._frame_fused(self.substeps, self.h)
             elif motion == "physics":

@@ -101,7 +101,7 @@ CASES += [
     ("bench sizes empty", ["bench", "--sizes", ""], 2),
     ("bench sizes word", ["bench", "--sizes", "ten"], 2),
     ("bench sizes 1", ["bench", "--sizes", "1"], 2),
-    ("bench drape without 128", ["bench", "--scene", "drape", "--sizes", "10"], 2),
+    ("bench drape too large", ["bench", "--scene", "drape", "--sizes", "2000"], 2),
     ("bench json empty", ["bench", "--json", ""], 2),
     ("bench json dir", ["bench", "--json", "adir"], 2),
     ("bench json missing folder", ["bench", "--json", "nodir/b.json"], 2),

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from conftest import tier
 
-from sim import build
+from sim import build, methods
 from sim.scene import Scene
 
 CASES = {
@@ -81,6 +81,37 @@ def test_each_spring_once_matches_the_per_knot_step():
         np.testing.assert_allclose(vo, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
 
 
+EXPLICIT = [name for name, m in methods.METHODS.items() if m.kind != methods.IMPLICIT]
+
+
+@pytest.mark.parametrize("method", tier(EXPLICIT, {"rk4"}))
+def test_every_explicit_method_on_the_lanes(method):
+    """Each explicit method's stages on the lanes (issue 14), serial and parallel, against its per-knot stages,
+    on the drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot)."""
+    task, settings = CASES["drape-contact"]
+    cfg = build(task, settings=dict(settings, integrator=method, precision="f64", arch="cpu"))
+    knots = Scene(cfg, fused=False, lanes=False)
+    rng = np.random.default_rng(11)
+    x, v = knots.state()
+    x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
+    v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
+    runs = [knots] + [Scene(cfg, fused=serial, lanes=True) for serial in (False, True)]
+    for sc in runs:
+        sc.set_state(x, v)
+        sc.set_pin(5, 1)
+        sc.set_pin(sc.n - 3, 2)
+        sc.advance(2)
+        sc.set_state(*sc.state())  # a host change between frames (verlet re-primes its kept a)
+        sc.advance(1)
+    (xk, vk) = knots.state()
+    assert np.abs(xk - x).max() > 1e-3 * cfg.spacing and np.abs(xk).max() < 10, "moved, and stayed finite"
+    for sc in runs[1:]:
+        assert sc.lanes is not None
+        xl, vl = sc.state()
+        np.testing.assert_allclose(xl, xk, rtol=0, atol=1e-11 * max(1.0, np.abs(xk).max()))
+        np.testing.assert_allclose(vl, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
+
+
 def test_pack_then_unpack_is_exact():
     lanes, _ = _pair(*CASES["drape"])
     rng = np.random.default_rng(3)
@@ -95,8 +126,10 @@ def test_which_scenes_take_the_lanes():
     def chosen(task, **settings):
         return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
 
-    assert chosen("drape")  # large, one-stage, on the CPU
-    assert chosen("8", size="16,16")  # the narrowest that fits
-    assert not chosen("8")  # 10×10: too narrow; one fused serial launch per frame of the per-knot step
-    assert not chosen("drape", integrator="rk4")  # multi-stage methods keep the per-knot stages
+    assert chosen("drape")  # large, explicit, on the CPU
+    assert chosen("8", size="16,8")  # the narrowest that fits in f64 (4 lanes of 2 columns)
+    assert not chosen("8", size="16,7")
+    assert chosen("8")  # 10×10 in f64: 4 lanes of 2 or 3 columns (in f32, 8 lanes need 16 columns)
+    assert chosen("drape", integrator="rk4")  # every explicit method
+    assert not chosen("drape", integrator="backward-euler")  # the implicit solver keeps its own loops
     assert not chosen("drape", size="1000,5")  # too narrow for two columns a lane

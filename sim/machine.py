@@ -1,0 +1,47 @@
+"""What `biyon bench` measured on this machine that scenes use: up to how many knots the SIMD lanes of a frame run
+faster in one serial launch than in one parallel launch per substep. Kept in the user's cache folder, keyed by the
+CPU's model and count, so a copy carried to another machine is ignored there (its scenes use the default)."""
+
+import json
+import os
+
+DEFAULT_SERIAL_MAX_KNOTS = 32768  # measured on the 2-core machine before the bench found the crossing itself
+
+
+def path():
+    cache = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(cache, "biyon", "machine.json")
+
+
+def key():
+    """The CPU's model name and count, as this process sees them."""
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as fh:
+            model = next((ln.split(":", 1)[1].strip() for ln in fh if ln.startswith("model name")), model)
+    except OSError:
+        pass
+    return f"{model} × {os.cpu_count()}"
+
+
+def serial_max_knots():
+    """The bench's crossing for this machine, or the default when it has not measured one here."""
+    try:
+        with open(path()) as fh:
+            saved = json.load(fh)
+        if saved.get("key") == key() and int(saved["lanes_serial_max_knots"]) > 0:
+            return int(saved["lanes_serial_max_knots"])
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        pass
+    return DEFAULT_SERIAL_MAX_KNOTS
+
+
+def record(knots, evidence):
+    """Keep the crossing (written whole: a temporary file renamed over the old one)."""
+    target = path()
+    os.makedirs(os.path.dirname(target), exist_ok=True)
+    tmp = f"{target}.{os.getpid()}.tmp"
+    with open(tmp, "w") as fh:
+        json.dump({"key": key(), "lanes_serial_max_knots": int(knots), "evidence": evidence}, fh, indent=1)
+    os.replace(tmp, target)
+    return target
