@@ -224,11 +224,12 @@ class Window:
             stable = est.stable_dt
             colour = OK if h <= 0.8 * stable else WARN if h <= stable else FAIL
             w.text(f"w_max {est.omega_max:.4g} rad/s ({'at the state' if est.source == 'lanczos' else 'bound'})")
-            lim_text = "never stable undamped" if stable == 0 else f"stable up to {stable:.3g} s"
+            lim_text = "never stable undamped" if stable == 0 else f"limit {stable:.3g}"
             w.text(f"h {h:.3g} s / {lim_text}", color=colour)
-            ctl.set("k", w.slider_float("k", p["k"], 0.0, 3000.0))
-            ctl.set("c", w.slider_float("c", p["c"], 0.0, 50.0))
-            ctl.set("m", max(1e-3, w.slider_float("m", p["m"], 0.01, 10.0)))
+            base = ctl.base  # the ranges reach twice the task's preset (the drape's k is 3.84e6)
+            ctl.set("k", w.slider_float("k", p["k"], 0.0, max(3000.0, 2 * base.k)))
+            ctl.set("c", w.slider_float("c", p["c"], 0.0, max(50.0, 2 * base.c)))
+            ctl.set("m", max(1e-3, w.slider_float("m", p["m"], 0.01, max(10.0, 2 * base.m))))
             gmax = 3000.0 if sc.cfg.dim == 2 else 30.0
             ctl.set("gmag", w.slider_float("|g|", p["gmag"], 0.0, gmax))
             ctl.set("dt", max(1e-4, w.slider_float("dt", p["dt"], 0.001, 0.05)))

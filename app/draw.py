@@ -154,7 +154,7 @@ class Drawing:
     @ti.kernel
     def _fill3d(self):
         ti.loop_config(serialize=self.small)
-        for i in self.verts:
+        for i in range(self.verts.shape[0]):
             k = i
             if ti.static(self.surface):
                 k = self.knot_of[i]

@@ -42,11 +42,73 @@ def test_bad_input_gets_one_line_and_no_file(tmp_path):
 
 @pytest.mark.slow
 def test_taichi_example_worker_runs_its_substep():
-    """The example is imported from the installed taichi (its ti.init redirected to the CPU) and timed."""
-    code = "from app.bench import worker; worker('taichi-example', 'drape', 128, 'cpu')"
+    """The example is imported from the installed taichi (its ti.init redirected to the CPU, its net resized to
+    48²) and timed."""
+    code = "from app.bench import worker; worker('taichi-example', 'drape', 48, 'cpu')"
     run = subprocess.run(
         [sys.executable, "-c", code], input="run\ndone\n", cwd=ROOT, capture_output=True, text=True, timeout=300
     )
     assert run.returncode == 0, run.stderr
     answers = [json.loads(line) for line in run.stdout.splitlines() if line.startswith("{")]
     assert set(answers[0]) == {"compile_s"} and answers[1]["rate"] > 0 and answers[2]["peak_mem_mb"] > 10
+
+
+def _rows(rates):
+    """Drape rows of biyon-serial and biyon-parallel: rates = {n: (serial, parallel)} substeps/s."""
+    rows = []
+    for n, pair in rates.items():
+        for impl, rate in zip(("biyon-serial", "biyon-parallel"), pair, strict=True):
+            rows.append(
+                dict(
+                    impl=impl,
+                    scene="drape",
+                    n=n,
+                    arch="cpu",
+                    substeps_per_s=rate,
+                    knot_substeps_per_s=rate * n * n,
+                    compile_s=1.0,
+                    peak_mem_mb=100.0 + n / 10,
+                )
+            )
+    return rows
+
+
+def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
+    """Issue 14: where the serial and parallel lanes meet is measured, not hard-coded, and scenes use it."""
+    from app import bench_chart
+    from sim import machine
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS  # nothing measured here yet
+    cross = bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3), 128: (7, 6), 256: (6, 7), 512: (5, 8)}))
+    assert cross["lanes_serial_max_knots"] == 128 * 256 and "128² and 256²" in cross["says"]
+    # a many-core machine: parallel from 64² on (an early serial win at 32² only)
+    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 9), 128: (7, 14)}))["lanes_serial_max_knots"] == 32 * 64
+    # serial everywhere: at least the largest size measured, never lowered below what is known
+    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3)}))["lanes_serial_max_knots"] == 32768
+    assert bench_chart.crossing(_rows({32: (9, 1)})) is None  # one size: no crossing
+
+    machine.record(100, cross)
+    assert machine.serial_max_knots() == 100
+    from sim import build
+    from sim.scene import Scene
+
+    cfg = build("8", settings=dict(size="16,16", precision="f64", arch="cpu"))
+    assert Scene(cfg).lanes is not None and not Scene(cfg).fused  # 256 knots > 100: parallel launches
+    saved = json.loads(open(machine.path()).read())
+    saved["key"] = "another machine"
+    open(machine.path(), "w").write(json.dumps(saved))
+    assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS  # a copy from elsewhere is ignored
+    open(machine.path(), "w").write("{not json")
+    assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS
+
+
+def test_the_scaling_chart_is_a_png(tmp_path, monkeypatch):
+    from app import bench_chart
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    rows = _rows({32: (9, 1), 64: (8, 3), 128: (7, 8)})
+    rows.append(dict(rows[0], impl="taichi-example"))
+    assert bench_chart.plot(rows, str(tmp_path / "bench.png"))
+    assert (tmp_path / "bench.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not bench_chart.plot(rows[:2], str(tmp_path / "one.png")) and not (tmp_path / "one.png").exists()

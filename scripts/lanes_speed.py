@@ -1,0 +1,63 @@
+"""The lanes' speed figures of the README (Performance): each explicit method on the lanes against its per-knot
+stages on a 128² net, or (`once`) each spring once against both ends, serial lanes, on the 128² drape and a 256²
+net. f32 (or f64 with `f64`) on the CPU; best of 3 timed frames after a warm-up, in knot-substeps per second.
+
+    .venv/bin/python scripts/lanes_speed.py [once] [f64] [METHOD ...]
+"""
+
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+
+from sim import build, methods, runtime  # noqa: E402
+
+PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
+runtime.init("cpu", PRECISION)
+import taichi as ti  # noqa: E402
+
+from sim.scene import Scene  # noqa: E402
+
+
+def rate(sc, frames=3):
+    sc.advance(1)
+    ti.sync()
+    best = float("inf")
+    for _ in range(frames):
+        start = time.perf_counter()
+        sc.advance(1)
+        ti.sync()
+        best = min(best, time.perf_counter() - start)
+    return sc.substeps * sc.n / best
+
+
+def main(args):
+    if "once" in args:
+        for task, settings in (("drape", {}), ("8", {"size": 256})):
+            cfg = build(task, settings=dict(settings, precision=PRECISION, arch="cpu", substeps=20))
+            for lanes in (True, "once"):
+                got = rate(Scene(cfg, fused=True, lanes=lanes))
+                print(
+                    f"{task:>5} {cfg.size[0]}² {'each spring once' if lanes == 'once' else 'both ends':>16}: "
+                    f"{got / 1e6:6.1f} M knot-substeps/s",
+                    flush=True,
+                )
+        return
+    names = [a for a in args if a in methods.METHODS] or [
+        n for n, m in methods.METHODS.items() if m.kind != methods.IMPLICIT
+    ]
+    for name in names:
+        cfg = build("8", settings=dict(size=128, integrator=name, precision=PRECISION, arch="cpu", substeps=20))
+        lanes = rate(Scene(cfg, fused=True, lanes=True))
+        knots = max(rate(Scene(cfg, fused=fused, lanes=False)) for fused in (True, False))
+        print(
+            f"{name:>20} 128² {PRECISION}: lanes {lanes / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "
+            f"knot-substeps/s ({lanes / knots:.1f}×)",
+            flush=True,
+        )
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
