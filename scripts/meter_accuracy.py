@@ -21,7 +21,7 @@ from sim.scene import Scene  # noqa: E402
 
 SCENES = {"chain": ("6", 3000), "net": ("8", 3000), "drape": ("drape", 120)}
 # the drape's 16384 knots make each trial slow: forward Euler there needs thousands of substeps a frame (a
-# bisection of half an hour), so it is left out
+# bisection of about half an hour), so it runs only when named (`drape explicit-euler`)
 DRAPE_METHODS = ("semi-implicit-euler", "heun-seed", "heun", "midpoint", "verlet", "rk4", "rk-gill")
 
 
@@ -31,7 +31,8 @@ def main(names, only=()):
     for name in names:
         task, frames = SCENES[name]
         for m in methods.REGISTRY:
-            if not m.explicit or (name == "drape" and m.name not in DRAPE_METHODS) or (only and m.name not in only):
+            wanted = m.name in only if only else not (name == "drape" and m.name not in DRAPE_METHODS)
+            if not m.explicit or not wanted:
                 continue
             cfg = build(task, settings=dict(precision="f64", arch="cpu", integrator=m.name, substeps=1))
             sc = Scene(cfg)

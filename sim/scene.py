@@ -3,7 +3,7 @@ ping-pong between, and the integrator its config names (integrators.py, implicit
 
 - small scenes run a whole frame of substeps in one serial kernel launch (thread wake-up costs more than the work);
 - large ones launch one parallel kernel per substep;
-- large nets of one-stage methods on the CPU take the SIMD lanes (lanes.py).
+- large nets of explicit methods on the CPU take the SIMD lanes (lanes.py).
 
 The config's switches are read with ti.static, so a scene compiles only what it models; the constants k, c, m, g
 live in 0-D fields so that sliders need no recompile. States[0] is the state of record after every frame.
