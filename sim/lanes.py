@@ -36,9 +36,13 @@ def lanes_for(real=None):
     return AVX_BYTES // (8 if real == ti.f64 else 4)
 
 
+MIN_COLUMNS = 16  # narrower nets keep the per-knot step: in f64 a 10×10 net on 4 lanes ran only 3 % faster,
+# and the lanes' larger kernels take seconds longer to compile (every chart and test of task 8 compiles them)
+
+
 def fits(ni, nj, lanes=None):
-    """Whether a net can be laid out in lanes: segments at least HALO columns long."""
-    return nj >= HALO * (lanes or lanes_for())
+    """Whether a net is laid out in lanes: segments at least HALO columns long, and at least MIN_COLUMNS wide."""
+    return nj >= max(MIN_COLUMNS, HALO * (lanes or lanes_for()))
 
 
 @ti.data_oriented

@@ -127,9 +127,48 @@ def test_which_scenes_take_the_lanes():
         return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
 
     assert chosen("drape")  # large, explicit, on the CPU
-    assert chosen("8", size="16,8")  # the narrowest that fits in f64 (4 lanes of 2 columns)
-    assert not chosen("8", size="16,7")
-    assert chosen("8")  # 10×10 in f64: 4 lanes of 2 or 3 columns (in f32, 8 lanes need 16 columns)
+    assert chosen("8", size="16,16")  # the narrowest taken (f32: 8 lanes of 2 columns; f64: 4 of 4)
+    assert not chosen("8", size="16,15")
+    assert not chosen("8")  # 10×10: one fused serial launch per frame of the per-knot step
     assert chosen("drape", integrator="rk4")  # every explicit method
     assert not chosen("drape", integrator="backward-euler")  # the implicit solver keeps its own loops
     assert not chosen("drape", size="1000,5")  # too narrow for two columns a lane
+
+
+F32_CHILD = """
+import numpy as np
+from sim import build
+from sim.scene import Scene
+for method in ("semi-implicit-euler", "rk4", "verlet"):
+    cfg = build("drape", settings=dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto",
+                                       height=0.29, integrator=method, precision="f32", arch="cpu"))
+    knots, lanes = Scene(cfg, fused=False, lanes=False), Scene(cfg, fused=True, lanes=True)
+    assert lanes.lanes is not None and lanes.lanes.L == 8
+    rng = np.random.default_rng(3)
+    x, v = knots.state()
+    x = (x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)).astype(np.float32)
+    v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape).astype(np.float32)
+    for sc in (knots, lanes):
+        sc.set_state(x, v)
+        sc.set_pin(4, 1)
+        sc.advance(2)
+    (xk, vk), (xl, vl) = knots.state(), lanes.state()
+    print(method, float(np.abs(xl - xk).max()), float(np.abs(vl - vk).max()), float(np.abs(xk - x).max()))
+"""
+
+
+@pytest.mark.slow
+def test_the_f32_lanes_match_too():
+    """The window's and the bench's precision: 8 lanes of f32 (the rest of the suite runs f64, 4 lanes), in a child
+    process since a process has one precision."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    run = subprocess.run([sys.executable, "-c", F32_CHILD], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-2000:]
+    rows = [line.split() for line in run.stdout.splitlines() if line.split() and line.split()[0] in EXPLICIT]
+    assert len(rows) == 3
+    for _, dx, dv, moved in rows:
+        assert float(moved) > 1e-4 and float(dx) <= 1e-6 and float(dv) <= 1e-4 * max(1.0, float(moved))
