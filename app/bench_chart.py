@@ -1,7 +1,5 @@
 """The bench's scaling chart (media/bench.png) and the serial/parallel crossing of the drape's SIMD lanes."""
 
-import math
-
 from .files import atomic_path
 
 STYLE = {  # impl: (label, colour, marker)
@@ -67,7 +65,7 @@ def plot(rows, path):
         top.loglog(knots, [r["knot_substeps_per_s"] for r in mine], marker=marker, color=colour, label=label)
         bottom.loglog(knots, [r["peak_mem_mb"] for r in mine], marker=marker, color=colour, label=label)
     cross = crossing(rows)
-    if cross and math.isfinite(cross["lanes_serial_max_knots"]):
+    if cross:
         for ax in (top, bottom):
             ax.axvline(cross["lanes_serial_max_knots"], color="0.6", linestyle=":", linewidth=1)
         top.annotate(

@@ -7,7 +7,6 @@ Both run in f64 on the CPU (the charts say so) with a progress bar; --quick is t
 import csv
 import math
 import os
-import platform
 import sys
 import time
 
@@ -47,13 +46,9 @@ def add_parser(sub):
 
 
 def machine():
-    name = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as fh:
-            name = next(line.split(":", 1)[1].strip() for line in fh if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return f"{name}, {os.cpu_count()} cores, taichi cpu, f64"
+    from sim.machine import cpu_model
+
+    return f"{cpu_model()}, {os.cpu_count()} cores, taichi cpu, f64"
 
 
 def run(args):

@@ -1,8 +1,11 @@
 """The lanes' speed figures of the README (Performance): each explicit method on the lanes against its per-knot
 stages on a 128² net, or (`once`) each spring once against both ends, serial lanes, on the 128² drape and a 256²
-net. f32 (or f64 with `f64`) on the CPU; best of 3 timed frames after a warm-up, in knot-substeps per second.
+net. f32 (or f64 with `f64`) on the CPU; best of 5 timed frames after a warm-up, in knot-substeps per second.
 
-    .venv/bin/python scripts/lanes_speed.py [once] [f64] [METHOD ...]
+    .venv/bin/python scripts/lanes_speed.py [once] [f64] [size=N] [bytes=B] [METHOD ...]
+
+size=N: an N×N net instead of 128² (narrow nets take the lanes here even below the 16 columns a scene asks);
+bytes=B: lanes of B bytes instead of one AVX register (32), e.g. bytes=64 for 8 f64 or 16 f32 lanes.
 """
 
 import os
@@ -18,10 +21,15 @@ PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
 runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402
 
+from sim import lanes as lanes_module  # noqa: E402
 from sim.scene import Scene  # noqa: E402
 
+OPTIONS = dict(a.split("=", 1) for a in sys.argv[1:] if "=" in a)
+SIZE = int(OPTIONS.get("size", 128))
+lanes_module.AVX_BYTES = int(OPTIONS.get("bytes", lanes_module.AVX_BYTES))
 
-def rate(sc, frames=3):
+
+def rate(sc, frames=5):
     sc.advance(1)
     ti.sync()
     best = float("inf")
@@ -49,11 +57,13 @@ def main(args):
         n for n, m in methods.METHODS.items() if m.kind != methods.IMPLICIT
     ]
     for name in names:
-        cfg = build("8", settings=dict(size=128, integrator=name, precision=PRECISION, arch="cpu", substeps=20))
+        substeps = max(20, 20000 // SIZE**2)  # small nets: enough substeps that a frame's copies do not dominate
+        cfg = build("8", settings=dict(size=SIZE, integrator=name, precision=PRECISION, arch="cpu", substeps=substeps))
         lanes = rate(Scene(cfg, fused=True, lanes=True))
         knots = max(rate(Scene(cfg, fused=fused, lanes=False)) for fused in (True, False))
         print(
-            f"{name:>20} 128² {PRECISION}: lanes {lanes / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "
+            f"{name:>20} {SIZE}² {PRECISION}, {lanes_module.lanes_for()} lanes: "
+            f"lanes {lanes / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "
             f"knot-substeps/s ({lanes / knots:.1f}×)",
             flush=True,
         )

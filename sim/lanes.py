@@ -2,7 +2,7 @@
 
 Taichi's CPU backend runs one loop iteration per knot as scalar code. Here a net row of nj knots is cut into
 L segments of S = ceil(nj / L) columns, and lane l of block b holds column l·S + b: each coordinate is a field
-of L-lane vectors, L = one AVX register (8 in f32, 4 in f64; 16 f32 lanes, AVX-512, ran 4× slower). A neighbour
+of L-lane vectors, L = one AVX register (8 in f32, 4 in f64; 16 f32 lanes, AVX-512, ran 2–4.6× slower). A neighbour
 dj columns over is then the same lanes of block b + dj, so every neighbour is one aligned vector load, and one
 iteration does the same arithmetic on L lanes, which LLVM's SLP vectoriser turns into AVX instructions (see
 `biyon bench`). Two halo blocks at each end of a row hold the neighbouring segments' columns (copies, a lane
@@ -26,7 +26,7 @@ import taichi as ti
 from . import forces, methods, runtime
 from .integrators import one_stage, stored_slopes
 
-AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 lanes of f32, AVX-512, measured 4× slower)
+AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512: 2–4.6× slower)
 HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
 
 
@@ -36,7 +36,7 @@ def lanes_for(real=None):
     return AVX_BYTES // (8 if real == ti.f64 else 4)
 
 
-MIN_COLUMNS = 16  # narrower nets keep the per-knot step: in f64 a 10×10 net on 4 lanes ran only 3 % faster,
+MIN_COLUMNS = 16  # narrower nets keep the per-knot step: in f64 a 10×10 net on 4 lanes ran 3–14 % faster,
 # and the lanes' larger kernels take seconds longer to compile (every chart and test of task 8 compiles them)
 
 

@@ -4,6 +4,7 @@ CPU's model and count, so a copy carried to another machine is ignored there (it
 
 import json
 import os
+import platform
 
 DEFAULT_SERIAL_MAX_KNOTS = 32768  # measured on the 2-core machine before the bench found the crossing itself
 
@@ -13,15 +14,20 @@ def path():
     return os.path.join(cache, "biyon", "machine.json")
 
 
-def key():
-    """The CPU's model name and count, as this process sees them."""
-    model = "unknown"
+def cpu_model():
+    """The CPU's model name (the charts' captions say it too)."""
+    name = platform.processor() or platform.machine()
     try:
         with open("/proc/cpuinfo") as fh:
-            model = next((ln.split(":", 1)[1].strip() for ln in fh if ln.startswith("model name")), model)
+            name = next((ln.split(":", 1)[1].strip() for ln in fh if ln.startswith("model name")), name)
     except OSError:
         pass
-    return f"{model} × {os.cpu_count()}"
+    return name
+
+
+def key():
+    """The CPU's model name and count, as this process sees them."""
+    return f"{cpu_model()} × {os.cpu_count()}"
 
 
 def serial_max_knots():
