@@ -72,7 +72,9 @@ def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
     assert [v.split()[1] for v in visited[:7]] == ["2", "3", "4", "5", "6", "7", "8"], visited
     assert visited[7:10] == ["task 8 heun-seed", "task 8 heun", "task 8 heun-seed"], visited
     assert data["task_at_exit"] == "8" and data["integrator_at_exit"] == "heun-seed"
-    assert "1" in data["fps_by_task"] and data["frames"] > 20, data  # key bursts may queue behind compiles
+    # task 1 ran frames ("fps_by_task" needs three). No frame count beyond that: on a cold Taichi cache the burst
+    # of keys queues behind ten compiles, and q can arrive a frame after the last switch (a fresh clone's CI: 18).
+    assert "1" in data["fps_by_task"] and data["frames"] >= 3, data
     split = data["frame_ms_by_task"]["1"]  # the frame's split, median ms per phase (README: the drape's table)
     assert set(split) == {"physics", "buffers", "panel", "show"} and all(v >= 0 for v in split.values())
     assert sum(split.values()) <= 1.5 * 1000 / data["fps_by_task"]["1"]  # medians of parts of the frame
