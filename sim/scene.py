@@ -195,7 +195,8 @@ class Scene:
     def measure(self):
         """(all coordinates finite, largest stretch, energy) from one launch."""
         s = self._measure()  # one launch that returns its sums: reading fields back costs a launch each
-        return s[4] == 0, float(s[3]), float(s[0] + s[1] + s[2])
+        # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
+        return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
 
     # ---- kernels -------------------------------------------------------------------------------------
     @ti.kernel
