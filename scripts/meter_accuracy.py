@@ -1,8 +1,12 @@
 """The stability meter against the scenes (README figures): for every explicit method on the chain (task 6), the
 net (task 8) and the drape, the meter's largest stable step at the start state against the largest step at which
-the scene, started at rest, does not gain energy over a long run (bisection). f64 on the CPU.
+the scene, started at rest, does not gain energy over a long run (a scan up from 0.9 of the meter's step to the
+first that gains, then bisection: limits.energy_limit). f64 on the CPU.
 
-    .venv/bin/python scripts/meter_accuracy.py [chain] [net] [drape] [METHOD ...]
+    .venv/bin/python scripts/meter_accuracy.py [chain] [net] [drape] [frames=N] [METHOD ...]
+
+frames=N sets the run length of the chain and the net (default 20000: just past a limit the growth is slow, and
+the chain only shows it once it hangs still; 3000 frames put its RK2s' and RK4's thresholds 5-6 % too high).
 """
 
 import dataclasses
@@ -19,17 +23,18 @@ runtime.init("cpu", "f64")
 from sim.limits import energy_limit  # noqa: E402
 from sim.scene import Scene  # noqa: E402
 
-SCENES = {"chain": ("6", 3000), "net": ("8", 3000), "drape": ("drape", 120)}
+SCENES = {"chain": ("6", 20000), "net": ("8", 20000), "drape": ("drape", 120)}
 # the drape's 16384 knots make each trial slow: forward Euler there needs thousands of substeps a frame (a
 # bisection of about half an hour), so it runs only when named (`drape explicit-euler`)
 DRAPE_METHODS = ("semi-implicit-euler", "heun-seed", "heun", "midpoint", "verlet", "rk4", "rk-gill")
 
 
-def main(names, only=()):
+def main(names, only=(), frames=None):
     print("| scene | method | meter (s) | measured (s) | meter / measured |")
     print("|---|---|---|---|---|")
     for name in names:
-        task, frames = SCENES[name]
+        task, run = SCENES[name]
+        run = frames if frames and name != "drape" else run
         for m in methods.REGISTRY:
             wanted = m.name in only if only else not (name == "drape" and m.name not in DRAPE_METHODS)
             if not m.explicit or not wanted:
@@ -40,9 +45,9 @@ def main(names, only=()):
             start = time.perf_counter()
             if name == "drape":
                 cfg = dataclasses.replace(cfg, substeps=max(1, round(cfg.dt / est.stable_dt)))
-                got = energy_limit(sc, cfg, 0.7 * est.stable_dt, 1.3 * est.stable_dt, frames, by_substeps=True)
+                got = energy_limit(sc, cfg, 0.9 * est.stable_dt, 2 * est.stable_dt, run, by_substeps=True)
             else:
-                got = energy_limit(sc, cfg, 0.5 * est.stable_dt, 1.5 * est.stable_dt, frames)
+                got = energy_limit(sc, cfg, 0.9 * est.stable_dt, 2 * est.stable_dt, run)
             sc.destroy()
             ratio = est.stable_dt / got if got else float("nan")
             print(
@@ -53,5 +58,8 @@ def main(names, only=()):
 
 
 if __name__ == "__main__":
-    scenes = [a for a in sys.argv[1:] if a in SCENES]
-    main(scenes or list(SCENES), [a for a in sys.argv[1:] if a not in SCENES])
+    args = sys.argv[1:]
+    frames = [int(a.split("=", 1)[1]) for a in args if a.startswith("frames=")]
+    scenes = [a for a in args if a in SCENES]
+    names = [a for a in args if a not in SCENES and not a.startswith("frames=")]
+    main(scenes or list(SCENES), names, frames[-1] if frames else None)

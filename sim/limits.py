@@ -177,29 +177,38 @@ def gains_energy(sc, frames, tol=1e-9):
     return bool(e[half:].max() > e[0] + scale or e[-part:].max() > e[half - part : half].max() + scale)
 
 
-def energy_limit(sc, cfg, lo, hi, frames, rel=5e-3, by_substeps=False):
-    """The largest step at which `cfg`'s scene (from its start, at rest) does not gain energy over `frames` frames,
-    by bisection between lo (stable) and hi (not): over dt with one substep, or (by_substeps) over whole substeps
-    of cfg.dt (h = dt/n), whose resolution is then 1/n."""
+def energy_limit(sc, cfg, start, cap, frames, rel=5e-3, by_substeps=False, scan=0.01):
+    """The smallest step at which `cfg`'s scene (from its start, at rest) gains energy over `frames` frames, or
+    rather the largest stable step below it: a scan up from `start` in steps of `scan` (down first, while `start`
+    itself gains) to the first step that gains, then a bisection to `rel` between it and the last stable one.
+    A scan, not a bisection over a bracket: on the chain the steps that gain do not form an interval (stable
+    pockets lie past the first gain, where the swing settles differently), and a bisection lands on whichever
+    boundary its bracket straddles. Over dt with one substep, or (by_substeps) over whole substeps of cfg.dt
+    (h = dt/n), whose resolution is then 1/n. `cap` if no step up to it gains."""
+
+    def n_of(h):
+        return math.ceil(cfg.dt / h - 1e-9)
 
     def stable(h):
         if by_substeps:
-            n = math.ceil(cfg.dt / h - 1e-9)
-            sc.retune(dataclasses.replace(cfg, substeps=n))
+            sc.retune(dataclasses.replace(cfg, substeps=n_of(h)))
         else:
             sc.retune(dataclasses.replace(cfg, dt=h, substeps=1))
         return not gains_energy(sc, frames)
 
-    if not stable(lo):
-        return 0.0
+    lo = start
+    while not stable(lo):
+        lo /= 1 + scan
+        if lo < 1e-3 * start:
+            return 0.0
+    hi = lo * (1 + scan)
     while stable(hi):
-        lo, hi = hi, hi * 1.5
+        if hi >= cap:
+            return cap
+        lo, hi = hi, min(cap, hi * (1 + scan))
     while hi - lo > rel * lo:
         mid = 0.5 * (lo + hi)
-        if by_substeps and math.ceil(cfg.dt / mid - 1e-9) in (
-            math.ceil(cfg.dt / lo - 1e-9),
-            math.ceil(cfg.dt / hi - 1e-9),
-        ):
+        if by_substeps and n_of(mid) in (n_of(lo), n_of(hi)):
             break
         lo, hi = (mid, hi) if stable(mid) else (lo, mid)
-    return cfg.dt / math.ceil(cfg.dt / lo - 1e-9) if by_substeps else lo
+    return cfg.dt / n_of(lo) if by_substeps else lo

@@ -139,7 +139,7 @@ F32_CHILD = """
 import numpy as np
 from sim import build
 from sim.scene import Scene
-for method in ("semi-implicit-euler", "rk4", "verlet"):
+for method in ("semi-implicit-euler", "verlet"):
     cfg = build("drape", settings=dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto",
                                        height=0.29, integrator=method, precision="f32", arch="cpu"))
     knots, lanes = Scene(cfg, fused=False, lanes=False), Scene(cfg, fused=True, lanes=True)
@@ -160,7 +160,8 @@ for method in ("semi-implicit-euler", "rk4", "verlet"):
 @pytest.mark.slow
 def test_the_f32_lanes_match_too():
     """The window's and the bench's precision: 8 lanes of f32 (the rest of the suite runs f64, 4 lanes), in a child
-    process since a process has one precision."""
+    process since a process has one precision. The layout on 8 lanes, through a one-stage method and verlet's kept
+    fields; not rk4, whose 8-lane kernels take 84 s to compile cold (the f64 test above covers every method)."""
     import subprocess
     import sys
 
@@ -169,6 +170,6 @@ def test_the_f32_lanes_match_too():
     run = subprocess.run([sys.executable, "-c", F32_CHILD], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr[-2000:]
     rows = [line.split() for line in run.stdout.splitlines() if line.split() and line.split()[0] in EXPLICIT]
-    assert len(rows) == 3
+    assert len(rows) == 2
     for _, dx, dv, moved in rows:
         assert float(moved) > 1e-4 and float(dx) <= 1e-6 and float(dv) <= 1e-4 * max(1.0, float(moved))

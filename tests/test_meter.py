@@ -8,6 +8,7 @@ import pytest
 from conftest import scene, tier
 
 from sim import limits, reference, stability
+from sim import methods as registry
 
 
 def _dense(sc):
@@ -75,15 +76,28 @@ def test_the_drape_plans_at_most_75_substeps_and_stays_on_its_sphere():
     assert finite and stretch < 1.5
 
 
+# frames a trial runs: just past a limit the growth is slow, and the chain shows it only once it hangs still
+# (3000 frames put its RK2 and RK4 thresholds 5-6 % above the meter); the net's settle within 1 % by 3000
+LONG = {"6": 20000, "8": 5000}
+EXPLICIT, FE = [m.name for m in registry.REGISTRY if m.explicit], "explicit-euler"
+FE_NET = "task 8's forward Euler: the meter is 13 % over (its Ritz modes are uncoupled; README, the meter's table)"
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "task,method",
-    [("6", m) for m in ("semi-implicit-euler", "heun-seed", "verlet", "rk-gill")]
-    + [("8", m) for m in ("semi-implicit-euler", "heun-seed", "verlet", "heun", "rk4")],
+    [("6", m) for m in EXPLICIT]
+    + [
+        pytest.param("8", m, marks=pytest.mark.xfail(strict=True, reason=FE_NET)) if m == FE else ("8", m)
+        for m in EXPLICIT
+    ],
 )
 def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, method):
-    """From rest, the largest step at which the damped scene does not gain energy over 3000 frames (bisection)."""
+    """From rest, over LONG[task] frames: no gain at 1/1.05 of the meter's step, and a first gain (scanning up by 1 %)
+    by 1/0.95 of it; the scan stops at 1/0.94, a failure. The README's table has every method (from
+    scripts/meter_accuracy.py). A scan, not a bisection: on the chain the steps that gain do not form an interval
+    (limits.energy_limit)."""
     sc = scene(task, integrator=method)
     est = sc.estimate()
-    got = limits.energy_limit(sc, sc.cfg, 0.5 * est.stable_dt, 1.5 * est.stable_dt, 3000)
+    got = limits.energy_limit(sc, sc.cfg, est.stable_dt / 1.05, est.stable_dt / 0.94, LONG[task], rel=1e-2)
     assert est.stable_dt == pytest.approx(got, rel=0.05), (est.stable_dt, got)
