@@ -36,13 +36,22 @@ def lanes_for(real=None):
     return AVX_BYTES // (8 if real == ti.f64 else 4)
 
 
-MIN_COLUMNS = 16  # narrower nets keep the per-knot step: in f64 a 10×10 net on 4 lanes ran 3–14 % faster,
-# and the lanes' larger kernels take seconds longer to compile (every chart and test of task 8 compiles them)
+# a scene takes the lanes when a frame has at least this many knot-substeps: below it a frame costs well under a
+# millisecond per knot, and the lanes' kernels take 5-7 times longer to compile cold (task 8 in f32: 7 s against
+# 1.3 s for semi-implicit Euler, 68 s against 9 s for rk4), a wait the window's small scenes need not have.
+# Above it they pay at every width that fits: the 10×10 net at 5000 substeps a frame ran 2.3× the per-knot step
+# in f32 (8 lanes), 1.5× in f64 (4)
+MIN_WORK = 8192
 
 
 def fits(ni, nj, lanes=None):
-    """Whether a net is laid out in lanes: segments at least HALO columns long, and at least MIN_COLUMNS wide."""
-    return nj >= max(MIN_COLUMNS, HALO * (lanes or lanes_for()))
+    """Whether a net can be laid out in lanes: segments at least HALO columns long (the stencil's reach)."""
+    return -(-nj // (lanes or lanes_for())) >= HALO
+
+
+def pays(knots, substeps):
+    """Whether a frame of `substeps` substeps of `knots` knots is work enough for the lanes (MIN_WORK)."""
+    return knots * substeps >= MIN_WORK
 
 
 @ti.data_oriented
@@ -59,6 +68,8 @@ class Lanes:
         # passes a substep makes over the net: each reads what its neighbours wrote in the pass before
         self.passes = {methods.ONE_STAGE: 1 + once, methods.VERLET: 2}.get(self.kind, self.stages)
         real = state.x.dtype
+        # pack and unpack run serially on small nets: a parallel loop's start (~0.1 ms) costs more than the copy
+        self.small = model.n <= 4096
         self.L = lanes_for(real)
         self.ni, self.nj = model.ni, model.nj
         self.seg = -(-self.nj // self.L)  # S: columns per segment = data blocks per row
@@ -114,6 +125,7 @@ class Lanes:
     @ti.kernel
     def pack(self):
         """Scene x, v, pin → copy 0; which lanes hold knots → E."""
+        ti.loop_config(serialize=self.small)
         for r, b in ti.ndrange(self.ni, self.seg):
             pin = ti.Vector([1] * self.L)
             there = ti.Vector([0] * self.L)
@@ -135,6 +147,7 @@ class Lanes:
     @ti.kernel
     def unpack(self, s: ti.template()):
         """Copy s → scene x, v."""
+        ti.loop_config(serialize=self.small)
         for r, b in ti.ndrange(self.ni, self.seg):
             for l in ti.static(range(self.L)):
                 q = l * self.seg + b
@@ -160,6 +173,7 @@ class Lanes:
 
     @ti.kernel
     def _prime(self):
+        ti.loop_config(serialize=self.small)
         for r, b in ti.ndrange(self.ni, self.seg):
             R, B = r + HALO, b + HALO
             acc = self._accel(self.X[0], self.V[0], R, B)

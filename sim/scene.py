@@ -18,6 +18,7 @@ from . import machine, methods, runtime, stability, topology
 from .integrators import Explicit
 from .lanes import Lanes
 from .lanes import fits as lanes_fit
+from .lanes import pays as lanes_pay
 from .meter import Estimate, Meter
 from .model import Model, State
 
@@ -45,8 +46,14 @@ class Scene:
         record = methods.get(self.method)
         self.verlet = record.kind == methods.VERLET
         on_cpu = runtime.current()["arch"] == "cpu"
-        if lanes is None:  # large nets of explicit methods on the CPU: L knots per iteration (see lanes.py)
-            lanes = on_cpu and self.net and record.kind != methods.IMPLICIT and lanes_fit(model.ni, model.nj)
+        if lanes is None:  # nets of explicit methods on the CPU with work to do: L knots per iteration (lanes.py)
+            lanes = (
+                on_cpu
+                and self.net
+                and record.kind != methods.IMPLICIT
+                and lanes_fit(model.ni, model.nj)
+                and lanes_pay(self.n, stability.planned_substeps(cfg))
+            )
         # lanes="once": each spring once into a buffer, gathered by a second pass (measured slower: lanes.py)
         self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once") if lanes else None
         if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself

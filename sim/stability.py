@@ -86,6 +86,14 @@ def substeps_for(cfg, stable_dt) -> int:
     return max(1, min(AUTO_CAP, math.ceil(cfg.dt / (AUTO_SAFETY * stable_dt))))
 
 
+def planned_substeps(cfg) -> int:
+    """The substeps a frame of cfg takes, known from the config alone: as set, or for auto the cheap bound's plan
+    (the meter plans from the state once the scene exists, up to about a third fewer)."""
+    if cfg.substeps != "auto":
+        return int(cfg.substeps)
+    return substeps_for(cfg, estimate_bound(cfg).stable_dt)
+
+
 # ---- a small linear system's exact theory (the charts' lines, the meter's reduced modes) ------------------
 
 

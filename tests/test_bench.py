@@ -93,7 +93,7 @@ def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
     from sim import build
     from sim.scene import Scene
 
-    cfg = build("8", settings=dict(size="16,16", precision="f64", arch="cpu"))
+    cfg = build("8", settings=dict(size="16,16", substeps=32, precision="f64", arch="cpu"))  # 8192 knot-substeps
     assert Scene(cfg).lanes is not None and not Scene(cfg).fused  # 256 knots > 100: parallel launches
     saved = json.loads(open(machine.path()).read())
     saved["key"] = "another machine"

@@ -16,8 +16,12 @@ CASES = {
         "drape",
         dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps="auto", height=0.29),
     ),
-    # the handout's net: relative damper, gravity, pinned corners; the narrowest net that fits (2 columns a lane)
+    # the handout's net: relative damper, gravity, pinned corners
     "net-heun-seed": ("8", dict(size="17,16", integrator="heun-seed", substeps=4)),
+    # the handout's 10×10 net itself: 3 columns a lane, the last lane holding one knot (f64: 4 lanes)
+    "net-10x10": ("8", dict(substeps=2)),
+    # the narrowest that fits: 2 columns a lane (the stencil's reach), the last lane's second past the row's end
+    "net-7-wide": ("8", dict(size="6,7", fixed="corners", substeps=2)),
     # undamped, weightless, structural springs only, an odd number of substeps (the ping-pong ends on the copy)
     "undamped-euler": (
         "8",
@@ -126,22 +130,25 @@ def test_which_scenes_take_the_lanes():
     def chosen(task, **settings):
         return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
 
-    assert chosen("drape")  # large, explicit, on the CPU
-    assert chosen("8", size="16,16")  # the narrowest taken (f32: 8 lanes of 2 columns; f64: 4 of 4)
-    assert not chosen("8", size="16,15")
-    assert not chosen("8")  # 10×10: one fused serial launch per frame of the per-knot step
+    assert chosen("drape")  # 16384 knots, 62 substeps a frame (auto), explicit, on the CPU
+    assert chosen("8", substeps=100)  # the 10×10 net with work to do (10000 knot-substeps a frame)
+    assert not chosen("8")  # ... and at the handout's one substep a frame: the per-knot step, quick to compile
+    assert not chosen("8", substeps="auto")  # auto plans one there (from the cheap bound, before a meter exists)
+    assert chosen("8", size="128,128")  # 16384 knots take them at one substep
+    assert chosen("8", size="6,7", fixed="corners", substeps=400)  # f64: 4 lanes of 2 columns, the narrowest
+    assert not chosen("8", size="200,4", fixed="corners", substeps=400)  # ... 1 column a lane: too narrow
     assert chosen("drape", integrator="rk4")  # every explicit method
     assert not chosen("drape", integrator="backward-euler")  # the implicit solver keeps its own loops
-    assert not chosen("drape", size="1000,5")  # too narrow for two columns a lane
 
 
 F32_CHILD = """
 import numpy as np
 from sim import build
 from sim.scene import Scene
-for method in ("semi-implicit-euler", "verlet"):
-    cfg = build("drape", settings=dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto",
-                                       height=0.29, integrator=method, precision="f32", arch="cpu"))
+DRAPE = dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto", height=0.29)
+for task, method, more in (("drape", "semi-implicit-euler", DRAPE), ("drape", "verlet", DRAPE),
+                           ("8", "semi-implicit-euler", dict(substeps=4))):  # 10×10: 2 columns a lane, 3 empty
+    cfg = build(task, settings=dict(more, integrator=method, precision="f32", arch="cpu"))
     knots, lanes = Scene(cfg, fused=False, lanes=False), Scene(cfg, fused=True, lanes=True)
     assert lanes.lanes is not None and lanes.lanes.L == 8
     rng = np.random.default_rng(3)
@@ -161,7 +168,8 @@ for method in ("semi-implicit-euler", "verlet"):
 def test_the_f32_lanes_match_too():
     """The window's and the bench's precision: 8 lanes of f32 (the rest of the suite runs f64, 4 lanes), in a child
     process since a process has one precision. The layout on 8 lanes, through a one-stage method and verlet's kept
-    fields; not rk4, whose 8-lane kernels take 84 s to compile cold (the f64 test above covers every method)."""
+    fields, and on the 10×10 net (2 columns a lane, the last three lanes empty); not rk4, whose 8-lane kernels take
+    84 s to compile cold (the f64 test above covers every method)."""
     import subprocess
     import sys
 
@@ -170,6 +178,6 @@ def test_the_f32_lanes_match_too():
     run = subprocess.run([sys.executable, "-c", F32_CHILD], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr[-2000:]
     rows = [line.split() for line in run.stdout.splitlines() if line.split() and line.split()[0] in EXPLICIT]
-    assert len(rows) == 2
+    assert len(rows) == 3
     for _, dx, dv, moved in rows:
         assert float(moved) > 1e-4 and float(dx) <= 1e-6 and float(dv) <= 1e-4 * max(1.0, float(moved))
