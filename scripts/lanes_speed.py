@@ -4,7 +4,7 @@ net. f32 (or f64 with `f64`) on the CPU; best of 5 timed frames after a warm-up,
 
     .venv/bin/python scripts/lanes_speed.py [once] [f64] [size=N] [bytes=B] [METHOD ...]
 
-size=N: an N×N net instead of 128² (narrow nets take the lanes here even below the 16 columns a scene asks);
+size=N: an N×N net instead of 128² (the lanes are forced here, whatever work a frame has);
 bytes=B: lanes of B bytes instead of one AVX register (32), e.g. bytes=64 for 8 f64 or 16 f32 lanes.
 """
 

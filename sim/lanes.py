@@ -36,9 +36,10 @@ def lanes_for(real=None):
     return AVX_BYTES // (8 if real == ti.f64 else 4)
 
 
-# a scene takes the lanes when a frame has at least this many knot-substeps: below it a frame costs well under a
-# millisecond per knot, and the lanes' kernels take 5-7 times longer to compile cold (task 8 in f32: 7 s against
-# 1.3 s for semi-implicit Euler, 68 s against 9 s for rk4), a wait the window's small scenes need not have.
+# a scene takes the lanes when a frame has at least this many knot-substeps: below it a frame takes well under a
+# millisecond either way, and the lanes' kernels take 5-7 times longer to compile cold (task 8 in f32: 7 s against
+# 1.3 s for semi-implicit Euler, 68 s against 9 s for rk4; scripts/compile_cold.py), a wait the window's small
+# scenes need not have.
 # Above it they pay at every width that fits: the 10×10 net at 5000 substeps a frame ran 2.3× the per-knot step
 # in f32 (8 lanes), 1.5× in f64 (4)
 MIN_WORK = 8192
@@ -56,7 +57,7 @@ def pays(knots, substeps):
 
 @ti.data_oriented
 class Lanes:
-    def __init__(self, method, model, state, fs, once=False):
+    def __init__(self, method, model, state, fs, once=False, small=False):
         self.method, self.md, self.st = method, model, state
         # once: each spring evaluated once a substep, by the knot that owns it (towards +i/+j), into a buffer that
         # a second pass gathers with both signs; else from both ends (twice the spring arithmetic, one pass)
@@ -68,8 +69,9 @@ class Lanes:
         # passes a substep makes over the net: each reads what its neighbours wrote in the pass before
         self.passes = {methods.ONE_STAGE: 1 + once, methods.VERLET: 2}.get(self.kind, self.stages)
         real = state.x.dtype
-        # pack and unpack run serially on small nets: a parallel loop's start (~0.1 ms) costs more than the copy
-        self.small = model.n <= 4096
+        # small (at most scene.FUSE_MAX_KNOTS knots): pack and unpack run serially, since a parallel loop's start
+        # (~0.1 ms) costs more than the copy
+        self.small = small
         self.L = lanes_for(real)
         self.ni, self.nj = model.ni, model.nj
         self.seg = -(-self.nj // self.L)  # S: columns per segment = data blocks per row

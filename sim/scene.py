@@ -55,7 +55,8 @@ class Scene:
                 and lanes_pay(self.n, stability.planned_substeps(cfg))
             )
         # lanes="once": each spring once into a buffer, gathered by a second pass (measured slower: lanes.py)
-        self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once") if lanes else None
+        small = self.n <= FUSE_MAX_KNOTS
+        self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once", small=small) if lanes else None
         if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
             fused = on_cpu and self.n <= (machine.serial_max_knots() if self.lanes else FUSE_MAX_KNOTS)
         self.fused = fused
