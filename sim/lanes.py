@@ -16,6 +16,12 @@ pass before and writes elsewhere (stage states alternate between two copies), an
 included) has one writer, so no iteration reads what another writes. The scene's state stays the state of
 record: pack() copies it in before a frame's substeps, unpack() out after.
 
+A frame's substeps run in one launch: serially on one thread for small nets, or as the flow for large ones
+(_flow): every thread of Taichi's pool claims bands of rows in order and runs one pass of a band once its two
+neighbour bands have done the pass before. A parallel launch a substep paid a thread start (~0.1 ms) each time,
+and lost to one thread up to 128² here; the flow pays it once a frame, and on the 2-core machine runs the 128²
+drape 1.9× the serial sweep (README, Performance). Which of the two a scene takes: machine.py.
+
 Springs are evaluated from both ends. `once=True` evaluates each spring once, by the knot that owns it (towards
 +i/+j), into a buffer that a second pass gathers with both signs: half the spring arithmetic, but it measured
 1.5× slower here (the buffer's stores and loads cost more than the arithmetic saved; README, Performance).
@@ -27,6 +33,13 @@ from . import forces, methods, runtime
 from .integrators import one_stage, stored_slopes
 
 AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512: 2–4.6× slower)
+# bands of rows a thread, in the flow: on 2 threads 2 ran the 128² drape 1.95× the serial sweep, 1, 3 or 4 bands
+# 1.4-1.7× (and 4-row bands 1.5×)
+FLOW_BANDS = 2
+# parallel tasks of a flow launch a thread: Taichi's CPU loops hand out 512 iterations at a time (ti.loop_config's
+# block_dim does not change it), so fewer tasks would all go to one thread
+FLOW_TASKS = 512
+FLOW_SPIN = 1 << 30  # a wait gives up (and flags stuck) after this many polls
 HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
 
 
@@ -101,6 +114,12 @@ class Lanes:
         self.slot = tuple(kept.index(j) if j in kept else -1 for j in range(self.stages))  # stage -> its fields
         self.KX = [coords() for _ in kept]  # stored stage slopes of x
         self.KV = [coords() for _ in kept]  # ... and of v
+        # the flow (_flow): bands of rows, how many passes each has done, the next (pass, band) to claim
+        self.band_rows = max(HALO, -(-self.ni // (FLOW_BANDS * runtime.threads())))
+        self.bands = -(-self.ni // self.band_rows)
+        self.done = fs.scalar(ti.i32, self.bands + 2)  # band c at done[c + 1]; the two ends stay at "all done"
+        self.claim = fs.scalar(ti.i32)
+        self.stuck = fs.scalar(ti.i32)
 
     @ti.func
     def _store(self, F: ti.template(), R, b, values: ti.template(), wrap: ti.template()):
@@ -160,8 +179,8 @@ class Lanes:
                         self.st.v[i][c] = self.V[s][c][r + HALO, b + HALO][l]
 
     def substeps(self, count, h, serial=False, prime=False):
-        """count substeps of h from the scene's state back into it: one parallel launch per substep, or
-        (serial, for mid-sized nets) all of them in one launch, since a parallel loop's start costs ~0.1 ms.
+        """count substeps of h from the scene's state back into it, in one launch: serial (one thread), or the
+        flow (_flow: every thread of Taichi's pool, bands of rows claimed in order).
         prime (verlet): first take the acceleration its next step reuses, at the state as it now is."""
         self.pack()
         if prime and self.kind == methods.VERLET:
@@ -169,8 +188,10 @@ class Lanes:
         if serial:
             self._frame(count, h)
         else:
-            for n in range(count):
-                self._step(n % 2, h)
+            self._flow_start(count * self.passes)
+            self._flow(count * self.passes, h)
+            if self.stuck[None]:
+                raise RuntimeError("the lanes' flow: a band waited 2^30 polls for its neighbours (a bug in lanes.py)")
         self.unpack(count % 2)
 
     @ti.kernel
@@ -183,13 +204,6 @@ class Lanes:
                 self.A[a][R, B] = acc[a]
 
     @ti.kernel
-    def _step(self, s: ti.template(), h: float):
-        """One substep from copy s into the other, in parallel over blocks, a loop per pass."""
-        for p in ti.static(range(self.passes)):
-            for r, b in ti.ndrange(self.ni, self.seg):
-                self._pass(p, s, r, b, h)
-
-    @ti.kernel
     def _frame(self, count: ti.i32, h: float):
         """count substeps in one serial launch, alternating between the copies."""
         ti.loop_config(serialize=True)
@@ -198,6 +212,46 @@ class Lanes:
                 self._sweep(0, h)
             else:
                 self._sweep(1, h)
+
+    @ti.kernel
+    def _flow_start(self, total: ti.i32):
+        ti.loop_config(serialize=True)
+        for c in range(self.bands + 2):
+            self.done[c] = total if c == 0 or c == self.bands + 1 else 0  # the ends: bands that are never waited on
+        self.claim[None] = 0
+        self.stuck[None] = 0
+
+    @ti.kernel
+    def _flow(self, total: ti.i32, h: float):
+        """total passes (substeps × passes) of every band of rows, claimed in order (pass g of band c is claim
+        g·bands + c) by whichever thread is free. Pass g of band c waits until bands c - 1, c and c + 1 have done
+        pass g - 1: they hold every row it reads (a band has at least HALO rows), and then none of them still
+        reads what it overwrites (each pass reads what the pass before wrote, and writes what the pass before
+        read). A thread waits only for claims before its own, which running threads hold, so the flow cannot
+        deadlock, with one thread or many; its results are the serial sweep's, bit for bit. A parallel launch's
+        start (~0.1 ms) is paid once a frame, not once a substep."""
+        for _ in range(FLOW_TASKS * ti.static(runtime.threads())):
+            while True:
+                q = ti.atomic_add(self.claim[None], 1)
+                if q >= total * self.bands:
+                    break
+                g, c = q // self.bands, q % self.bands
+                for d in ti.static(range(3)):  # bands c - 1, c, c + 1: done[c], done[c + 1], done[c + 2]
+                    polls = 0  # an atomic read: a plain load could be hoisted out of the loop
+                    while ti.atomic_add(self.done[c + d], 0) < g and polls < FLOW_SPIN:
+                        polls += 1
+                    if polls >= FLOW_SPIN:
+                        self.stuck[None] = 1
+                n, p = g // self.passes, g % self.passes
+                for r in range(c * self.band_rows, ti.min((c + 1) * self.band_rows, self.ni)):
+                    for b in range(self.seg):
+                        for pp in ti.static(range(self.passes)):
+                            if p == pp:
+                                if n % 2 == 0:
+                                    self._pass(pp, 0, r, b, h)
+                                else:
+                                    self._pass(pp, 1, r, b, h)
+                ti.atomic_add(self.done[c + 1], 1)
 
     @ti.func
     def _sweep(self, s: ti.template(), h):

@@ -1,12 +1,12 @@
 """What `biyon bench` measured on this machine that scenes use: up to how many knots the SIMD lanes of a frame run
-faster in one serial launch than in one parallel launch per substep. Kept in the user's cache folder, keyed by the
+faster in one serial launch than shared by every core (the lanes' flow). Kept in the user's cache folder, keyed by the
 CPU's model and count, so a copy carried to another machine is ignored there (its scenes use the default)."""
 
 import json
 import os
 import platform
 
-DEFAULT_SERIAL_MAX_KNOTS = 32768  # measured on the 2-core machine before the bench found the crossing itself
+DEFAULT_SERIAL_MAX_KNOTS = 2048  # the 2-core machine's: the flow lost at 32² (0.9× serial) and won at 64² (1.5×)
 
 
 def path():

@@ -63,6 +63,11 @@ def np_real():
     return np.float64 if _state["precision"] == "f64" else np.float32
 
 
+def threads():
+    """The CPU threads Taichi's parallel loops use in this process."""
+    return max(1, ti.lang.impl.current_cfg().cpu_max_num_threads)
+
+
 def current():
     return dict(_state)
 

@@ -3,7 +3,8 @@ ping-pong between, and the integrator its config names (integrators.py, implicit
 
 - small scenes run a whole frame of substeps in one serial kernel launch (thread wake-up costs more than the work);
 - large ones launch one parallel kernel per substep;
-- large nets of explicit methods on the CPU take the SIMD lanes (lanes.py).
+- large nets of explicit methods on the CPU take the SIMD lanes (lanes.py): a frame in one launch, serial, or
+  above the crossing the bench measured (machine.py) shared by every core (the lanes' flow).
 
 The config's switches are read with ti.static, so a scene compiles only what it models; the constants k, c, m, g
 live in 0-D fields so that sliders need no recompile. States[0] is the state of record after every frame.
@@ -45,7 +46,7 @@ class Scene:
         self.a = fs.vector(cfg.dim, runtime.real(), self.n)  # accel()'s answer
         record = methods.get(self.method)
         self.verlet = record.kind == methods.VERLET
-        on_cpu = runtime.current()["arch"] == "cpu"
+        self.on_cpu = on_cpu = runtime.current()["arch"] == "cpu"
         if lanes is None:  # nets of explicit methods on the CPU with work to do: L knots per iteration (lanes.py)
             lanes = (
                 on_cpu
@@ -58,7 +59,9 @@ class Scene:
         small = self.n <= FUSE_MAX_KNOTS
         self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once", small=small) if lanes else None
         if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
-            fused = on_cpu and self.n <= (machine.serial_max_knots() if self.lanes else FUSE_MAX_KNOTS)
+            fused = on_cpu and (
+                self.n <= (machine.serial_max_knots() if self.lanes else FUSE_MAX_KNOTS) or runtime.threads() == 1
+            )
         self.fused = fused
         if record.kind == methods.IMPLICIT:
             from .implicit import Solver
@@ -263,7 +266,9 @@ class Scene:
         for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
         self.bad[None] = 0
-        ti.loop_config(serialize=self.fused)
+        # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (the
+        # 128² drape: 1.9-7 ms in parallel, 0.4 ms serial)
+        ti.loop_config(serialize=self.on_cpu)
         for i in range(self.n):
             for d in ti.static(range(self.cfg.dim)):
                 if not (ti.abs(self.x[i][d]) < ti.math.inf and ti.abs(self.v[i][d]) < ti.math.inf):

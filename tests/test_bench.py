@@ -85,7 +85,7 @@ def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
     # a many-core machine: parallel from 64² on (an early serial win at 32² only)
     assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 9), 128: (7, 14)}))["lanes_serial_max_knots"] == 32 * 64
     # serial everywhere: at least the largest size measured, never lowered below what is known
-    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3)}))["lanes_serial_max_knots"] == 32768
+    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3)}))["lanes_serial_max_knots"] == 64 * 64
     assert bench_chart.crossing(_rows({32: (9, 1)})) is None  # one size: no crossing
 
     machine.record(100, cross)

@@ -141,6 +141,37 @@ def test_which_scenes_take_the_lanes():
     assert not chosen("drape", integrator="backward-euler")  # the implicit solver keeps its own loops
 
 
+def test_the_drape_shares_its_frames_among_the_cores(tmp_path, monkeypatch):
+    """Above the crossing (machine.py; nothing measured here: the default) the lanes run the flow, below serial."""
+    from sim import machine, runtime
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS < 128 * 128
+    drape = Scene(build("drape", settings=dict(precision="f64", arch="cpu")))
+    assert drape.lanes is not None and drape.fused == (runtime.threads() == 1)
+    assert Scene(build("8", settings=dict(substeps=100, precision="f64", arch="cpu"))).fused  # 100 knots: serial
+
+
+@pytest.mark.parametrize("method", tier(["semi-implicit-euler", "heun", "verlet"], {"heun"}))
+def test_the_flow_gives_the_serial_sweep_bit_for_bit(method):
+    """The flow's bands (pass g of a band after its neighbours' pass g - 1) change who computes a block, never
+    what: the serial sweep's numbers exactly, over frames of many passes (heun: 2 a substep, verlet: drift, kick)."""
+    task, settings = CASES["drape-contact"]
+    cfg = build(task, settings=dict(settings, integrator=method, substeps=9, precision="f64", arch="cpu"))
+    flow, serial = Scene(cfg, fused=False, lanes=True), Scene(cfg, fused=True, lanes=True)
+    assert flow.lanes.bands >= 3, "bands with neighbours on both sides"
+    rng = np.random.default_rng(11)
+    x, v = flow.state()
+    x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
+    v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
+    for sc in (flow, serial):
+        sc.set_state(x, v)
+        sc.advance(4)
+    (xf, vf), (xs, vs) = flow.state(), serial.state()
+    assert np.abs(xf - x).max() > 1e-3 * cfg.spacing
+    assert np.array_equal(xf, xs) and np.array_equal(vf, vs)
+
+
 F32_CHILD = """
 import numpy as np
 from sim import build
