@@ -4,7 +4,7 @@ from .files import atomic_path
 
 STYLE = {  # impl: (label, colour, marker)
     "biyon-serial": ("biyon, lanes, one serial launch a frame", "tab:red", "o"),
-    "biyon-parallel": ("biyon, lanes, a parallel launch a substep", "tab:orange", "s"),
+    "biyon-parallel": ("biyon, lanes, one launch a frame on every core", "tab:orange", "s"),
     "taichi-example": ("Taichi's cloth example", "tab:blue", "^"),
     "numpy": ("NumPy step", "tab:green", "v"),
 }

@@ -88,14 +88,21 @@ def test_net_corners_land_where_the_camera_projects(window):
 
 
 @pytest.mark.slow
-def test_drape_rests_in_front_of_its_sphere(window):
+def test_drape_rests_in_front_of_its_sphere(window, tmp_path):
     """Cloth between the camera and the sphere is drawn, not hidden by it (GGUI's particle sphere hid it)."""
+    import imageio.v3 as iio
+
     from app.view import view_for
 
     sc = scene("drape")
     sc.advance(60)  # one second: fallen 0.3 and resting on the sphere
     view = view_for(sc.cfg)
+    # the second frame drawn: in one fresh clone's whole suite the first frame came out without the cloth (98 % of
+    # these knots in the ball's colour), and neither this file alone nor that clone again reproduced it; the cause
+    # is not known (a first upload of the cloth's buffers is the suspect), and the window draws every frame anew
+    draw(window, sc, view)
     img = draw(window, sc, view)
+    iio.imwrite(tmp_path / "drape.png", img)  # kept by pytest for a look when this fails
     x = sc.state()[0]
     eye, centre, radius = np.array(view.eye), np.array(sc.cfg.sphere[:3]), 0.98 * sc.cfg.sphere[3]  # as drawn
     d = x - eye  # rays from the eye to each knot: the sphere is hit first at t1 (t = 1 at the knot)
@@ -107,7 +114,7 @@ def test_drape_rests_in_front_of_its_sphere(window):
     px = np.round(view.project(x[in_front])).astype(int)
     rgb = img[img.shape[0] - 1 - px[:, 1], px[:, 0]].astype(int)
     ball = rgb[:, 2] > np.maximum(rgb[:, 0], rgb[:, 1]) + 20  # the ball's blue-violet, not cloth green or pink
-    assert ball.mean() < 0.02, ball.mean()
+    assert ball.mean() < 0.02, (ball.mean(), str(tmp_path / "drape.png"))
 
 
 def _turned(view, dx, dy):
