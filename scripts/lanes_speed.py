@@ -1,5 +1,6 @@
 """The lanes' speed figures of the README (Performance): each explicit method on the lanes against its per-knot
-stages on a 128² net, or (`once`) each spring once against both ends, serial lanes, on the 128² drape and a 256²
+stages on a 128² net (the lanes serial and as the flow, the per-knot stages at their better of serial and
+parallel), or (`once`) each spring once against both ends, serial lanes, on the 128² drape and a 256²
 net. f32 (or f64 with `f64`) on the CPU; best of 5 timed frames after a warm-up, in knot-substeps per second.
 
     .venv/bin/python scripts/lanes_speed.py [once] [f64] [size=N] [bytes=B] [METHOD ...]
@@ -59,12 +60,13 @@ def main(args):
     for name in names:
         substeps = max(20, 20000 // SIZE**2)  # small nets: enough substeps that a frame's copies do not dominate
         cfg = build("8", settings=dict(size=SIZE, integrator=name, precision=PRECISION, arch="cpu", substeps=substeps))
-        lanes = rate(Scene(cfg, fused=True, lanes=True))
+        serial = rate(Scene(cfg, fused=True, lanes=True))
+        flow = rate(Scene(cfg, fused=False, lanes=True))
         knots = max(rate(Scene(cfg, fused=fused, lanes=False)) for fused in (True, False))
         print(
             f"{name:>20} {SIZE}² {PRECISION}, {lanes_module.lanes_for()} lanes: "
-            f"lanes {lanes / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "
-            f"knot-substeps/s ({lanes / knots:.1f}×)",
+            f"lanes serial {serial / 1e6:6.1f} M, flow {flow / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "
+            f"knot-substeps/s ({max(serial, flow) / knots:.1f}×)",
             flush=True,
         )
 

@@ -64,8 +64,12 @@ def np_real():
 
 
 def threads():
-    """The CPU threads Taichi's parallel loops use in this process."""
-    return max(1, ti.lang.impl.current_cfg().cpu_max_num_threads)
+    """The CPU threads Taichi's parallel loops use in this process, at most the CPUs it may run on (under a
+    `taskset` of one CPU, threads that wait on each other would take turns)."""
+    import os
+
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(ti.lang.impl.current_cfg().cpu_max_num_threads, cpus))
 
 
 def current():
