@@ -21,6 +21,13 @@ from . import methods as registry
 
 STEPS_K = 24  # Lanczos steps on M⁻¹K from a warm start (twice from a cold one): its top Ritz values converge first
 STEPS_C = 12  # ... and on M⁻¹C, for its largest eigenvalue only
+# Forward Euler keeps a mode stable only up to h = 2·Re(−λ)/|λ|², which along-spring dampers make nearly equal for
+# dozens of modes across the spectrum: there the coupling between them sets the limit, and the uncoupled Ritz modes
+# were 13 % over on task 8 (README, the meter). On scenes of at most COUPLED_MAX free coordinates it also takes the
+# coupled theory inside a Krylov space of COUPLED_STEPS vectors (task 8's 288: 64 vectors gave 0.02207 s, 96 and
+# 128 0.02175 s, the dense theory 0.02172 s)
+COUPLED_MAX = 1024
+COUPLED_STEPS = 96
 
 
 class Estimate(NamedTuple):
@@ -31,14 +38,16 @@ class Estimate(NamedTuple):
 
 @ti.data_oriented
 class Meter:
-    def __init__(self, model, state, fs):
+    def __init__(self, model, state, fs, small=False):
         self.md, self.st = model, state
+        self.small = small  # serial products: a parallel loop's start (~0.1 ms) costs more than a small scene's
         self.w = fs.vector(model.dim, runtime.real(), model.n)  # the vector a product is taken of
         self.out = fs.vector(model.dim, runtime.real(), model.n)  # M⁻¹K·w or M⁻¹C·w
         self.warm = {}  # product -> the last top Ritz vector
 
     @ti.kernel
     def _apply(self, what: ti.template()):
+        ti.loop_config(serialize=self.small)
         for i in range(self.md.n):
             o = self.w[i] * 0
             if i < self.md.active and self.md.pin[i] == 0:
@@ -56,13 +65,14 @@ class Meter:
         free = (self.md.pin.to_numpy() == 0) & (np.arange(self.md.n) < self.md.active)
         return np.repeat(free, self.md.dim).astype(np.float64)
 
-    def lanczos(self, what, steps, free):
+    def lanczos(self, what, steps, free, warm=True):
         """(Ritz values, their coefficients S, the Lanczos basis V as rows) of the product `what` on the free
-        coordinates: the Ritz vectors are V.T @ S."""
+        coordinates: the Ritz vectors are V.T @ S. warm=False: `steps` steps from the last top Ritz vector,
+        which is kept as it was."""
         rng = np.random.default_rng(len(free))
         q = self.warm.get(what)
         if q is None or len(q) != len(free):
-            q, steps = rng.normal(size=len(free)), 2 * steps  # cold: twice the steps
+            q, steps = rng.normal(size=len(free)), 2 * steps if warm else steps  # cold: twice the steps
         q = q * free + 1e-3 * rng.normal(size=len(free)) * free  # a little noise: no invariant subspace trap
         q /= max(np.linalg.norm(q), 1e-300)
         count = min(steps, int(free.sum()))
@@ -81,7 +91,8 @@ class Meter:
         n = len(alpha)
         t = np.diag(alpha) + np.diag(beta[: n - 1], 1) + np.diag(beta[: n - 1], -1)
         theta, s = np.linalg.eigh(t)
-        self.warm[what] = basis[:n].T @ s[:, -1]
+        if warm:
+            self.warm[what] = basis[:n].T @ s[:, -1]
         return theta, s, basis[:n]
 
     def estimate(self, cfg):
@@ -106,7 +117,18 @@ class Meter:
             gamma = float(self.lanczos(forces.DAMP, STEPS_C, free)[0].max())
             if gamma > 0:
                 best = min(best, stability.damping_limit(cfg.integrator) / gamma)
+            if len(method.polynomial() or ()) == 2 and free.sum() <= COUPLED_MAX:  # R(z) = 1 + z: forward Euler
+                best = min(best, self.coupled_limit(cfg.integrator, free, omega.max()))
         return Estimate(float(omega.max()), float(best), "lanczos")
+
+    def coupled_limit(self, method, free, top):
+        """The method's exact linear theory on the scene projected on a Krylov space of M⁻¹K of COUPLED_STEPS
+        vectors, with the projected dampers coupling its modes (from the whole space on small scenes)."""
+        theta, s, basis = self.lanczos(forces.STIFF, COUPLED_STEPS, free, warm=False)
+        kr = (s * theta) @ s.T  # the projection of M⁻¹K: Lanczos's tridiagonal matrix
+        cb = np.array([self._product(forces.DAMP, q) for q in basis])
+        cr = basis @ cb.T
+        return stability.theory_limit(method, -kr, -(cr + cr.T) / 2, start=1e-4 / top, hi=1e3 / top, floor=True)
 
 
 def mode_limit(method, omega, zeta):

@@ -50,6 +50,18 @@ def test_the_meter_agrees_with_the_dense_theory(method):
     assert est.stable_dt == pytest.approx(stability.theory_limit(method, jx, jv), rel=0.02)
 
 
+def test_forward_euler_on_task_8_meets_the_coupled_theory():
+    """Forward Euler's limit on the net is set by the dampers coupling its modes: with uncoupled Ritz modes the
+    meter said 0.02457 s, 13 % over the measured 0.02179 s; the coupled theory in a Krylov space (meter.py) is the
+    dense linear theory of every mode, coupled (0.02172 s)."""
+    sc = scene(8, integrator="explicit-euler")
+    est = sc.estimate()
+    jx, jv = _dense(sc)
+    dense = stability.theory_limit("explicit-euler", jx, jv)
+    assert dense == pytest.approx(0.02172, rel=2e-3)
+    assert est.stable_dt == pytest.approx(dense, rel=0.01)
+
+
 def test_auto_substeps_follow_the_meter_and_replan_on_a_change():
     sc = scene(8, substeps="auto", k=3000)
     est = sc.last_estimate
@@ -79,19 +91,11 @@ def test_the_drape_plans_at_most_75_substeps_and_stays_on_its_sphere():
 # frames a trial runs: just past a limit the growth is slow, and the chain shows it only once it hangs still
 # (3000 frames put its RK2 and RK4 thresholds 5-6 % above the meter); the net's settle within 1 % by 3000
 LONG = {"6": 20000, "8": 5000}
-EXPLICIT, FE = [m.name for m in registry.REGISTRY if m.explicit], "explicit-euler"
-FE_NET = "task 8's forward Euler: the meter is 13 % over (its Ritz modes are uncoupled; README, the meter's table)"
+EXPLICIT = [m.name for m in registry.REGISTRY if m.explicit]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    "task,method",
-    [("6", m) for m in EXPLICIT]
-    + [
-        pytest.param("8", m, marks=pytest.mark.xfail(strict=True, reason=FE_NET)) if m == FE else ("8", m)
-        for m in EXPLICIT
-    ],
-)
+@pytest.mark.parametrize("task,method", [(t, m) for t in ("6", "8") for m in EXPLICIT])
 def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, method):
     """From rest, over LONG[task] frames: no gain at 1/1.05 of the meter's step, and a first gain (scanning up by 1 %)
     by 1/0.95 of it; the scan stops at 1/0.94, a failure. The README's table has every method (from
