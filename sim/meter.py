@@ -5,8 +5,9 @@ Matrix-free Lanczos on M⁻¹K (K: the springs' stiffness with its transverse pa
 and on M⁻¹C (the dampers and air drag), whose products are Taichi kernels over the model's own neighbour gather
 and whose recurrences run in NumPy (f64). Pinned knots are filtered out. Each Ritz pair (ω_i, u_i) of K gives a
 mode with damping ratio ζ_i = u_iᵀM⁻¹Cu_i / (2ω_i), which the method keeps stable up to limit(method, ζ_i)/ω_i;
-the most damped direction (γ_max, the top of M⁻¹C) adds the pure-damping bound damping_limit(method)/γ_max. The
-estimate is the smallest of these. Lanczos starts from the last top Ritz vector (warm start), so a refresh every
+the most damped direction (γ_max, the top of M⁻¹C) adds the pure-damping bound damping_limit(method)/γ_max, and
+for forward Euler on small scenes the coupled theory in a larger Krylov space (coupled_limit). The estimate is the
+smallest of these. Lanczos starts from the last top Ritz vector (warm start), so a refresh every
 frame converges in a few steps. The cheap bound ω_max² ≤ 2·max Σk/m (stability.py) stays the fallback.
 """
 
