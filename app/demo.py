@@ -8,6 +8,7 @@ import json
 import os
 import sys
 import time
+import weakref
 
 from sim import INTEGRATORS, TASK_TITLES
 
@@ -133,8 +134,10 @@ class Window:
 
         self.ti, self.window, self.ctl, self.size, self.knots = ti, window, ctl, size, knots
         self.fps, self._last = 0.0, time.perf_counter()
-        self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": []}
+        self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": []}
         self._drawings_for = None
+        self._ran = weakref.WeakSet()  # scenes that have run a frame here: their kernels are compiled
+        self._notice = {}  # the compiling notice being shown: what, and its frames left
 
     def cursor_px(self):
         x, y = self.window.get_cursor_pos()
@@ -178,6 +181,30 @@ class Window:
             ctl.left_move(px)
         if self.window.is_pressed(ti.ui.RMB):
             ctl.right_move(px)
+        return True
+
+    def announce(self):
+        """Whether this frame is a notice that the scene is compiling, drawn before a scene's first frame here:
+        the window cannot draw while Taichi compiles, which takes up to a minute on a machine that has not
+        compiled that scene before (the drape's rk4 lanes: 84 s cold), and seconds with Taichi's offline cache
+        warm. Two frames (imgui lays a new window out in its first and draws it from the second), each with its
+        events as usual; then the scenes count as run."""
+        new = [sc for sc in self.ctl.scenes if sc not in self._ran]
+        if not new:
+            return False
+        what = f"task {self.ctl.task} {' and '.join(sc.cfg.integrator for sc in new)}"
+        if self._notice.get("what") != what:
+            self._notice = {"what": what, "frames": 2}
+            self.stats["compiling"].append(what)
+        if self._notice["frames"] == 0:
+            self._ran.update(new)
+            self._notice = {}
+            return False
+        self._notice["frames"] -= 1
+        self.window.get_canvas().set_background_color((1.0, 1.0, 1.0))
+        with self.window.get_gui().sub_window("compiling", 0.3, 0.42, 0.5, 0.14) as w:
+            w.text(f"compiling {what} ...")
+            w.text("the first time on a machine this can take a minute")
         return True
 
     def drawings(self):
@@ -272,6 +299,10 @@ class Window:
             marks = [time.perf_counter()]
             if not self.events():
                 break
+            if self.announce():
+                self.window.show()
+                self._last = time.perf_counter()
+                continue
             self.ctl.step()
             self.ti.sync()  # so that the simulation's time is not billed to drawing
             marks.append(time.perf_counter())

@@ -80,6 +80,24 @@ def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
     assert sum(split.values()) <= 1.5 * 1000 / data["fps_by_task"]["1"]  # medians of parts of the frame
 
 
+def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_path):
+    """The window cannot draw while Taichi compiles a scene (up to a minute cold): before a scene's first frame it
+    shows a "compiling" notice, and a scene it has run before needs none. c, c, c: the comparison's scene is
+    new, then gone, then back (compiled)."""
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8")
+    for key in ["c", "c", "c"]:
+        xdo(env, "key", "--window", wid, key)
+        time.sleep(0.6)
+    time.sleep(1.0)
+    xdo(env, "key", "--window", wid, "q")
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    notices = data["compiling"]
+    assert notices[0] == f"task 8 {data['integrator_at_exit']}", notices
+    assert len(notices) == 2 and notices[1].startswith("task 8 ") and notices[1] != notices[0], notices
+
+
 def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     # window 960x540, origin at its centre, 2.4 px per unit, xdotool's y runs down
     def pixel(x, y):  # the helper's 2.4 px a unit, centred in the area right of the panel (27 % of 960 px)
