@@ -138,6 +138,7 @@ class Window:
         self._drawings_for = None
         self._ran = weakref.WeakSet()  # scenes that have run a frame here: their kernels are compiled
         self._notice = {}  # the compiling notice being shown: what, and its frames left
+        self._down = set()  # keys and buttons down, from the events (see events)
 
     def cursor_px(self):
         x, y = self.window.get_cursor_pos()
@@ -152,30 +153,35 @@ class Window:
         return px[0] <= (x0 + w) * self.size[0]
 
     def events(self):
+        """This frame's keys and clicks, in the order they came. GGUI's events carry only their key, and its
+        PRESS and RELEASE lists lose the order between them (Shift+Tab, then Tab, read in one slow frame: the Tab
+        came as shifted), so every event is read in one list, and a key's event is a press unless the key is
+        down; the keys down are checked against GGUI's state after each frame."""
         ti, ctl = self.ti, self.ctl
-        shift = self.window.is_pressed(ti.ui.SHIFT)
-        for e in self.window.get_events(ti.ui.PRESS):  # GGUI events carry only their key, in order
-            px = self.cursor_px()
-            if e.key == ti.ui.SHIFT:
-                shift = True  # Shift+Tab can arrive as Shift then Tab within one frame
-            elif e.key == ti.ui.LMB and not self.over_panel(px):
+        for e in self.window.get_events():
+            key, px = e.key, self.cursor_px()
+            if key in self._down:  # its release
+                self._down.discard(key)
+                if key == ti.ui.LMB:
+                    ctl.left_release()
+                elif key == ti.ui.RMB:
+                    ctl.right_release(px)
+                continue
+            self._down.add(key)
+            if key == ti.ui.LMB and not self.over_panel(px):
                 ctl.left_press(px)
-            elif e.key == ti.ui.RMB and not self.over_panel(px):
+            elif key == ti.ui.RMB and not self.over_panel(px):
                 ctl.right_press(px)
-            elif e.key not in (ti.ui.LMB, ti.ui.RMB, ti.ui.MMB):
+            elif key not in (ti.ui.LMB, ti.ui.RMB, ti.ui.MMB, ti.ui.SHIFT):
                 before = (ctl.task, ctl.integrator, ctl.compare)
                 start = time.perf_counter()
-                if not ctl.key(e.key, shift):
+                if not ctl.key(key, ti.ui.SHIFT in self._down):
                     return False
                 if (ctl.task, ctl.integrator, ctl.compare) != before:
                     self.stats["switch_s"].append(
                         {"to": f"task {ctl.task} {ctl.integrator}", "s": time.perf_counter() - start}
                     )
-        for e in self.window.get_events(ti.ui.RELEASE):
-            if e.key == ti.ui.LMB:
-                ctl.left_release()
-            elif e.key == ti.ui.RMB:
-                ctl.right_release(self.cursor_px())
+        self._down = {k for k in self._down if self.window.is_pressed(k)}  # a release missed: no key stays down
         px = self.cursor_px()
         if self.window.is_pressed(ti.ui.LMB):
             ctl.left_move(px)

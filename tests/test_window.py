@@ -98,6 +98,22 @@ def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_p
     assert len(notices) == 2 and notices[1].startswith("task 8 ") and notices[1] != notices[0], notices
 
 
+def test_tab_after_shift_tab_goes_forward(display, tmp_path):
+    """Keys read in one slow frame keep their order: Shift+Tab then Tab is back then forward (the PRESS and
+    RELEASE lists read apart took that Tab as shifted, and went back twice)."""
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8")
+    for key in ["Tab", "shift+Tab", "Tab", "shift+Tab", "Tab"]:  # quicker than the first compiles: they queue
+        xdo(env, "key", "--window", wid, key)
+        time.sleep(0.4)
+    time.sleep(1.0)
+    xdo(env, "key", "--window", wid, "q")
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    went = [s["to"] for s in data["switch_s"]]
+    assert len(went) == 5 and went[0] == went[2] == went[4] and went[1] == went[3] != went[0], went
+
+
 def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     # window 960x540, origin at its centre, 2.4 px per unit, xdotool's y runs down
     def pixel(x, y):  # the helper's 2.4 px a unit, centred in the area right of the panel (27 % of 960 px)
