@@ -6,7 +6,8 @@ import json
 import os
 import platform
 
-DEFAULT_SERIAL_MAX_KNOTS = 2048  # the 2-core machine's: the flow lost at 32² (0.9× serial) and won at 64² (1.5×)
+# the 2-core machine's, between 32² (the flow 0.9-1.2× the serial lanes, run to run) and 64² (1.3-1.6×)
+DEFAULT_SERIAL_MAX_KNOTS = 2048
 
 
 def path():

@@ -39,16 +39,14 @@ class Estimate(NamedTuple):
 
 @ti.data_oriented
 class Meter:
-    def __init__(self, model, state, fs, small=False):
+    def __init__(self, model, state, fs):
         self.md, self.st = model, state
-        self.small = small  # serial products: a parallel loop's start (~0.1 ms) costs more than a small scene's
         self.w = fs.vector(model.dim, runtime.real(), model.n)  # the vector a product is taken of
         self.out = fs.vector(model.dim, runtime.real(), model.n)  # M⁻¹K·w or M⁻¹C·w
         self.warm = {}  # product -> the last top Ritz vector
 
     @ti.kernel
     def _apply(self, what: ti.template()):
-        ti.loop_config(serialize=self.small)
         for i in range(self.md.n):
             o = self.w[i] * 0
             if i < self.md.active and self.md.pin[i] == 0:

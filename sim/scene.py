@@ -69,7 +69,7 @@ class Scene:
             self.solver = self.step = Solver(model, fs)
         else:
             self.step = Explicit(self.method, model, fs)
-        self.meter = Meter(model, self.states[0], fs, small=small)  # the stability estimate at the state
+        self.meter = Meter(model, self.states[0], fs)  # the stability estimate at the state
         fs.finalize()
         self.primed = False  # verlet: the integrator's `a` holds the acceleration its next step reuses
         self.time = 0.0

@@ -58,16 +58,22 @@ def start_demo(display, tmp_path, *args):
     return proc, env, wid, stats
 
 
-def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
-    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "1")
-    for key in ["Right"] * 7 + ["Tab", "Tab", "shift+Tab", "c", "space", "s", "g", "d", "h", "r"]:
+def press_keys(display, tmp_path, task, keys, pause, settle):
+    """Start the demo on `task`, send `keys` `pause` s apart, wait `settle` s, quit with q; its --stats."""
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", task)
+    for key in keys:
         xdo(env, "key", "--window", wid, key)
-        time.sleep(0.4)
-    time.sleep(2.0)
+        time.sleep(pause)
+    time.sleep(settle)
     xdo(env, "key", "--window", wid, "q")
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err
-    data = json.loads(stats.read_text())
+    return json.loads(stats.read_text())
+
+
+def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
+    keys = ["Right"] * 7 + ["Tab", "Tab", "shift+Tab", "c", "space", "s", "g", "d", "h", "r"]
+    data = press_keys(display, tmp_path, "1", keys, 0.4, 2.0)
     visited = [s["to"] for s in data["switch_s"]]
     assert [v.split()[1] for v in visited[:7]] == ["2", "3", "4", "5", "6", "7", "8"], visited
     assert visited[7:10] == ["task 8 heun-seed", "task 8 heun", "task 8 heun-seed"], visited
@@ -84,15 +90,7 @@ def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_p
     """The window cannot draw while Taichi compiles a scene (up to a minute cold): before a scene's first frame it
     shows a "compiling" notice, and a scene it has run before needs none. c, c, c: the comparison's scene is
     new, then gone, then back (compiled)."""
-    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8")
-    for key in ["c", "c", "c"]:
-        xdo(env, "key", "--window", wid, key)
-        time.sleep(0.6)
-    time.sleep(1.0)
-    xdo(env, "key", "--window", wid, "q")
-    out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 0, err
-    data = json.loads(stats.read_text())
+    data = press_keys(display, tmp_path, "8", ["c", "c", "c"], 0.6, 1.0)
     notices = data["compiling"]
     assert notices[0] == f"task 8 {data['integrator_at_exit']}", notices
     assert len(notices) == 2 and notices[1].startswith("task 8 ") and notices[1] != notices[0], notices
@@ -101,15 +99,8 @@ def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_p
 def test_tab_after_shift_tab_goes_forward(display, tmp_path):
     """Keys read in one slow frame keep their order: Shift+Tab then Tab is back then forward (the PRESS and
     RELEASE lists read apart took that Tab as shifted, and went back twice)."""
-    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8")
-    for key in ["Tab", "shift+Tab", "Tab", "shift+Tab", "Tab"]:  # quicker than the first compiles: they queue
-        xdo(env, "key", "--window", wid, key)
-        time.sleep(0.4)
-    time.sleep(1.0)
-    xdo(env, "key", "--window", wid, "q")
-    out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 0, err
-    data = json.loads(stats.read_text())
+    keys = ["Tab", "shift+Tab", "Tab", "shift+Tab", "Tab"]  # quicker than the first compiles: they queue
+    data = press_keys(display, tmp_path, "8", keys, 0.4, 1.0)
     went = [s["to"] for s in data["switch_s"]]
     assert len(went) == 5 and went[0] == went[2] == went[4] and went[1] == went[3] != went[0], went
 
