@@ -1,7 +1,9 @@
 """`biyon check TASK FILE.py|DIR`: the exercise checker (exercises/checker.py) on the command line.
 
 A folder checks every .py file in it: one results file each and one summary table (summary.csv), moved into
-place together when the class is done; an interrupt writes the summary of the files checked so far, and says so.
+place together when the class is done. An interrupt leaves the old results as they were, and puts the files
+checked so far with their summary into DIR/results.partial (and says so). Other people's files are only run in
+the sandbox: without bubblewrap a folder is refused unless --no-sandbox is given.
 Exit codes: 0 pass, 1 fail, 2 error (also for bad arguments), 130 / 143 interrupted.
 """
 
@@ -32,6 +34,11 @@ def add_parser(sub):
     p.add_argument("--out", metavar="DIR", help="for a folder: where results go (default DIR/results)")
     p.add_argument("--timeout", default="15", help="wall-clock limit per submission, s (default 15, at most 600)")
     p.add_argument("--lang", choices=("ja", "en"), help="language of every message (default: from LC_ALL/LANG)")
+    p.add_argument(
+        "--no-sandbox",
+        action="store_true",
+        help="for a folder where bubblewrap cannot run: check the files anyway, as plain child processes",
+    )
     p.set_defaults(run=run)
 
 
@@ -100,6 +107,8 @@ def _folder(task, args, timeout, lang):
         if os.path.lexists(os.path.join(out, name)):
             check_file(os.path.join(out, name), "--out", (os.path.splitext(name)[1],))
     if sandbox_kind() == "none":
+        if not args.no_sandbox:
+            raise ConfigError(say("cli.folder_needs_sandbox", lang))
         print(say("cli.unsandboxed", lang), file=sys.stderr)
     rows, worst = [], 0
     with Staged(out) as stage:
@@ -115,8 +124,8 @@ def _folder(task, args, timeout, lang):
             code = 143 if isinstance(exc, Terminated) else 130
             if rows:
                 _summary(stage, rows)
-                stage.commit()
-                print(say("cli.interrupted_summary", lang, n=len(rows)), file=sys.stderr)
+                partial = stage.commit_partial()
+                print(say("cli.interrupted_summary", lang, n=len(rows), out=partial), file=sys.stderr)
             else:
                 print(say("cli.interrupted_nothing", lang), file=sys.stderr)
             return code

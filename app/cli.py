@@ -16,11 +16,11 @@ from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Termi
 
 
 def build_parser():
-    from . import bench, chart, check, demo, render, trace
+    from . import bench, chart, check, demo, doctor, render, trace
 
     parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
-    for module in (demo, render, trace, check, chart, bench):
+    for module in (demo, render, trace, check, chart, bench, doctor):
         module.add_parser(sub)
     return parser
 
@@ -40,6 +40,39 @@ def main(argv=None):
         return _run(args)
     finally:
         files.GUI_PRIVATE_CWD = False
+
+
+def entry():
+    """The console script and `python -m app`: main(), then a shutdown that a late Ctrl-C cannot spoil."""
+    try:
+        code = main()
+        signal.signal(signal.SIGINT, _late)
+        signal.signal(signal.SIGTERM, _late)
+    except KeyboardInterrupt as exc:  # main acts on interrupts during the work; this one came after it
+        _late(signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT, None)
+    _settle(code)
+
+
+def _late(signum, frame):
+    os.write(2, b"biyon: interrupted while shutting down; what was written stays\n")
+    os._exit(143 if signum == signal.SIGTERM else EXIT_INTERRUPTED)
+
+
+def _settle(code):
+    """The outcome is decided and written. A Ctrl-C or SIGTERM from here on exits 130 / 143 with one line and no
+    traceback, and what was written stays. Taichi's runtime is freed (which writes its compile cache) and the
+    exit handlers run here, in Python, under that handler; then the process ends at once, since after Python's
+    own finalisation a signal would kill it outright (the handlers are reset) during native teardown."""
+    import atexit
+
+    if "taichi" in sys.modules:
+        from sim import runtime
+
+        runtime.shutdown()
+    atexit._run_exitfuncs()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
 
 
 def _run(args):

@@ -123,7 +123,7 @@ def headless_fallback(args, first):
     )
     tasks = [first.task] if args.task is not None else list(HANDOUT)
     configs = [scene_config(args, task=t, integrator=first.integrator) for t in tasks]
-    return render.render(configs, args.out, 180, 30.0, (640, 480), False, args.solution)
+    return render.render(configs, args.out, 180, 30.0, (640, 480), ("gif",), args.solution)
 
 
 class Window:

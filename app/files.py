@@ -1,8 +1,9 @@
 """Every command's output goes through here.
 
-- Destinations are checked before any work starts: a file's folder exists and is writable, the name fits, and
-  what stands there already is a regular file of the same kind that we write (a .json that is JSON, a .png that
-  is a PNG, ...). A submission, a text file, a folder or a device is never replaced: that is an error naming it.
+- Destinations are checked before any work starts: a file's folder exists or can be made (as `mkdir -p` would,
+  under a writable folder), the name fits, and what stands there already is a regular file of the same kind that
+  we write (a .json that is JSON, a .png that is a PNG, ...). A submission, a text file, a folder or a device
+  is never replaced: that is an error naming it. Missing folders are made only when the output is written.
 - A file is written under a temporary name beside the target and renamed into place.
 - A set of files (a render's GIFs, a class's results) is staged in a temporary folder beside the target and
   moved in with SIGINT and SIGTERM held back, so an interrupt leaves either the old set or the new set.
@@ -39,6 +40,8 @@ def _ours(path):
         return True  # an empty file holds nothing to lose
     if ext in MAGIC:
         return head.startswith(MAGIC[ext])
+    if ext == ".mp4":
+        return head[4:8] == b"ftyp"
     if ext == ".json":
         try:
             with open(path, encoding="utf-8") as fh:
@@ -93,39 +96,38 @@ def _replaceable(path):
     return True
 
 
+NOT_FOR_FILES = ("/proc", "/sys", "/dev")
+
+
 def _check_folder_for(full, what):
+    """The folder of `full` exists, or can be made as `mkdir -p` does: its nearest existing parent is a
+    writable folder (and none of it is a file, /proc, /sys or /dev)."""
     folder = os.path.dirname(full)
+    if any(folder == top or folder.startswith(top + "/") for top in NOT_FOR_FILES):
+        top = next(t for t in NOT_FOR_FILES if folder == t or folder.startswith(t + "/"))
+        raise ConfigError(f"{what}: {_show(folder)} is not a place for files; allowed: a folder outside {top}")
     probe = folder
-    while not os.path.exists(probe):
+    while not os.path.lexists(probe):
         probe = os.path.dirname(probe)
-    if os.path.exists(folder) and not os.path.isdir(folder):
-        raise ConfigError(f"{what}: {_show(folder)} is a file, not a folder; allowed: a folder")
     if not os.path.isdir(probe):
         raise ConfigError(f"{what}: {_show(probe)} is a file, not a folder; allowed: a folder")
-    if probe != folder:
-        raise ConfigError(f"{what}: folder {_show(folder)} does not exist; allowed: a file in an existing folder")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise ConfigError(f"{what}: folder {_show(folder)} is not writable; allowed: a writable folder")
-    if folder.startswith(("/proc/", "/sys/")) or folder in ("/proc", "/sys"):
-        raise ConfigError(f"{what}: {_show(folder)} is not a place for files; allowed: a folder outside /proc and /sys")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise ConfigError(f"{what}: folder {_show(probe)} is not writable; allowed: a writable folder")
+
+
+def make_folders(folder):
+    """Make `folder` and its missing parents (checked already by _check_folder_for)."""
+    os.makedirs(folder, exist_ok=True)
 
 
 def check_folder(path, what):
-    """The absolute path of an output folder that exists or can be made (its parent exists and is writable)."""
+    """The absolute path of an output folder that exists or can be made (as `mkdir -p` would)."""
     if not path or not str(path).strip():
         raise ConfigError(f"{what}: an empty path; allowed: a folder")
     full = os.path.abspath(path)
-    if os.path.exists(full):
-        if not os.path.isdir(full):
-            raise ConfigError(f"{what}: {_show(path)} is a file, not a folder; allowed: a folder")
-        if not os.access(full, os.W_OK | os.X_OK):
-            raise ConfigError(f"{what}: folder {_show(path)} is not writable; allowed: a writable folder")
-        if full.startswith(("/proc/", "/sys/")) or full in ("/proc", "/sys"):
-            raise ConfigError(
-                f"{what}: {_show(path)} is not a place for files; allowed: a folder outside /proc and /sys"
-            )
-        return full
-    _check_folder_for(full, what)
+    if os.path.lexists(full) and not os.path.isdir(full):
+        raise ConfigError(f"{what}: {_show(path)} is a file, not a folder; allowed: a folder")
+    _check_folder_for(os.path.join(full, "x"), what)
     return full
 
 
@@ -133,6 +135,7 @@ def check_folder(path, what):
 def atomic_path(path):
     """Yields a temporary path in the target's folder; renamed onto `path` only if the block succeeds."""
     folder = os.path.dirname(os.path.abspath(path))
+    make_folders(folder)
     base, ext = os.path.splitext(os.path.basename(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{base[:40]}.", suffix=f".partial{ext}", dir=folder)
     os.close(fd)
@@ -179,6 +182,7 @@ class Staged:
     def __init__(self, folder):
         self.folder = os.path.abspath(folder)
         self.parent = os.path.dirname(self.folder)
+        make_folders(self.parent)
         self.tmp = tempfile.mkdtemp(
             prefix=f".{os.path.basename(self.folder)[:40]}.", suffix=".partial", dir=self.parent
         )
@@ -210,6 +214,21 @@ class Staged:
                     os.makedirs(os.path.dirname(dst), exist_ok=True)
                     os.replace(src, dst)
             self.discard()
+
+    def commit_partial(self):
+        """An interrupted set: the staged files, as they are, replace the folder `<folder>.partial` whole, and
+        the folder itself keeps its old set. Returns that folder's path."""
+        partial = self.folder + ".partial"
+        with held_signals():
+            if os.path.isdir(partial) and not os.path.islink(partial):
+                shutil.rmtree(partial)
+            elif os.path.lexists(partial):
+                os.unlink(partial)
+            os.replace(self.tmp, partial)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(partial, 0o777 & ~umask)  # mkdtemp makes 0700
+        return partial
 
     def discard(self):
         shutil.rmtree(self.tmp, ignore_errors=True)

@@ -1,7 +1,9 @@
-"""`biyon render`: frames and looping GIFs of any task with no display (GGUI with show_window=False).
+"""`biyon render`: looping GIFs, MP4 videos and PNG frames of any task with no display (GGUI, show_window=False).
 
-The scene advances with the live view's dt per frame; GIF frames are strided so that a GIF never asks for more
-than 50 fps, and each GIF frame lasts the simulated time it spans (it plays in real time).
+The scene advances with the live view's dt per frame; frames are strided so that a file never asks for more
+than 50 fps, and each frame lasts the simulated time it spans (it plays in real time). MP4 is H.264 in yuv420p,
+odd sizes padded to even ones, so that it plays in PowerPoint, Keynote and browsers (ffmpeg comes inside the
+imageio-ffmpeg wheel).
 """
 
 import argparse
@@ -24,16 +26,23 @@ def add_parser(sub):
     p = sub.add_parser(
         "render",
         help="render tasks headless to GIFs (and PNG frames)",
-        description="Render a task (or all) headless: DIR/taskN.gif, and with --png DIR/taskN/frame_NNNN.png.",
+        description="Render a task (or all) headless: DIR/taskN.gif, DIR/taskN.mp4 and DIR/taskN/frame_NNNN.png "
+        "by --format.",
         epilog=SETTINGS_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_scene_args(p)
     p.add_argument("--all", action="store_true", help="every handout task, 1..8")
     p.add_argument("--frames", type=int, default=180, help="simulated frames per task (default 180 = 3 s)")
-    p.add_argument("--fps", type=float, default=30.0, help="GIF frame rate, at most 50 (default 30)")
+    p.add_argument("--fps", type=float, default=30.0, help="frame rate, at most 50 (default 30)")
     p.add_argument("--size", default="640x480", help="image size WxH (default 640x480)")
-    p.add_argument("--png", action="store_true", help="also write every GIF frame as PNG")
+    p.add_argument(
+        "--format",
+        default="gif",
+        metavar="gif|mp4|png",
+        help="what to write, one or several joined by commas: gif (DIR/taskN.gif), mp4 (DIR/taskN.mp4, H.264), "
+        "png (every frame, DIR/taskN/frame_NNNN.png); default gif",
+    )
     p.add_argument(
         "--solution", metavar="FILE.py", type=input_path, help="render a student's exercise file (with --task)"
     )
@@ -88,29 +97,72 @@ def render_task(cfg, frames, fps, size, window, progress=None, solution=None, kn
     return images, 1000.0 * stride * cfg.dt
 
 
-def check_outputs(out, tasks, png):
+FORMATS = ("gif", "mp4", "png")
+
+
+def parse_formats(text):
+    """`gif`, `mp4,png`, ...: the formats in FORMATS order, or a UsageError naming the bad one."""
+    names = [t.strip().lower() for t in str(text).split(",")]
+    for name in names:
+        if name not in FORMATS:
+            raise UsageError(
+                f"--format: {name[:40]!r} is not a format; allowed: gif, mp4, png, or several joined by commas"
+            )
+    return tuple(f for f in FORMATS if f in names)
+
+
+def check_outputs(out, tasks, formats):
     """The output folder and every file the render will replace, checked before any frame is drawn."""
     out = check_folder(out, "--out")
     for task in tasks:
-        gif = os.path.join(out, f"task{task}.gif")
-        if os.path.lexists(gif):
-            check_file(gif, "--out", (".gif",))
+        for ext in (e for e in ("gif", "mp4") if e in formats):
+            path = os.path.join(out, f"task{task}.{ext}")
+            if os.path.lexists(path):
+                check_file(path, "--out", (f".{ext}",))
         folder = os.path.join(out, f"task{task}")
-        if png and os.path.lexists(folder) and not os.path.isdir(folder):
+        if "png" in formats and os.path.lexists(folder) and not os.path.isdir(folder):
             raise ConfigError(
                 f"--out: {folder[:80]!r} is a file where the PNG frames' folder goes; allowed: a folder there, or none"
             )
     return out
 
 
-def write_all(out, configs, results, png):
-    """Every GIF (and PNG folder) staged beside `out`, then moved in together: the old set or the new set."""
+def write_mp4(path, images, fps):
+    """H.264 in yuv420p (what slides and browsers play): odd sizes padded by repeating the last row or column."""
+    import imageio_ffmpeg
+    import numpy as np
+
+    h, w = images[0].shape[:2]
+    pad = ((0, h % 2), (0, w % 2), (0, 0))
+    writer = imageio_ffmpeg.write_frames(
+        path,
+        (w + w % 2, h + h % 2),
+        fps=fps,
+        codec="libx264",
+        pix_fmt_out="yuv420p",
+        macro_block_size=2,
+        quality=None,
+        output_params=["-crf", "20", "-movflags", "+faststart", "-f", "mp4"],
+    )
+    writer.send(None)  # start ffmpeg
+    try:
+        for img in images:
+            writer.send(np.ascontiguousarray(np.pad(img[..., :3], pad, mode="edge")))
+    finally:
+        writer.close()
+
+
+def write_all(out, configs, results, formats=("gif",)):
+    """Every file (and PNG folder) staged beside `out`, then moved in together: the old set or the new set."""
     import imageio.v3 as iio
 
     with Staged(out) as stage:
         for cfg, (images, duration) in zip(configs, results, strict=True):
-            iio.imwrite(stage.path(f"task{cfg.task}.gif"), images, extension=".gif", duration=duration, loop=0)
-            if png:
+            if "gif" in formats:
+                iio.imwrite(stage.path(f"task{cfg.task}.gif"), images, extension=".gif", duration=duration, loop=0)
+            if "mp4" in formats:
+                write_mp4(stage.path(f"task{cfg.task}.mp4"), images, 1000.0 / duration)
+            if "png" in formats:
                 for i, img in enumerate(images):
                     iio.imwrite(stage.path(f"task{cfg.task}/frame_{i:04d}.png"), img)
                 stage.whole(f"task{cfg.task}")
@@ -130,20 +182,21 @@ def run(args):
             f"and GIFs are capped at {MAX_GIF_FPS} fps)"
         )
     size = parse_size(args.size)
+    formats = parse_formats(args.format)
     if args.all == (args.task is not None):
         raise UsageError("--task/--all: give exactly one; allowed: --task N (1..8, drape) or --all")
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
     tasks = list(HANDOUT) if args.all else [args.task]
     configs = [scene_config(args, task=task) for task in tasks]
-    return render(configs, args.out, args.frames, args.fps, size, args.png, args.solution)
+    return render(configs, args.out, args.frames, args.fps, size, formats, args.solution)
 
 
-def render(configs, out_dir, frames, fps, size, png=False, solution_path=None):
-    """Render each config's frames, then write its GIF (and PNGs) into out_dir, all or nothing."""
+def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=None):
+    """Render each config's frames, then write them in each format into out_dir, all or nothing."""
     from .draw import open_window
 
-    out = check_outputs(out_dir, [c.task for c in configs], png)
+    out = check_outputs(out_dir, [c.task for c in configs], formats)
     try:
         window = open_window("biyon render", size, show=False)
     except RuntimeError as exc:
@@ -158,9 +211,11 @@ def render(configs, out_dir, frames, fps, size, png=False, solution_path=None):
         runtime.init(configs[0].arch, configs[0].precision)
         solution = load(solution_path)
     results = _render_all(configs, frames, fps, size, window, solution)
-    write_all(out, configs, results, png)
+    write_all(out, configs, results, formats)
     count = sum(len(images) for images, _ in results)
-    names = ", ".join(f"task{c.task}.gif" for c in configs)
+    names = ", ".join(f"task{c.task}.{ext}" for c in configs for ext in formats if ext != "png")
+    if "png" in formats:
+        names = ", ".join(filter(None, [names, "PNG frames"]))
     print(
         f"biyon render: {count} frames of {len(configs)} task(s) in {time.perf_counter() - start:.1f} s "
         f"-> {out_dir}/ ({names})",

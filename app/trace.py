@@ -13,22 +13,35 @@ def add_parser(sub):
         "trace",
         help="run a scene headless and write t, x, v, fixed, energy and the stability meter to .npz",
         description="Run a scene with no window and write t (F+1,), x and v (F+1, P, D), fixed (P,), "
-        "energy (F+1,) (kinetic + spring + gravity potential), and the stability meter of each frame: omega_max, "
-        "stable_dt and substeps (F+1,). Net knots are row-major, index i*nj + j.",
+        "energy (F+1,) (kinetic + spring + gravity potential), substeps (F+1,), and the stability meter every "
+        "--meter-every frames: meter_frames (M,), the frames it ran at, with omega_max and stable_dt (M,) there. "
+        "With substeps=auto each frame's substeps follow the meter's latest estimate. "
+        "Net knots are row-major, index i*nj + j.",
         epilog=SETTINGS_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_scene_args(p)
     p.add_argument("--frames", type=int, default=60, help="frames to run (default 60)")
+    p.add_argument(
+        "--meter-every",
+        type=int,
+        default=METER_EVERY,
+        metavar="N",
+        help=f"run the stability meter at frame 0 and every N frames (default {METER_EVERY}; 1: every frame)",
+    )
     p.add_argument("--out", required=True, metavar="FILE.npz", help="output file")
     p.set_defaults(run=run)
 
 
-def record(scene, frames):
-    """Run `frames` frames; returns the arrays that trace writes."""
+METER_EVERY = 60  # once a simulated second at the handout's dt: the meter costs tens of frames' physics
+
+
+def record(scene, frames, meter_every=METER_EVERY):
+    """Run `frames` frames; returns the arrays that trace writes. The meter runs at frame 0 and every
+    `meter_every` frames after; substeps=auto re-plans from its latest estimate."""
     from sim.run import simulate
 
-    t, xs, vs, energy, meter = [], [], [], [], []
+    t, xs, vs, energy, substeps, meter = [], [], [], [], [], []
 
     def on_frame(sc):
         x, v = sc.state()
@@ -36,20 +49,23 @@ def record(scene, frames):
         xs.append(x)
         vs.append(v)
         energy.append(sc.energy())
-        est = sc.replan()  # the meter at this frame's state; substeps=auto re-plans the next frame's substeps
-        meter.append((est.omega_max, est.stable_dt, sc.substeps))
+        if sc.frame % meter_every == 0:
+            est = sc.replan()  # the meter at this frame's state; substeps=auto re-plans the next frames'
+            meter.append((sc.frame, est.omega_max, est.stable_dt))
+        substeps.append(sc.substeps)
 
     simulate(scene, frames, on_frame)
-    omega, stable, substeps = (np.array(col) for col in zip(*meter, strict=True))
+    at, omega, stable = (np.array(col) for col in zip(*meter, strict=True))
     return dict(
         t=np.array(t),
         x=np.stack(xs),
         v=np.stack(vs),
         fixed=scene.pinned(),
         energy=np.array(energy),
+        substeps=np.array(substeps, np.int32),
+        meter_frames=at.astype(np.int32),
         omega_max=omega,
         stable_dt=stable,
-        substeps=substeps.astype(np.int32),
     )
 
 
@@ -60,9 +76,11 @@ def run(args):
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..1000000")
     if args.frames > 1_000_000:
         raise UsageError(f"--frames: {args.frames} is too many; allowed: 0..1000000")
+    if not 1 <= args.meter_every <= 1_000_000:
+        raise UsageError(f"--meter-every: {args.meter_every} is out of range; allowed: 1..1000000 frames")
     out = check_file(args.out, "--out", (".npz",))
     cfg = scene_config(args)
-    data = record(Scene(cfg), args.frames)
+    data = record(Scene(cfg), args.frames, args.meter_every)
     with atomic_path(out) as tmp:
         with open(tmp, "wb") as fh:
             np.savez(fh, **data)

@@ -14,7 +14,6 @@ a memory limit and captured output.
 import importlib.util
 import json
 import os
-import resource
 import shutil
 import signal
 import subprocess
@@ -25,6 +24,10 @@ import uuid
 from dataclasses import dataclass, field
 
 import numpy as np
+
+POSIX = os.name == "posix"  # Windows: no process groups by setsid, no rlimits, no /proc; a plain child and kill()
+if POSIX:
+    import resource
 
 RUNNER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner.py")
 OUTPUT_CHARS = 500
@@ -132,15 +135,27 @@ def _limits(memory_mb):
     def apply():
         os.setsid()  # its own process group: a timeout kills everything it started
         limit = memory_mb * 1024 * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+        for what, value in ((resource.RLIMIT_AS, limit), (resource.RLIMIT_CORE, 0)):
+            try:
+                resource.setrlimit(what, (value, value))
+            except (ValueError, OSError):  # macOS refuses RLIMIT_AS
+                pass
 
     return apply
+
+
+def _child_options(memory_mb):
+    """How the child starts: its own session and limits on POSIX, its own process group on Windows."""
+    if POSIX:
+        return {"preexec_fn": _limits(memory_mb)}
+    return {"creationflags": subprocess.CREATE_NEW_PROCESS_GROUP}
 
 
 def kill_tagged(token):
     """SIGKILL every process whose environment carries the run's token (the unsandboxed fallback's sweep)."""
     mark = f"BIYON_CHECK_RUN={token}".encode()
+    if not os.path.isdir("/proc"):  # macOS, Windows: the process group is all there is to kill
+        return
     for pid in os.listdir("/proc"):
         if not pid.isdigit() or int(pid) == os.getpid():
             continue
@@ -154,6 +169,11 @@ def kill_tagged(token):
 
 def _stop(proc, token):
     """Nothing the submission started outlives its check."""
+    if not POSIX:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait()
+        return
     if proc.poll() is None:
         try:
             os.killpg(proc.pid, signal.SIGKILL)
@@ -191,7 +211,7 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
         _write_job(work, variants)
         env = {
-            "PATH": "/usr/bin:/bin",
+            "PATH": "/usr/bin:/bin" if POSIX else os.environ.get("PATH", ""),
             "HOME": work,
             "TMPDIR": work,
             "LANG": "C.UTF-8",
@@ -199,6 +219,8 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
             "TI_OFFLINE_CACHE_FILE_PATH": os.path.join(work, "ticache"),
             "BIYON_CHECK_RUN": token,
         }
+        if not POSIX:  # Python on Windows needs these to start
+            env.update({k: os.environ[k] for k in ("SYSTEMROOT", "SYSTEMDRIVE", "WINDIR") if k in os.environ})
         argv = [sys.executable, "-I", "runner.py", "job.json"]
         if out.sandbox == "bwrap":
             argv = _bwrap_argv(work, env) + argv
@@ -211,7 +233,7 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
                 stdin=subprocess.DEVNULL,
                 stdout=log,
                 stderr=subprocess.STDOUT,
-                preexec_fn=_limits(memory_mb),
+                **_child_options(memory_mb),
             )
             try:
                 code = proc.wait(timeout=timeout)

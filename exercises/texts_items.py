@@ -214,18 +214,16 @@ ITEMS = {
     "status.fail": ("FAIL", "不合格"),
     "status.error": ("ERROR", "エラー"),
     "cli.unsandboxed": (
-        "biyon check: warning: bwrap is missing or user namespaces are off (apt-get install bubblewrap); "
-        "submissions run unsandboxed",
-        "biyon check: 警告：bwrap がないか、ユーザー名前空間が使えません（apt-get install bubblewrap）。"
-        "提出物はサンドボックスなしで実行されます",
+        "biyon check: note: no sandbox here (bubblewrap is missing or user namespaces are off): the file runs as a "
+        "plain child process, with the timeout",
+        "biyon check: 注意：ここではサンドボックスが使えません（bubblewrap がないか、ユーザー名前空間が無効です）。"
+        "ファイルは時間制限つきの普通の子プロセスとして実行されます",
     ),
-    "cli.results": (
-        "results: {out}/ (one .json per file, summary.csv)",
-        "結果：{out}/（ファイルごとの .json と summary.csv）",
-    ),
-    "cli.interrupted_summary": (
-        "interrupted: summary.csv written for the files checked so far ({n})",
-        "中断しました：ここまでにチェックしたファイル（{n}個）の summary.csv を書きました",
+    "cli.folder_needs_sandbox": (
+        "folder: other people's files run only in the sandbox, and bubblewrap cannot run here; allowed: install "
+        "bubblewrap (Linux), or give --no-sandbox to run them as plain child processes",
+        "フォルダ：他の人のファイルはサンドボックス内でのみ実行しますが、ここでは bubblewrap が使えません。"
+        "bubblewrap を入れる（Linux）か、--no-sandbox を付けて普通の子プロセスとして実行してください",
     ),
     "cli.interrupted_nothing": ("interrupted: nothing written", "中断しました：何も書いていません"),
     "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),

@@ -1,12 +1,14 @@
 """Taichi start-up: one arch and one precision per process, chosen explicitly.
 
 `ti.gpu` on a machine without a GPU silently picks software Vulkan (many times slower than the CPU backend),
-so auto means CUDA when a driver is present, else the CPU.
+so auto means CUDA when a driver is present, else the CPU; on macOS always the CPU, whose GGUI runs over
+MoltenVK (inside the wheel), since GGUI over Metal can freeze the whole machine (taichi#8775).
 """
 
 from __future__ import annotations
 
 import ctypes
+import sys
 
 import taichi as ti
 
@@ -24,8 +26,8 @@ def cuda_present() -> bool:
 
 
 def resolve_arch(name: str) -> str:
-    if name == "auto":
-        return "cuda" if cuda_present() else "cpu"
+    if name == "auto":  # macOS: the CPU (GGUI over Metal can freeze the machine, taichi#8775)
+        return "cuda" if sys.platform != "darwin" and cuda_present() else "cpu"
     if name == "cuda" and not cuda_present():
         raise ConfigError("setting arch: 'cuda' is not available here (no CUDA driver); allowed: auto, cpu, vulkan")
     return name
@@ -50,6 +52,13 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
         )
     _state.update(arch=arch, precision=precision)
     return arch
+
+
+def shutdown():
+    """Free Taichi's runtime now (it writes the offline compile cache) rather than at interpreter exit."""
+    if _state["arch"] is not None:
+        ti.reset()
+        _state.update(arch=None, precision=None)
 
 
 def real():

@@ -51,6 +51,46 @@ def biyon(*args, timeout=300, env=None):
     )
 
 
+def start_xvfb(size="1280x800x24"):
+    """A private Xvfb screen on a display number that Xvfb picks itself (safe with parallel workers); returns
+    (process, ":N"), or (None, why)."""
+    import select
+    import shutil
+
+    if shutil.which("Xvfb") is None:
+        return None, "no Xvfb (scripts/setup.sh installs it)"
+    read, write = os.pipe()
+    proc = subprocess.Popen(
+        ["Xvfb", "-displayfd", str(write), "-screen", "0", size],
+        pass_fds=(write,),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    os.close(write)
+    text = b""
+    while not text.endswith(b"\n") and select.select([read], [], [], 10)[0]:
+        chunk = os.read(read, 16)
+        if not chunk:
+            break
+        text += chunk
+    os.close(read)
+    if not text.strip().isdigit():
+        proc.kill()
+        return None, "Xvfb did not start"
+    return proc, f":{text.strip().decode()}"
+
+
+@pytest.fixture(scope="module")
+def display():
+    """A private Xvfb screen (so a desktop's real DISPLAY is never touched)."""
+    proc, where = start_xvfb()
+    if proc is None:
+        pytest.skip(where)
+    yield where
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
 @pytest.fixture
 def make_scene():
     return scene

@@ -7,16 +7,18 @@ from conftest import biyon, scene, tier
 
 def test_trace_writes_every_array(tmp_path):
     out = tmp_path / "t8.npz"
-    r = biyon("trace", "--task", "8", "--frames", "12", "--precision", "f64", "--out", str(out))
+    r = biyon("trace", "--task", "8", "--frames", "12", "--precision", "f64", "--meter-every", "5", "--out", str(out))
     assert r.returncode == 0, r.stderr
     d = np.load(out)
     assert d["t"].shape == (13,) and d["t"][-1] == pytest.approx(12 / 60)
     assert d["x"].shape == (13, 100, 3) and d["v"].shape == (13, 100, 3)
     assert d["fixed"].shape == (100,) and list(np.flatnonzero(d["fixed"])) == [0, 9, 90, 99]
     assert d["energy"].shape == (13,)
-    for name in ("omega_max", "stable_dt", "substeps"):  # the stability meter, frame by frame
-        assert d[name].shape == (13,), name
-    assert np.all(d["substeps"] == 1) and np.all(d["omega_max"] > 50) and np.all(d["stable_dt"] > 1 / 60)
+    assert d["substeps"].shape == (13,) and np.all(d["substeps"] == 1)
+    assert list(d["meter_frames"]) == [0, 5, 10]  # the stability meter, every 5th frame
+    for name in ("omega_max", "stable_dt"):
+        assert d[name].shape == (3,), name
+    assert np.all(d["omega_max"] > 50) and np.all(d["stable_dt"] > 1 / 60)
     ref = scene(8)  # same scene in this process (f64)
     ref.advance(12)
     np.testing.assert_allclose(d["x"][-1], ref.state()[0], atol=1e-12)
@@ -118,6 +120,31 @@ def test_bad_input_one_line_exit_2_nothing_written(tmp_path, args, message):
     assert message in text and "\n" not in text, text
     assert "allowed" in text or "invalid" in text or "--frames" in text, text
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_auto_substeps_follow_the_meters_latest_estimate(tmp_path):
+    """With the meter every 4th frame, substeps=auto changes only at frames where the meter ran, to the plan of
+    that frame's estimate."""
+    from sim import stability
+
+    out = tmp_path / "auto.npz"
+    args = ("--task", "6", "--substeps", "auto", "--set", "k=30000", "--frames", "24", "--meter-every", "4")
+    r = biyon("trace", *args, "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    d = np.load(out)
+    assert list(d["meter_frames"]) == list(range(0, 25, 4))
+    cfg = scene(6).cfg
+    for frame, stable in zip(d["meter_frames"], d["stable_dt"], strict=True):
+        planned = stability.substeps_for(cfg, float(stable))
+        assert d["substeps"][frame] == planned
+        assert np.all(d["substeps"][frame : frame + 4] == planned)
+    assert d["substeps"].max() > 1
+
+
+def test_meter_every_out_of_range_is_one_line(tmp_path):
+    r = biyon("trace", "--task", "3", "--meter-every", "0", "--out", str(tmp_path / "o.npz"))
+    assert r.returncode == 2 and "--meter-every: 0 is out of range; allowed: 1..1000000" in r.stderr
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_bad_toml_is_one_line(tmp_path):

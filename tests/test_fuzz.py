@@ -84,7 +84,8 @@ CASES += [
     ("render out through a file", ["render", "--task", "1", "--out", "f.txt/sub"], 2),
     ("render out empty", ["render", "--task", "1", "--out", ""], 2),
     ("render out proc", ["render", "--task", "1", "--out", "/proc/x"], 2),
-    ("render png over a file", ["render", "--task", "1", "--png", "--out", "out"], 2),
+    ("render png over a file", ["render", "--task", "1", "--format", "png", "--out", "out"], 2),
+    ("render an unknown format", ["render", "--task", "1", "--format", "gif,avi", "--out", "out"], 2),
     ("render gif over text", ["render", "--task", "2", "--out", "out"], 2),
     ("render fps tiny", ["render", "--task", "1", "--fps", "0.001", "--out", "r"], 2),
     ("render fps nan", ["render", "--task", "1", "--fps", "nan", "--out", "r"], 2),
@@ -306,8 +307,30 @@ def test_interrupted_render_leaves_the_old_set(tmp_path):
 
 
 @pytest.mark.slow
+def test_ctrl_c_after_the_render_is_written_exits_130_and_keeps_the_new_set(tmp_path):
+    """The outcome is decided once the set is in place: a Ctrl-C while Taichi and Python shut down exits 130 with
+    one line and no traceback, and the new set stays."""
+    out = tmp_path / "media"
+    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+    cmd = [sys.executable, "-m", "app", "render", "--all", "--frames", "6", "--out", str(out)]
+    proc = subprocess.Popen(cmd, cwd=tmp_path, env=env, stderr=subprocess.PIPE, text=True)
+    first = proc.stderr.readline()
+    while first and not first.startswith("biyon render:"):
+        first = proc.stderr.readline()
+    proc.send_signal(signal.SIGINT)
+    err = proc.stderr.read()
+    proc.wait(timeout=60)
+    assert "Traceback" not in err, err
+    # 130 when the signal came in time (it does here: Taichi's teardown takes longer than the reader's reply);
+    # 0 only if the process had already ended
+    assert proc.returncode in (130, 0), err
+    assert proc.returncode == 0 or "interrupted while shutting down" in err
+    assert sorted(os.listdir(out)) == [f"task{t}.gif" for t in range(1, 9)]
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
-def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked(tmp_path, sig, code):
+def test_interrupted_class_check_kills_the_submission_and_keeps_what_it_checked_apart(tmp_path, sig, code):
     folder = tmp_path / "class"
     folder.mkdir()
     with open(os.path.join(ROOT, "exercises", "solutions", "task4.py")) as fh:
@@ -332,8 +355,11 @@ def test_interrupted_class_check_kills_the_submission_and_writes_what_it_checked
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
-    assert "summary.csv written for the files checked so far (1)" in err and "Traceback" not in err
-    summary = (folder / "results" / "summary.csv").read_text()
+    assert "the 1 files checked so far, with their summary.csv, are in" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1, err
+    assert not (folder / "results").exists()  # the old set (none) stays; the partial one is named so
+    summary = (folder / "results.partial" / "summary.csv").read_text()
     assert "a.py,pass" in summary and "b.py" not in summary
+    assert sorted(os.listdir(folder / "results.partial")) == ["a.json", "summary.csv"]
     time.sleep(0.3)
     assert leftover_checks() == []

@@ -139,7 +139,7 @@ def test_render_all_tasks(tmp_path):
     """CI renders all eight tasks into a temporary folder and checks them (not the committed media)."""
     import imageio.v3 as iio
 
-    r = biyon("render", "--all", "--frames", "30", "--fps", "30", "--png", "--out", str(tmp_path))
+    r = biyon("render", "--all", "--frames", "30", "--fps", "30", "--format", "gif,png", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     for task in range(1, 9):
         gif = tmp_path / f"task{task}.gif"
@@ -157,9 +157,34 @@ def test_render_all_tasks(tmp_path):
     assert not list(tmp_path.glob(".*partial*"))
 
 
+def test_mp4_is_h264_yuv420p_with_every_frame_and_even_size(tmp_path):
+    """Into a folder that does not exist yet (made as mkdir -p does), an odd size: H.264, yuv420p, padded to even,
+    one video frame per PNG frame, and the pictures are the PNGs' (up to the codec's loss)."""
+    import imageio.v3 as iio
+    import imageio_ffmpeg
+
+    out = tmp_path / "new" / "videos"
+    r = biyon("render", "--task", "4", "--frames", "40", "--size", "321x241", "--format", "mp4,png", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["task4", "task4.mp4"]  # no GIF asked for, none written
+    frames = imageio_ffmpeg.read_frames(str(out / "task4.mp4"))
+    meta = next(frames)
+    video = [np.frombuffer(f, np.uint8).reshape(242, 322, 3) for f in frames]
+    assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p") and meta["size"] == (322, 242)
+    assert meta["fps"] == pytest.approx(30)
+    pngs = sorted((out / "task4").glob("frame_*.png"))
+    assert len(video) == len(pngs) == 21
+    for i in (0, 10, 20):
+        png = iio.imread(pngs[i])[..., :3].astype(int)
+        assert png.shape == (241, 321, 3)
+        assert np.abs(video[i][:241, :321].astype(int) - png).mean() < 6, i
+    assert not list(tmp_path.rglob(".*partial*"))
+
+
 @pytest.mark.parametrize(
     "args,message",
     [
+        (["--task", "1", "--format", "webm"], "--format: 'webm' is not a format; allowed: gif, mp4, png"),
         (["--task", "1", "--all"], "give exactly one; allowed: --task N"),
         (["--task", "1", "--size", "big"], "--size: 'big' must be WxH"),
         (["--task", "1", "--fps", "0"], "--fps: 0 is out of range; allowed: 0.01..1000"),
@@ -213,7 +238,7 @@ def test_interrupted_render_leaves_nothing_partial(tmp_path, sig, code):
 
     out = tmp_path / "o"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "app", "render", "--all", "--png", "--frames", "600", "--out", str(out)],
+        [sys.executable, "-m", "app", "render", "--all", "--format", "gif,png", "--frames", "600", "--out", str(out)],
         cwd=ROOT,
         env=dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0"),
         stdout=subprocess.PIPE,

@@ -18,23 +18,6 @@ pytestmark = [
 ]
 
 
-@pytest.fixture(scope="module")
-def display():
-    """A private Xvfb screen (so a desktop's real DISPLAY is never touched)."""
-    for number in range(90, 110):
-        if not os.path.exists(f"/tmp/.X11-unix/X{number}") and not os.path.exists(f"/tmp/.X{number}-lock"):
-            break
-    proc = subprocess.Popen(
-        ["Xvfb", f":{number}", "-screen", "0", "1280x800x24"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
-    )
-    time.sleep(1.0)
-    if proc.poll() is not None:
-        pytest.skip("Xvfb did not start")
-    yield f":{number}"
-    proc.terminate()
-    proc.wait(timeout=10)
-
-
 def xdo(env, *args):
     subprocess.run(["xdotool", *args], env=env, check=True, timeout=30, capture_output=True)
 
