@@ -1,0 +1,40 @@
+# A course repository's workflow (copy it to .github/workflows/ in the course's repository): render every task
+# as GIF and MP4 for the slides, check the submissions in submissions/task6/, and keep both as artifacts.
+# It checks out biyon beside the course; set BIYON_REPO to where your copy of biyon lives.
+name: course
+on: [push, workflow_dispatch]
+env:
+  BIYON_REPO: your-org/biyon
+jobs:
+  render-and-check:
+    runs-on: ubuntu-latest
+    timeout-minutes: 30
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/checkout@v4
+        with:
+          repository: ${{ env.BIYON_REPO }}
+          path: biyon
+      - uses: actions/setup-python@v5
+        with:
+          python-version: "3.12"
+      - name: Allow the checker's sandbox (Ubuntu 24.04 keeps user namespaces from bubblewrap)
+        run: sudo sysctl -w kernel.apparmor_restrict_unprivileged_userns=0 || true
+      - name: Set up biyon (system packages and biyon/.venv)
+        run: bash biyon/scripts/setup.sh
+      - name: Render every task
+        run: |
+          source biyon/.venv/bin/activate
+          biyon render --all --format gif,mp4 --out out/media
+      - name: Check the class
+        continue-on-error: true  # exit 1 when a submission fails; the results are the point
+        run: |
+          source biyon/.venv/bin/activate
+          biyon check 6 submissions/task6
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: course
+          path: |
+            out/media/
+            submissions/task6/results/
