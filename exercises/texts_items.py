@@ -225,6 +225,16 @@ ITEMS = {
         "フォルダ：他の人のファイルはサンドボックス内でのみ実行しますが、ここでは bubblewrap が使えません。"
         "bubblewrap を入れる（Linux）か、--no-sandbox を付けて普通の子プロセスとして実行してください",
     ),
+    "cli.results": (
+        "results: {out}/ (one .json per file, summary.csv)",
+        "結果：{out}/（ファイルごとの .json と summary.csv）",
+    ),
+    "cli.interrupted_summary": (
+        "interrupted: the results were left as they were; the {n} files checked so far, with their summary.csv, "
+        "are in {out}",
+        "中断しました：結果フォルダはそのままです。ここまでにチェックした {n} 個のファイルの結果と summary.csv は "
+        "{out} にあります",
+    ),
     "cli.interrupted_nothing": ("interrupted: nothing written", "中断しました：何も書いていません"),
     "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),
     "sandbox.none": ("unsandboxed", "サンドボックスなし"),

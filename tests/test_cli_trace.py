@@ -141,6 +141,14 @@ def test_auto_substeps_follow_the_meters_latest_estimate(tmp_path):
     assert d["substeps"].max() > 1
 
 
+def test_missing_folders_are_made_as_mkdir_p_does(tmp_path):
+    out = tmp_path / "new" / "deeper" / "t.npz"
+    r = biyon("trace", "--task", "3", "--frames", "2", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert np.load(out)["x"].shape == (3, 6, 2)
+    assert sorted(p.name for p in out.parent.iterdir()) == ["t.npz"]  # no temporary file left beside it
+
+
 def test_meter_every_out_of_range_is_one_line(tmp_path):
     r = biyon("trace", "--task", "3", "--meter-every", "0", "--out", str(tmp_path / "o.npz"))
     assert r.returncode == 2 and "--meter-every: 0 is out of range; allowed: 1..1000000" in r.stderr
