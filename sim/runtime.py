@@ -15,6 +15,7 @@ import taichi as ti
 from .settings import ConfigError
 
 _state = {"arch": None, "precision": None}
+OFFLINE_CACHE_BYTES = 1 << 30
 
 
 def cuda_present() -> bool:
@@ -44,8 +45,17 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
             )
         return _state["arch"]
     fp = ti.f64 if precision == "f64" else ti.f32
-    # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise
-    ti.init(arch=getattr(ti, arch), default_fp=fp, log_level=ti.WARN, offline_cache=True, fast_math=False)
+    # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise.
+    # The offline cache may hold OFFLINE_CACHE_BYTES: at Taichi's default (100 MB, least recently used out first)
+    # every task, integrator and precision's kernels do not fit, and each cold one costs seconds to a minute again.
+    ti.init(
+        arch=getattr(ti, arch),
+        default_fp=fp,
+        log_level=ti.WARN,
+        offline_cache=True,
+        offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES,
+        fast_math=False,
+    )
     if ti.lang.impl.current_cfg().arch != getattr(ti, arch):  # Taichi fell back to the CPU without a word
         raise ConfigError(
             f"setting arch: {arch!r} is not available here (Taichi could not start it); allowed: auto, cpu"
