@@ -205,7 +205,7 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
     work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
     out = Run(sandbox=sandbox_kind())
     start = time.perf_counter()
-    token = uuid.uuid4().hex
+    token = os.environ.get("BIYON_CHECK_GROUP", "") + uuid.uuid4().hex  # a caller's tag, then this run's own
     try:
         shutil.copy(path, os.path.join(work, "submission.py"))
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))

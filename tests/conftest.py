@@ -8,6 +8,10 @@ import sys
 import pytest
 
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+# every check this test process starts (also through the CLI) carries this tag, so that leftover_checks() sees
+# only this worker's checks, never a parallel worker's that are still running
+CHECK_GROUP = f"pytest{os.getpid()}-"
+os.environ["BIYON_CHECK_GROUP"] = CHECK_GROUP
 
 from sim import build, runtime  # noqa: E402
 from sim.methods import REGISTRY  # noqa: E402
@@ -103,7 +107,7 @@ def leftover_checks():
         if pid.isdigit():
             try:
                 with open(f"/proc/{pid}/environ", "rb") as fh:
-                    if b"BIYON_CHECK_RUN=" in fh.read():
+                    if f"BIYON_CHECK_RUN={CHECK_GROUP}".encode() in fh.read():
                         found.append(int(pid))
             except OSError:
                 continue

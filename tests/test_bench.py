@@ -28,10 +28,11 @@ def test_bench_writes_one_row_per_implementation(tmp_path):
 
 def test_bad_input_gets_one_line_and_no_file(tmp_path):
     out = tmp_path / "bench.json"
+    (tmp_path / "notes.txt").write_text("a file, not a folder\n")
     for args, what in (
         (("--sizes", "10,x", "--json", str(out)), "--sizes"),
         (("--sizes", "1", "--json", str(out)), "--sizes"),
-        (("--sizes", "10", "--json", str(tmp_path / "no" / "bench.json")), "--json"),
+        (("--sizes", "10", "--json", str(tmp_path / "notes.txt" / "bench.json")), "--json"),
         (("--scene", "cloth"), "--scene"),
     ):
         run = biyon("bench", *args)

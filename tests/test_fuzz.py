@@ -325,7 +325,8 @@ def test_ctrl_c_after_the_render_is_written_exits_130_and_keeps_the_new_set(tmp_
     # 130 when the signal came in time (it does here: Taichi's teardown takes longer than the reader's reply);
     # 0 only if the process had already ended
     assert proc.returncode in (130, 0), err
-    assert proc.returncode == 0 or "interrupted while shutting down" in err
+    # the signal may land before main() returns (its own one line) or during the shutdown (the other)
+    assert proc.returncode == 0 or len(err.strip().splitlines()) == 1 and "interrupted" in err, err
     assert sorted(os.listdir(out)) == [f"task{t}.gif" for t in range(1, 9)]
 
 

@@ -164,7 +164,7 @@ def test_fallback_says_unsandboxed_and_still_kills(tmp_path, monkeypatch):
     out = tmp_path / "r.json"
     r = biyon("check", "4", str(path), "--json", str(out), "--lang", "en")
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "unsandboxed" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "no sandbox here" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert json.loads(out.read_text())["sandbox"] == "none"
     time.sleep(0.2)
     assert leftover_checks() == []
