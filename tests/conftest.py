@@ -12,6 +12,13 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 # only this worker's checks, never a parallel worker's that are still running
 CHECK_GROUP = f"pytest{os.getpid()}-"
 os.environ["BIYON_CHECK_GROUP"] = CHECK_GROUP
+# Under pytest-xdist each worker (and the CLI children it starts) keeps its own Taichi offline cache: two
+# processes that load or write one cache at the same moment fail its lock, and the loser then runs with no
+# cache at all (every kernel compiled cold, a minute for the RK4 lanes).
+if os.environ.get("PYTEST_XDIST_WORKER") and "TI_OFFLINE_CACHE_FILE_PATH" not in os.environ:
+    os.environ["TI_OFFLINE_CACHE_FILE_PATH"] = os.path.join(
+        os.path.expanduser("~"), ".cache", "taichi", f"biyon-tests-{os.environ['PYTEST_XDIST_WORKER']}"
+    )
 
 from sim import build, runtime  # noqa: E402
 from sim.methods import REGISTRY  # noqa: E402
@@ -20,6 +27,18 @@ runtime.init("cpu", "f64")
 
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry
 EXPECTED_ORDER = {m.name: m.order for m in REGISTRY}
+
+
+# the modules whose tests run longest start first, so that no worker is left with one of them at the end
+FIRST = ("test_newcomer.py", "test_charts.py", "test_contact.py", "test_meter.py", "test_lanes.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    def rank(item):
+        name = os.path.basename(str(item.fspath))
+        return FIRST.index(name) if name in FIRST else len(FIRST)
+
+    items.sort(key=rank)  # stable: the order inside each module stays
 
 
 def tier(values, fast, spread=False):
