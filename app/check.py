@@ -13,6 +13,7 @@ import math
 import os
 import re
 import sys
+import time
 
 from sim.settings import ConfigError
 
@@ -34,6 +35,19 @@ def add_parser(sub):
     p.add_argument("--out", metavar="DIR", help="for a folder: where results go (default DIR/results)")
     p.add_argument("--timeout", default="15", help="wall-clock limit per submission, s (default 15, at most 600)")
     p.add_argument("--lang", choices=("ja", "en"), help="language of every message (default: from LC_ALL/LANG)")
+    p.add_argument(
+        "--html",
+        nargs="?",
+        const="",
+        metavar="FILE.html",
+        help="also write a self-contained HTML report (a folder: default DIR/results/report.html; one file: "
+        "default FILE.report.html beside it)",
+    )
+    p.add_argument(
+        "--weights",
+        metavar="ITEM=W,...",
+        help="grades.csv: an item's weight (default 1 each), e.g. item.spring.k=2,item.damper=0.5",
+    )
     p.add_argument(
         "--no-sandbox",
         action="store_true",
@@ -58,12 +72,32 @@ def _timeout(text):
     return value
 
 
+def _weights(text):
+    """{item id: weight} from `item.a=2,item.b=0.5`; every id must be a checker item."""
+    from exercises.messages import M
+
+    out = {}
+    for part in filter(None, (p.strip() for p in (text or "").split(","))):
+        name, eq, value = part.partition("=")
+        try:
+            w = float(value)
+        except ValueError:
+            w = math.nan
+        if not eq or not (0 <= w <= 1e6):
+            raise ConfigError(f"--weights: {part[:80]!r} is not ITEM=WEIGHT; allowed: an item id = a number 0..1e6")
+        if name.strip() not in M or not name.strip().startswith("item."):
+            raise ConfigError(f"--weights: {name.strip()[:80]!r} is not a checker item; allowed: ids like item.moves")
+        out[name.strip()] = w
+    return out
+
+
 def run(args):
     from exercises.messages import default_lang, say
     from exercises.sandbox import sandbox_kind
 
     task, timeout = _task(args.task), _timeout(args.timeout)
     lang = args.lang or default_lang()
+    args.weight_map = _weights(args.weights)
     if os.path.isdir(args.file):
         if args.json:
             raise ConfigError("--json: takes one file's results; allowed for a folder: --out DIR")
@@ -75,14 +109,29 @@ def run(args):
     if args.out:
         raise ConfigError("--out: is for a folder of submissions; allowed for one file: --json FILE.json")
     dest = check_file(args.json, "--json", (".json",)) if args.json else None
+    page = None
+    if args.html is not None:
+        page = check_file(args.html or os.path.splitext(args.file)[0] + ".report.html", "--html", (".html",))
     if sandbox_kind() == "none":
         print(say("cli.unsandboxed", lang), file=sys.stderr)
     from exercises.checker import EXIT, check, summary_lines
 
-    result = check(task, args.file, timeout, lang)
+    motion = {} if page else None
+    result = check(task, args.file, timeout, lang, motion=motion)
     if dest:
         with atomic_path(dest) as tmp:
             _write_json(tmp, result)
+    if page:
+        from . import report
+
+        name = os.path.basename(args.file)
+        entry = {"file": name, "time": _now(), "result": result, "motion": motion}
+        text = report.render(
+            task, [entry], {name: report.read_source(args.file)}, report.template_for(task), lang,
+            args.weight_map, title=report.TEXT[lang]["one"].format(task=task, name=name),
+        )  # fmt: skip
+        with atomic_path(page) as tmp:
+            report.write(tmp, text)
     print("\n".join(summary_lines(result, os.path.basename(args.file), lang)))
     return EXIT[result["status"]]
 
@@ -103,19 +152,24 @@ def _folder(task, args, timeout, lang):
     if not files:
         raise ConfigError(f"file: folder {args.file[:80]!r} holds no .py submissions; allowed: a folder of .py files")
     out = check_folder(args.out or os.path.join(args.file, "results"), "--out")
-    for name in [f"{os.path.splitext(f)[0]}.json" for f in files] + ["summary.csv"]:
+    for name in [f"{os.path.splitext(f)[0]}.json" for f in files] + ["summary.csv", "grades.csv"]:
         if os.path.lexists(os.path.join(out, name)):
             check_file(os.path.join(out, name), "--out", (os.path.splitext(name)[1],))
+    page = None  # inside the results (staged with them) unless named elsewhere
+    if args.html is not None:
+        page = check_file(args.html or os.path.join(out, "report.html"), "--html", (".html",))
     if sandbox_kind() == "none":
         if not args.no_sandbox:
             raise ConfigError(say("cli.folder_needs_sandbox", lang))
         print(say("cli.unsandboxed", lang), file=sys.stderr)
-    rows, worst = [], 0
+    rows, worst, entries = [], 0, []
     with Staged(out) as stage:
         try:
             for name in files:
-                result = check(task, os.path.join(args.file, name), timeout, lang)
+                motion = {} if page else None
+                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion)
                 _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
+                entries.append({"file": name, "time": _now(), "result": result, "motion": motion})
                 rows.append(_row(name, result))
                 worst = max(worst, EXIT[result["status"]])
                 mark = say(f"status.{result['status']}", lang)
@@ -124,15 +178,57 @@ def _folder(task, args, timeout, lang):
             code = 143 if isinstance(exc, Terminated) else 130
             if rows:
                 _summary(stage, rows)
+                _grades(stage, entries, args.weight_map)
                 partial = stage.commit_partial()
                 print(say("cli.interrupted_summary", lang, n=len(rows), out=partial), file=sys.stderr)
             else:
                 print(say("cli.interrupted_nothing", lang), file=sys.stderr)
             return code
         _summary(stage, rows)
+        _grades(stage, entries, args.weight_map)
+        inside = page and os.path.dirname(page) == out
+        if page:
+            text = _report(task, entries, args.file, lang, args.weight_map)
+            if inside:
+                report_write(stage.path(os.path.basename(page)), text)
         stage.commit()
+    if page and not inside:
+        with atomic_path(page) as tmp:
+            report_write(tmp, text)
     print(say("cli.results", lang, out=out))
+    if page:
+        print(say("cli.report", lang, path=page))
     return worst
+
+
+def _now():
+    return time.strftime("%Y-%m-%d %H:%M:%S")
+
+
+def report_write(path, text):
+    from .report import write
+
+    write(path, text)
+
+
+def _report(task, entries, folder, lang, weights):
+    from . import report
+
+    sources = {e["file"]: report.read_source(os.path.join(folder, e["file"])) for e in entries}
+    return report.render(task, entries, sources, report.template_for(task), lang, weights)
+
+
+def _grades(stage, entries, weights):
+    """grades.csv for an LMS import: the student id (the file name without .py), score, max score, status."""
+    from .report import scores
+
+    got = scores(entries, weights)
+    with open(stage.path("grades.csv"), "w", newline="", encoding="utf-8") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(["student_id", "score", "max_score", "status"])
+        for e in entries:
+            score, top = got[e["file"]]
+            writer.writerow([os.path.splitext(e["file"])[0], f"{score:g}", f"{top:g}", e["result"]["status"]])
 
 
 def _row(name, result):

@@ -49,7 +49,9 @@ def _ours(path):
         except (OSError, ValueError):
             return False
     if ext == ".csv":
-        return head.startswith((b"file,status", b"method,", b"scene,", b"impl,", b"kind,"))
+        return head.startswith((b"file,status", b"method,", b"scene,", b"impl,", b"kind,", b"student_id,"))
+    if ext == ".html":
+        return b"<!doctype html>" in head[:64] and b"biyon-report" in head
     return False
 
 

@@ -11,10 +11,18 @@ TASKS = tuple(range(1, 9))
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
 
-def check(task, path, timeout=15.0, lang="en"):
-    """The results dict (exercism v3) for one submission; never raises for the submission's faults."""
+def check(task, path, timeout=15.0, lang="en", motion=None):
+    """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
+    dict, is filled with the submission's motion beside the answer key's (exercises/motion.py) for a report."""
     plan = variants(task)
     run = sandbox.run(path, plan, timeout=timeout)
+    if motion is not None:
+        from .motion import motion as motion_of
+
+        try:
+            motion.update(motion_of(task, run, plan))
+        except Exception as exc:  # a file whose numbers cannot be drawn: the report says so
+            motion.update(error=f"no motion to draw ({type(exc).__name__}: {exc})"[:200])
     problem = say(run.problem[0], lang, **run.problem[1]) if run.problem else None
     extra = {"lang": lang, "sandbox": run.sandbox}
     if run.module.get("error"):
@@ -33,7 +41,10 @@ def check(task, path, timeout=15.0, lang="en"):
     if problem:
         ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
     tests = [
-        dict(name=c.name, status=c.status, message=c.message, output=c.output, task_id=c.task_id, id=c.id, note=c.note)
+        dict(
+            name=c.name, status=c.status, message=c.message, output=c.output, task_id=c.task_id, id=c.id,
+            note=c.note, cause=c.cause,
+        )  # fmt: skip
         for c in ctx.out
     ]
     if tests and run.output:

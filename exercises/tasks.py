@@ -27,6 +27,7 @@ class Check:
     task_id: int
     output: str = ""
     note: bool = False  # a pass that says something worth reading (an accepted alternative)
+    cause: str = ""  # the message's key: what a class report groups the same mistake by
 
 
 NOTES = {f"method.{m.name}" for m in REGISTRY if m.note} | {"damper.axial_ok"}
@@ -50,7 +51,9 @@ class Ctx:
     def add(self, name, status, message, params=None, /, **more):
         params = {**(params or {}), **more}
         text = say(message, self.lang, **params)
-        self.out.append(Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES))
+        self.out.append(
+            Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES, cause=message)
+        )
         return status == "pass"
 
     def traj(self, name, variant="written"):

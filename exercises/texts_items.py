@@ -235,6 +235,7 @@ ITEMS = {
         "中断しました：結果フォルダはそのままです。ここまでにチェックした {n} 個のファイルの結果と summary.csv は "
         "{out} にあります",
     ),
+    "cli.report": ("report: {path}", "レポート：{path}"),
     "cli.interrupted_nothing": ("interrupted: nothing written", "中断しました：何も書いていません"),
     "sandbox.bwrap": ("sandboxed (bwrap)", "サンドボックス内（bwrap）"),
     "sandbox.none": ("unsandboxed", "サンドボックスなし"),

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Idempotent set-up: system packages for software Vulkan and a virtual screen (when missing and installable),
+# Idempotent set-up: system packages for software Vulkan, a virtual screen, the sandbox and the browser the
+# report tests drive (when missing and installable),
 # then .venv/ with biyon installed. Quick the second time: it reinstalls only when pyproject.toml changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool bubblewrap)
+want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool bubblewrap chromium)
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then
   for pkg in "${want[@]}"; do

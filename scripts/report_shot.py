@@ -1,0 +1,45 @@
+"""The README's picture of the class report: a small class of task 8 (two correct files, a copy, a wrong g, the
+untouched template, a file that does not import), checked with --html, shown in Debian's Chromium.
+
+    .venv/bin/python scripts/report_shot.py media/report.png
+"""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+from playwright.sync_api import sync_playwright
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main(out):
+    with open(os.path.join(ROOT, "exercises", "solutions", "task8.py")) as fh:
+        solution = fh.read()
+    with open(os.path.join(ROOT, "exercises", "task8.py")) as fh:
+        template = fh.read()
+    with tempfile.TemporaryDirectory() as tmp:
+        files = {
+            "alice.py": solution,
+            "carol.py": re.sub(r"#[^\n]*", "", solution).replace("acc", "accel_total"),
+            "dave.py": solution.replace("9.8", "0.98"),
+            "bob.py": template,
+            "erin.py": "import numpy_that_is_not_there\n",
+        }
+        for name, text in files.items():
+            with open(os.path.join(tmp, name), "w") as fh:
+                fh.write(text)
+        subprocess.run([sys.executable, "-m", "app", "check", "8", tmp, "--html", "--lang", "en"], cwd=ROOT)
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=["--no-sandbox", "--disable-gpu"])
+            page = browser.new_page(viewport={"width": 1100, "height": 1500})
+            page.goto("file://" + os.path.join(tmp, "results", "report.html"))
+            page.wait_for_timeout(800)
+            page.screenshot(path=out)
+            browser.close()
+
+
+if __name__ == "__main__":
+    main(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "media/report.png"))

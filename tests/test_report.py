@@ -1,0 +1,145 @@
+"""The class report as a teacher meets it: `biyon check 8 DIR --html` on a class with passing, failing, erroring
+and copied files, read by parsing the page and in a real browser (Debian's Chromium driven by Playwright, no
+browser download); grades.csv; the one-file report; bad --weights."""
+
+import csv
+import json
+import os
+import re
+import shutil
+
+import pytest
+from conftest import ROOT, biyon
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+SOLUTION = os.path.join(ROOT, "exercises", "solutions", "task8.py")
+TEMPLATE = os.path.join(ROOT, "exercises", "task8.py")
+
+
+def read(path):
+    with open(path, encoding="utf-8") as fh:
+        return fh.read()
+
+
+@pytest.fixture(scope="module")
+def klass(tmp_path_factory):
+    """Seven files: two correct, a copy of one (comments gone, names changed), one with g off by ten, the
+    untouched template, one that does not import, and one more correct file written differently."""
+    folder = tmp_path_factory.mktemp("class")
+    solution = read(SOLUTION)
+    (folder / "alice.py").write_text(solution)
+    copy = re.sub(r"#[^\n]*", "", solution).replace("acc", "accel_total")
+    (folder / "carol.py").write_text(copy)
+    (folder / "dave.py").write_text(solution.replace("9.8", "0.98"))
+    (folder / "bob.py").write_text(read(TEMPLATE))
+    (folder / "erin.py").write_text("import numpy_that_is_not_there\n")
+    r = biyon("check", "8", str(folder), "--html", "--lang", "en", timeout=600)
+    assert r.returncode == 2, r.stdout + r.stderr  # an error is the worst status
+    return folder
+
+
+def data_of(page):
+    return json.loads(re.search(r"<script>const DATA=(.*?);</script>", page, flags=re.S).group(1).replace("<\\/", "</"))
+
+
+def test_the_page_is_self_contained_and_counts_the_class(klass):
+    page = read(klass / "results" / "report.html")
+    assert not re.search(r"(src|href)\s*=\s*['\"]?(https?:|//)", page) and "http://" not in page
+    assert "https://" not in page and "<link" not in page and "@import" not in page
+    for status, n in (("pass", 2), ("fail", 2), ("error", 1)):
+        assert re.search(rf"id=count-{status} data-count={n}>", page), status
+    data = data_of(page)
+    assert [s["file"] for s in data["students"]] == ["alice.py", "bob.py", "carol.py", "dave.py", "erin.py"]
+    bars = dict(re.findall(r"data-item='([^']+)' data-share=(\d+)", page))
+    assert bars["item.gravity"] == "40"  # alice and carol of five; dave's g and the template fail; erin errors
+    assert os.path.getsize(klass / "results" / "report.html") < 600_000
+
+
+def test_common_mistakes_are_grouped_by_cause(klass):
+    page = read(klass / "results" / "report.html")
+    groups = re.findall(r"<div class=group data-n=(\d+)><b>([^<]+)</b>: ([^<]*)<", page)
+    gravity = [g for g in groups if g[1].startswith("gravity")]
+    assert len(gravity) == 1 and gravity[0][0] == "1" and "(0, -0.98, 0)" in gravity[0][2]
+    assert any("not done yet" in g[2] for g in groups)
+
+
+def test_similar_pairs_find_the_copy_and_not_the_template(klass):
+    data = data_of(read(klass / "results" / "report.html"))
+    pairs = {(p["a"], p["b"]): p["score"] for p in data["pairs"]}
+    assert pairs.get(("alice.py", "carol.py"), 0) >= 0.9, pairs
+    assert not any("bob.py" in pair or "erin.py" in pair for pair in pairs)
+
+
+def test_grades_csv_for_the_lms(klass):
+    with open(klass / "results" / "grades.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert list(rows[0]) == ["student_id", "score", "max_score", "status"]
+    got = {r["student_id"]: (float(r["score"]), float(r["max_score"]), r["status"]) for r in rows}
+    top = got["alice"][1]
+    assert top >= 10 and got["alice"] == (top, top, "pass") and got["carol"] == (top, top, "pass")
+    assert got["erin"] == (0.0, top, "error") and got["bob"][0] == 0.0 and 0 < got["dave"][0] < top
+
+
+def test_one_file_gets_its_own_page(tmp_path):
+    path = tmp_path / "mine.py"
+    path.write_text(read(SOLUTION))
+    r = biyon("check", "8", str(path), "--html", "--lang", "ja")
+    assert r.returncode == 0, r.stderr
+    page = read(tmp_path / "mine.report.html")
+    data = data_of(page)
+    assert data["lang"] == "ja" and [s["file"] for s in data["students"]] == ["mine.py"]
+    assert data["students"][0]["motion"]["dim"] == 3 and len(data["reference"]) > 1
+    assert "模範解答と並べた動き" in page
+
+
+def test_bad_weights_are_one_line(tmp_path):
+    path = tmp_path / "mine.py"
+    path.write_text(read(SOLUTION))
+    for weights, what in (("item.gravity=x", "is not ITEM=WEIGHT"), ("item.nothing=2", "is not a checker item")):
+        r = biyon("check", "8", str(tmp_path), "--weights", weights)
+        assert r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="no Chromium (scripts/setup.sh installs Debian's chromium)")
+def test_in_a_real_browser(klass, tmp_path):
+    playwright = pytest.importorskip("playwright.sync_api", reason="playwright is in the test extras")
+    url = (klass / "results" / "report.html").as_uri()
+    errors, requests = [], []
+    with playwright.sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=CHROMIUM, args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"]
+        )
+        page = browser.new_page(viewport={"width": 1200, "height": 900})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        page.goto(url)
+        assert page.locator("#count-pass").get_attribute("data-count") == "2"
+        assert page.locator("#count-error").get_attribute("data-count") == "1"
+        assert page.locator("#grid tbody tr").count() == 5
+        # a cell: dave's gravity item, and its message below the table
+        column = page.evaluate("DATA.columns.findIndex(c => c[0] === 'item.gravity')")
+        page.locator("#grid tbody tr[data-file='dave.py'] td.cell").nth(column).click()
+        assert "(0, -0.98, 0)" in page.locator("#detail").inner_text()
+        # sorting by score puts the error first
+        page.locator("#grid th[data-key=score]").click()
+        assert page.locator("#grid tbody tr").first.get_attribute("data-file") in ("bob.py", "erin.py")
+        # the 3D view turns when dragged (the animation paused, so only the drag changes it)
+        page.locator("#playpause").click()
+        canvas = page.locator("canvas[data-file='alice.py']")
+        before = canvas.evaluate("c => c.toDataURL()")
+        box = canvas.bounding_box()
+        page.mouse.move(box["x"] + 60, box["y"] + 90)
+        page.mouse.down()
+        page.mouse.move(box["x"] + 160, box["y"] + 60, steps=8)
+        page.mouse.up()
+        after = canvas.evaluate("c => c.toDataURL()")
+        assert after != before
+        assert page.locator("canvas[data-file='erin.py']").count() == 0  # an error shows its message instead
+        assert "numpy_that_is_not_there" in page.locator("#views").inner_text()
+        page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
+        browser.close()
+    assert errors == []
+    assert all(u.startswith(("file:", "data:")) for u in requests), requests
