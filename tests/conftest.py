@@ -74,6 +74,13 @@ def biyon(*args, timeout=300, env=None):
     )
 
 
+def folder_flags():
+    """What a class check needs here: nothing with bubblewrap, --no-sandbox without it (a folder is refused)."""
+    from exercises.sandbox import sandbox_kind
+
+    return [] if sandbox_kind() == "bwrap" else ["--no-sandbox"]
+
+
 def start_xvfb(size="1280x800x24"):
     """A private Xvfb screen on a display number that Xvfb picks itself (safe with parallel workers); returns
     (process, ":N"), or (None, why)."""

@@ -9,7 +9,7 @@ import re
 import shutil
 
 import pytest
-from conftest import ROOT, biyon
+from conftest import ROOT, biyon, folder_flags
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -34,7 +34,7 @@ def klass(tmp_path_factory):
     (folder / "dave.py").write_text(solution.replace("9.8", "0.98"))
     (folder / "bob.py").write_text(read(TEMPLATE))
     (folder / "erin.py").write_text("import numpy_that_is_not_there\n")
-    r = biyon("check", "8", str(folder), "--html", "--lang", "en", timeout=600)
+    r = biyon("check", "8", str(folder), "--html", "--lang", "en", *folder_flags(), timeout=600)
     assert r.returncode == 2, r.stdout + r.stderr  # an error is the worst status
     return folder
 
@@ -97,7 +97,7 @@ def test_bad_weights_are_one_line(tmp_path):
     path = tmp_path / "mine.py"
     path.write_text(read(SOLUTION))
     for weights, what in (("item.gravity=x", "is not ITEM=WEIGHT"), ("item.nothing=2", "is not a checker item")):
-        r = biyon("check", "8", str(tmp_path), "--weights", weights)
+        r = biyon("check", "8", str(tmp_path), "--weights", weights, *folder_flags())
         assert r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert not (tmp_path / "results").exists()
 

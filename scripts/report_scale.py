@@ -1,0 +1,42 @@
+"""The class report's cost at scale: a class of N task-8 files (the solution, the template, a wrong g, in turn)
+checked without and then with --html; prints both wall times and the page's size.
+
+    .venv/bin/python scripts/report_scale.py 100
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main(n):
+    with open(os.path.join(ROOT, "exercises", "solutions", "task8.py")) as fh:
+        solution = fh.read()
+    with open(os.path.join(ROOT, "exercises", "task8.py")) as fh:
+        template = fh.read()
+    kinds = [solution, template, solution.replace("9.8", "0.98")]
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(n):
+            with open(os.path.join(tmp, f"s{i:03d}.py"), "w") as fh:
+                fh.write(kinds[i % len(kinds)])
+        times = {}
+        for label, extra in (("plain", []), ("html", ["--html"])):
+            start = time.perf_counter()
+            subprocess.run(
+                [sys.executable, "-m", "app", "check", "8", tmp, "--out", os.path.join(tmp, label), *extra],
+                cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+            )  # fmt: skip
+            times[label] = time.perf_counter() - start
+        size = os.path.getsize(os.path.join(tmp, "html", "report.html"))
+    print(
+        f"{n} task-8 files: check {times['plain']:.1f} s, with --html {times['html']:.1f} s "
+        f"({100 * (times['html'] / times['plain'] - 1):+.1f} %), report {size / 1e6:.2f} MB"
+    )
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100)
