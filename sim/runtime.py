@@ -7,7 +7,9 @@ MoltenVK (inside the wheel), since GGUI over Metal can freeze the whole machine 
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
+import os
 import sys
 
 import taichi as ti
@@ -48,14 +50,18 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
     # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise.
     # The offline cache may hold OFFLINE_CACHE_BYTES: at Taichi's default (100 MB, least recently used out first)
     # every task, integrator and precision's kernels do not fit, and each cold one costs seconds to a minute again.
-    ti.init(
-        arch=getattr(ti, arch),
-        default_fp=fp,
-        log_level=ti.WARN,
-        offline_cache=True,
-        offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES,
-        fast_math=False,
-    )
+    with cache_lock():
+        ti.init(
+            arch=getattr(ti, arch),
+            default_fp=fp,
+            log_level=ti.WARN,
+            offline_cache=True,
+            offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES,
+            fast_math=False,
+        )
+    import atexit
+
+    atexit.register(shutdown)  # before Taichi's own teardown: the cache is written under cache_lock()
     if ti.lang.impl.current_cfg().arch != getattr(ti, arch):  # Taichi fell back to the CPU without a word
         raise ConfigError(
             f"setting arch: {arch!r} is not available here (Taichi could not start it); allowed: auto, cpu"
@@ -67,8 +73,35 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
 def shutdown():
     """Free Taichi's runtime now (it writes the offline compile cache) rather than at interpreter exit."""
     if _state["arch"] is not None:
-        ti.reset()
+        with cache_lock():
+            ti.reset()
         _state.update(arch=None, precision=None)
+
+
+@contextlib.contextmanager
+def cache_lock():
+    """Held while Taichi reads its offline cache (ti.init) and writes it (ti.reset). Two processes that do either
+    at the same moment fail Taichi's own lock, and the loser then runs with no cache at all (every kernel
+    compiled cold) or drops what it compiled; so biyon's processes (a window, a check, parallel test workers)
+    take turns here first. Without fcntl (Windows) there is no turn to take."""
+    try:
+        import fcntl
+    except ImportError:
+        yield
+        return
+    folder = os.environ.get("TI_OFFLINE_CACHE_FILE_PATH") or ti.lang.impl.default_cfg().offline_cache_file_path
+    try:
+        os.makedirs(folder, exist_ok=True)
+        fh = open(os.path.join(folder, "biyon.lock"), "a")  # held across the yield
+    except OSError:  # a read-only home: Taichi will not cache either
+        yield
+        return
+    with fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
 
 
 def real():

@@ -12,13 +12,6 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 # only this worker's checks, never a parallel worker's that are still running
 CHECK_GROUP = f"pytest{os.getpid()}-"
 os.environ["BIYON_CHECK_GROUP"] = CHECK_GROUP
-# Under pytest-xdist each worker (and the CLI children it starts) keeps its own Taichi offline cache: two
-# processes that load or write one cache at the same moment fail its lock, and the loser then runs with no
-# cache at all (every kernel compiled cold, a minute for the RK4 lanes).
-if os.environ.get("PYTEST_XDIST_WORKER") and "TI_OFFLINE_CACHE_FILE_PATH" not in os.environ:
-    os.environ["TI_OFFLINE_CACHE_FILE_PATH"] = os.path.join(
-        os.path.expanduser("~"), ".cache", "taichi", f"biyon-tests-{os.environ['PYTEST_XDIST_WORKER']}"
-    )
 
 from sim import build, runtime  # noqa: E402
 from sim.methods import REGISTRY  # noqa: E402
