@@ -46,7 +46,7 @@ def add_parser(sub):
     p.add_argument(
         "--weights",
         metavar="ITEM=W,...",
-        help="grades.csv: an item's weight (default 1 each), e.g. item.spring.k=2,item.damper=0.5",
+        help="grades.csv: an item's weight (default 1 each), e.g. item.gravity=2,item.damper=0.5",
     )
     p.add_argument(
         "--no-sandbox",

@@ -362,6 +362,6 @@ def test_interrupted_class_check_kills_the_submission_and_keeps_what_it_checked_
     assert not (folder / "results").exists()  # the old set (none) stays; the partial one is named so
     summary = (folder / "results.partial" / "summary.csv").read_text()
     assert "a.py,pass" in summary and "b.py" not in summary
-    assert sorted(os.listdir(folder / "results.partial")) == ["a.json", "summary.csv"]
+    assert sorted(os.listdir(folder / "results.partial")) == ["a.json", "grades.csv", "summary.csv"]
     time.sleep(0.3)
     assert leftover_checks() == []
