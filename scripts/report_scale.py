@@ -10,14 +10,11 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from report_shot import ROOT, task8_files
 
 
 def main(n):
-    with open(os.path.join(ROOT, "exercises", "solutions", "task8.py")) as fh:
-        solution = fh.read()
-    with open(os.path.join(ROOT, "exercises", "task8.py")) as fh:
-        template = fh.read()
+    solution, template = task8_files()
     kinds = [solution, template, solution.replace("9.8", "0.98")]
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(n):

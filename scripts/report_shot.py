@@ -10,16 +10,22 @@ import subprocess
 import sys
 import tempfile
 
-from playwright.sync_api import sync_playwright
-
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def task8_files():
+    """(the reference solution, the untouched template) of task 8, as text."""
+    texts = []
+    for parts in (("exercises", "solutions", "task8.py"), ("exercises", "task8.py")):
+        with open(os.path.join(ROOT, *parts)) as fh:
+            texts.append(fh.read())
+    return texts
+
+
 def main(out):
-    with open(os.path.join(ROOT, "exercises", "solutions", "task8.py")) as fh:
-        solution = fh.read()
-    with open(os.path.join(ROOT, "exercises", "task8.py")) as fh:
-        template = fh.read()
+    from playwright.sync_api import sync_playwright
+
+    solution, template = task8_files()
     with tempfile.TemporaryDirectory() as tmp:
         files = {
             "alice.py": solution,
