@@ -105,8 +105,8 @@ def _check_folder_for(full, what):
     """The folder of `full` exists, or can be made as `mkdir -p` does: its nearest existing parent is a
     writable folder (and none of it is a file, /proc, /sys or /dev)."""
     folder = os.path.dirname(full)
-    if any(folder == top or folder.startswith(top + "/") for top in NOT_FOR_FILES):
-        top = next(t for t in NOT_FOR_FILES if folder == t or folder.startswith(t + "/"))
+    top = next((t for t in NOT_FOR_FILES if folder == t or folder.startswith(t + "/")), None)
+    if top:
         raise ConfigError(f"{what}: {_show(folder)} is not a place for files; allowed: a folder outside {top}")
     probe = folder
     while not os.path.lexists(probe):
@@ -115,6 +115,12 @@ def _check_folder_for(full, what):
         raise ConfigError(f"{what}: {_show(probe)} is a file, not a folder; allowed: a folder")
     if not os.access(probe, os.W_OK | os.X_OK):
         raise ConfigError(f"{what}: folder {_show(probe)} is not writable; allowed: a writable folder")
+
+
+def _umask():
+    umask = os.umask(0)
+    os.umask(umask)
+    return umask
 
 
 def make_folders(folder):
@@ -141,9 +147,7 @@ def atomic_path(path):
     base, ext = os.path.splitext(os.path.basename(path))
     fd, tmp = tempfile.mkstemp(prefix=f".{base[:40]}.", suffix=f".partial{ext}", dir=folder)
     os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; the result should look like any other file
+    os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; the result should look like any other file
     try:
         yield tmp
         with held_signals():
@@ -227,9 +231,7 @@ class Staged:
             elif os.path.lexists(partial):
                 os.unlink(partial)
             os.replace(self.tmp, partial)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(partial, 0o777 & ~umask)  # mkdtemp makes 0700
+        os.chmod(partial, 0o777 & ~_umask())  # mkdtemp makes 0700
         return partial
 
     def discard(self):
