@@ -62,10 +62,10 @@ def _run(sc, name, scale, seconds):
     per = max(1, round(SAMPLE / sc.dt))
     frames = round(seconds / sc.dt)
     rows, worst, status = [], 0.0, "ok"
+    _, energies, _ = sc.energies(frames)  # cut short after the block where a coordinate stopped being finite
     for f in range(1, frames + 1):
-        sc.advance(1)
-        finite, _, e = sc.measure()
-        err = (e - e0) / scale if finite else math.inf
+        e = energies[f - 1] if f <= len(energies) else math.inf
+        err = (e - e0) / scale if math.isfinite(e) else math.inf
         if not math.isfinite(err) or abs(err) > BLOWN:
             status = "diverged"
         elif abs(err) > abs(worst):

@@ -75,25 +75,18 @@ def measured_stable(sc, x0, v0, steps=STEPS, window=WINDOW, chunk=CHUNK):
     sc.time = sc.frame = 0
     e_start = sc.measure()[2]
 
-    def advance(n):
+    def run(frames, n):
+        """The energies of `frames` frames of n steps, or None at a blow-up."""
         sc.dt, sc.substeps = h * n, n
-        sc.advance(1)
-        finite, stretch, e = sc.measure()
-        return e if finite and stretch <= sc.cfg.stretch_limit and e <= GROWTH * e_start else None
-
-    def window_max():
-        energies = [advance(1) for _ in range(window)]
-        return None if None in energies else max(energies)
+        finite, e, stretch = sc.energies(frames)
+        return e if finite and stretch <= sc.cfg.stretch_limit and e.max() <= GROWTH * e_start else None
 
     try:
-        first = window_max()
-        if first is None:
+        first = run(window, 1)
+        if first is None or run((steps - 2 * window) // chunk, chunk) is None:
             return False
-        for _ in range((steps - 2 * window) // chunk):
-            if advance(chunk) is None:
-                return False
-        last = window_max()
-        return last is not None and last <= first
+        last = run(window, 1)
+        return last is not None and last.max() <= first.max()
     finally:
         sc.dt, sc.substeps = h, 1
 
@@ -164,14 +157,11 @@ def gains_energy(sc, frames, tol=1e-9):
     (a late growth). A damped scene from rest never does either once its first steps are past; forward Euler's
     first step alone gains h²|a|²/2 (it moves v, not x), which is why the first half is not judged."""
     sc.reset()
-    energies = [sc.energy()]
-    for _ in range(frames):
-        sc.advance(1)
-        finite, _, e = sc.measure()
-        if not finite:
-            return True
-        energies.append(e)
-    e = np.array(energies)
+    start = sc.energy()
+    finite, later, _ = sc.energies(frames)
+    if not finite:
+        return True
+    e = np.concatenate([[start], later])
     scale = tol * max(np.abs(e).max(), 1.0)
     half, part = len(e) // 2, max(1, len(e) // 20)
     return bool(e[half:].max() > e[0] + scale or e[-part:].max() > e[half - part : half].max() + scale)

@@ -23,6 +23,7 @@ from .lanes import pays as lanes_pay
 from .meter import Estimate, Meter
 from .model import Model, State
 
+RECORD = 512  # energies(): frames whose energy one read-back brings home
 FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
 # ... and for the SIMD lanes up to machine.serial_max_knots(): the crossing `biyon bench` measured on this machine
 
@@ -43,6 +44,8 @@ class Scene:
         self.net, self.gravity, self.damped = model.net, model.gravity, model.damped
         self.sums = fs.scalar(runtime.real(), 4)  # reductions: kinetic, spring, gravity energy; max stretch
         self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
+        self.record = fs.scalar(runtime.real(), RECORD)  # energies(): a frame's energy each, read back once a block
+        self.peak = fs.scalar(runtime.real())  # energies(): the largest stretch of any frame
         self.a = fs.vector(cfg.dim, runtime.real(), self.n)  # accel()'s answer
         record = methods.get(self.method)
         self.verlet = record.kind == methods.VERLET
@@ -209,6 +212,24 @@ class Scene:
         # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
         return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
 
+    def energies(self, frames):
+        """Advance `frames` frames; (all coordinates stayed finite, the energy after each frame, the largest
+        stretch of any frame), cut short after the block in which a coordinate stopped being finite (its energy is
+        not finite either). Each frame's sums go into a field that comes back once per RECORD frames: a kernel's
+        return value costs a read-back of its own at every frame, several times the measuring launch itself."""
+        out = np.empty(frames)
+        self.bad[None] = 0
+        self.peak[None] = 0.0
+        for start in range(0, frames, RECORD):
+            n = min(RECORD, frames - start)
+            for q in range(n):
+                self.advance(1)
+                self._measure_into(q)
+            out[start : start + n] = self.record.to_numpy()[:n]
+            if self.bad[None]:
+                return False, out[: start + n], float(self.peak[None])
+        return True, out, float(self.peak[None])
+
     # ---- kernels -------------------------------------------------------------------------------------
     @ti.kernel
     def _copy(self, src: ti.template(), dst: ti.template()):
@@ -263,9 +284,21 @@ class Scene:
 
     @ti.kernel
     def _measure(self) -> ti.types.vector(5, ti.f64):  # f64 whatever the fields: a sum read back whole
+        self.bad[None] = 0
+        self._sum()
+        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)
+
+    @ti.kernel
+    def _measure_into(self, q: ti.i32):
+        """energies(): the energy into record[q]; `bad` and `peak` keep what any frame of the run saw."""
+        self._sum()
+        self.record[q] = self.sums[0] + self.sums[1] + self.sums[2]
+        ti.atomic_max(self.peak[None], self.sums[3])
+
+    @ti.func
+    def _sum(self):
         for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
-        self.bad[None] = 0
         # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (the
         # 128² drape: 1.9-7 ms in parallel, 0.4 ms serial)
         ti.loop_config(serialize=self.on_cpu)
@@ -287,4 +320,3 @@ class Scene:
                 else:
                     if i + 1 < self.active:
                         self._spring_energy(i, i + 1, self.model.l0[None])
-        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)

@@ -67,6 +67,25 @@ def biyon(*args, timeout=300, env=None):
     )
 
 
+def shared_folder(tmp_path_factory, name, fill):
+    """A folder that every worker of this run shares, filled once by `fill(folder)`: the first worker to ask fills
+    it while any other waits on its lock, then reads what it left. A module fixture runs once a worker (pytest-xdist
+    spreads a module's tests), which for a chart's minutes of work doubles them."""
+    import fcntl
+
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent  # the run's temp root, above each worker's own
+    folder = root / name
+    with open(root / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (folder / ".filled").exists():
+            folder.mkdir(exist_ok=True)
+            fill(folder)  # raises on failure: then the next worker tries again, and fails the same way
+            (folder / ".filled").touch()
+    return folder
+
+
 def folder_flags():
     """What a class check needs here: nothing with bubblewrap, --no-sandbox without it (a folder is refused)."""
     from exercises.sandbox import sandbox_kind

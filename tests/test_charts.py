@@ -4,7 +4,7 @@ import csv
 import math
 
 import pytest
-from conftest import EXPECTED_ORDER, biyon
+from conftest import EXPECTED_ORDER, biyon, shared_folder
 
 pytestmark = pytest.mark.slow  # runs the quick charts: minutes
 
@@ -18,18 +18,22 @@ def rows(path):
 
 @pytest.fixture(scope="module")
 def work(tmp_path_factory):
-    out = tmp_path_factory.mktemp("wp")
-    r = biyon("chart", "work-precision", "--quick", "--out", str(out), timeout=600)
-    assert r.returncode == 0, r.stderr
+    def fill(out):
+        r = biyon("chart", "work-precision", "--quick", "--out", str(out), timeout=600)
+        assert r.returncode == 0, r.stderr
+
+    out = shared_folder(tmp_path_factory, "chart-wp", fill)
     assert (out / "work_precision.png").stat().st_size > 10_000
     return rows(out / "work_precision.csv")
 
 
 @pytest.fixture(scope="module")
 def stab(tmp_path_factory):
-    out = tmp_path_factory.mktemp("st")
-    r = biyon("chart", "stability", "--quick", "--out", str(out), timeout=600)
-    assert r.returncode == 0, r.stderr
+    def fill(out):
+        r = biyon("chart", "stability", "--quick", "--out", str(out), timeout=600)
+        assert r.returncode == 0, r.stderr
+
+    out = shared_folder(tmp_path_factory, "chart-st", fill)
     assert (out / "stability.png").stat().st_size > 10_000
     return rows(out / "stability.csv")
 
@@ -76,9 +80,11 @@ def test_single_spring_theory_is_the_spec_formulas(stab):
 
 @pytest.fixture(scope="module")
 def drift(tmp_path_factory):
-    out = tmp_path_factory.mktemp("en")
-    r = biyon("chart", "energy", "--quick", "--out", str(out), timeout=900)
-    assert r.returncode == 0, r.stderr
+    def fill(out):
+        r = biyon("chart", "energy", "--quick", "--out", str(out), timeout=900)
+        assert r.returncode == 0, r.stderr
+
+    out = shared_folder(tmp_path_factory, "chart-en", fill)
     assert (out / "energy.png").stat().st_size > 10_000
     return rows(out / "energy.csv")
 

@@ -9,7 +9,7 @@ import re
 import shutil
 
 import pytest
-from conftest import ROOT, biyon, folder_flags
+from conftest import ROOT, biyon, folder_flags, shared_folder
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -24,19 +24,21 @@ def read(path):
 
 @pytest.fixture(scope="module")
 def klass(tmp_path_factory):
-    """Seven files: two correct, a copy of one (comments gone, names changed), one with g off by ten, the
-    untouched template, one that does not import, and one more correct file written differently."""
-    folder = tmp_path_factory.mktemp("class")
-    solution = read(SOLUTION)
-    (folder / "alice.py").write_text(solution)
-    copy = re.sub(r"#[^\n]*", "", solution).replace("acc", "accel_total")
-    (folder / "carol.py").write_text(copy)
-    (folder / "dave.py").write_text(solution.replace("9.8", "0.98"))
-    (folder / "bob.py").write_text(read(TEMPLATE))
-    (folder / "erin.py").write_text("import numpy_that_is_not_there\n")
-    r = biyon("check", "8", str(folder), "--html", "--lang", "en", *folder_flags(), timeout=600)
-    assert r.returncode == 2, r.stdout + r.stderr  # an error is the worst status
-    return folder
+    """Five files: a correct one, a copy of it (comments gone, names changed), one with g off by ten, the
+    untouched template, and one that does not import."""
+
+    def fill(folder):
+        solution = read(SOLUTION)
+        (folder / "alice.py").write_text(solution)
+        copy = re.sub(r"#[^\n]*", "", solution).replace("acc", "accel_total")
+        (folder / "carol.py").write_text(copy)
+        (folder / "dave.py").write_text(solution.replace("9.8", "0.98"))
+        (folder / "bob.py").write_text(read(TEMPLATE))
+        (folder / "erin.py").write_text("import numpy_that_is_not_there\n")
+        r = biyon("check", "8", str(folder), "--html", "--lang", "en", *folder_flags(), timeout=600)
+        assert r.returncode == 2, r.stdout + r.stderr  # an error is the worst status
+
+    return shared_folder(tmp_path_factory, "report-class", fill)
 
 
 def data_of(page):

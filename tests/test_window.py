@@ -18,8 +18,16 @@ pytestmark = [
 ]
 
 
+DEMO = {}  # the demo that start_demo started: what xdo reports when its window is gone
+
+
 def xdo(env, *args):
-    subprocess.run(["xdotool", *args], env=env, check=True, timeout=30, capture_output=True)
+    done = subprocess.run(["xdotool", *args], env=env, timeout=30, capture_output=True, text=True)
+    if done.returncode:
+        proc = DEMO.get("proc")
+        gone = proc is not None and proc.poll() is not None
+        err = proc.communicate(timeout=60)[1][-3000:] if gone else "(the demo still runs)"
+        pytest.fail(f"xdotool {' '.join(args)}: {done.stderr.strip()}; demo exit {proc and proc.returncode}: {err}")
 
 
 def start_demo(display, tmp_path, *args):
@@ -33,6 +41,7 @@ def start_demo(display, tmp_path, *args):
         stderr=subprocess.PIPE,
         text=True,
     )
+    DEMO["proc"] = proc
     found = subprocess.run(
         ["xdotool", "search", "--sync", "--name", "Biyooooooooon"], env=env, timeout=120, capture_output=True, text=True
     )
