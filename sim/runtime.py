@@ -36,6 +36,36 @@ def resolve_arch(name: str) -> str:
     return name
 
 
+def memoise_source_positions():
+    """Taichi's front end formats, for every AST node of every kernel it builds, the caret picture of the node's
+    place in the source that an error message would show (with textwrap), whether or not an error comes: a third
+    of the front end's time, paid again for each Scene (a data-oriented kernel is built per instance). The text
+    depends only on the node's place in its function's source, so it is formatted once per place. Left alone if
+    Taichi's front end is not the one this was written against."""
+    try:
+        from taichi.lang.ast.ast_transformer_utils import ASTTransformerContext as Ctx
+    except ImportError:
+        return
+    original = getattr(Ctx, "get_pos_info", None)
+    if original is None or getattr(original, "memoised", False):
+        return
+    texts = {}
+
+    def get_pos_info(self, node):
+        try:
+            key = (self.file, self.lineno_offset, self.indent, self.func.func.__name__, type(node), node.lineno,
+                   node.end_lineno, node.col_offset, node.end_col_offset)  # fmt: skip
+        except AttributeError:
+            return original(self, node)
+        text = texts.get(key)
+        if text is None:
+            text = texts[key] = original(self, node)
+        return text
+
+    get_pos_info.memoised = True
+    Ctx.get_pos_info = get_pos_info
+
+
 def init(arch: str = "auto", precision: str = "f32") -> str:
     """Initialise Taichi once; a second call must ask for the same precision. Returns the arch used."""
     arch = resolve_arch(arch)
@@ -47,6 +77,7 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
             )
         return _state["arch"]
     fp = ti.f64 if precision == "f64" else ti.f32
+    memoise_source_positions()
     # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise.
     # The offline cache may hold OFFLINE_CACHE_BYTES: at Taichi's default (100 MB, least recently used out first)
     # every task, integrator and precision's kernels do not fit, and each cold one costs seconds to a minute again.
