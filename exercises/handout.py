@@ -21,6 +21,10 @@ DT0 = 1e-6  # the measuring variants' dt
 CHANGE = {"k": 1.37, "c": 0.73, "l0": 1.19, "h": 1.23, "g": 1.29}  # factors in the "changed" variant
 M1 = 1.61  # m in the "changed" variant (the handout's m is 1)
 FIT_PROBES = {"chain": 12, "net": 32}
+NET = (10, 10)  # the handout's net (NI, NJ)
+RESIZED = (7, 12)  # the "resized" variant's net: not square, so that i * NI + j in place of i * NJ + j shows
+AGAIN = "again"  # the last probe of a measuring variant: its first fit probe's state run again
+HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
 
 
 @dataclass
@@ -48,8 +52,11 @@ class Key:
         names += ["c"] if self.task >= 6 else []
         return names
 
-    def stencil(self):
-        return net_stencil(10, 10) if self.net else chain_stencil(6)
+    def stencil(self, shape=None):
+        """The knots' possible partners: the handout's 10×10 net or 6-point chain, or a net of `shape`."""
+        if self.net:
+            return net_stencil(*(shape or NET))
+        return chain_stencil(6)
 
     def fitted(self):
         """The knots whose forces are measured: only p1 in task 3, every knot otherwise."""
@@ -109,16 +116,48 @@ def _fit_probes(key, rest, rng):
     for r in range(count):
         x = rest_state(st, rest, rng, stretch=0.3)
         probes.append(Probe(f"fit{r}", x, rng.normal(0, speed, x.shape), none, 1))
+    # fit0's state once more, after every other: a file without memory gives the same frame again
+    probes.append(Probe(AGAIN, probes[1].x0, probes[1].v0, none, 1))
     return probes
 
 
 def variants_for(task, rng):
     key = key_for(task)
-    written = _written_probes(key, rng)
+    written = _written_probes(key, rng) + held_probes(key, key.stencil(), rng)
     small = Variant("small-dt", {"dt": DT0}, _fit_probes(key, key.rest, rng))
     changed = key.changed()
     moved = Variant("changed", changed, _fit_probes(key, changed.get("h", changed.get("l0")), rng))
-    return [Variant("written", {}, written), small, moved]
+    out = [Variant("written", {}, written), small, moved]
+    if key.net:
+        sized = {"NI": RESIZED[0], "NJ": RESIZED[1]}
+        out.append(Variant("resized", sized, held_probes(key, key.stencil(RESIZED), rng)))
+    return out
+
+
+def held_probes(key, st, rng, count=2):
+    """Random states in which some knots are fixed (1) and some held by the mouse (2), the ends or corners among
+    them, each run HELD_FRAMES frames: every pin value the app writes, on knots the preset never pins."""
+    n = st.n
+    probes = []
+    for r in range(count):
+        x = rest_state(st, key.rest, rng, stretch=0.3)
+        fixed = np.zeros(n, int)
+        if key.task == 3:  # p0 fixed or held; p1 free or held (the other four points take no part)
+            fixed[0] = rng.integers(1, 3)
+            fixed[1] = 2 * (r % 2)
+        else:
+            ends = [0, n - 1] if not key.net else [0, st.shape[1] - 1, n - st.shape[1], n - 1]
+            some = rng.choice(n, size=max(2, n // 5), replace=False)
+            for i in [*ends[r % 2 :: 2], *some]:
+                fixed[i] = rng.integers(1, 3)
+            fixed[rng.choice(np.flatnonzero(fixed))] = 2  # at least one knot held
+        speed = 3.0 if key.net else 100.0
+        v = rng.normal(0, speed, x.shape)
+        if key.task == 3:
+            v[np.arange(n) != 1] = 0.0  # only p1 takes part: the others stay at rest
+        v[fixed != 0] = 0.0  # the app zeroes a knot's velocity when it pins or grabs it
+        probes.append(Probe(f"held{r}", x, v, fixed, HELD_FRAMES))
+    return probes
 
 
 def _written_probes(key, rng):
@@ -184,13 +223,22 @@ def degree(key, stencil):
     return key.present(stencil).sum(axis=1)
 
 
-def fmt(p):
+def fmt(p, digits=4):
     if np.ndim(p) == 0:
-        return f"{float(p):.4g}"
+        return f"{float(p):.{digits}g}"
     p = np.asarray(p, float)
     top = np.abs(p).max() if p.size else 0.0
     p = np.where(np.abs(p) < 1e-6 * top, 0.0, p)  # measurement noise on a zero component reads as 0
-    return "(" + ", ".join(f"{float(c):.4g}" for c in p) + ")"
+    return "(" + ", ".join(f"{float(c):.{digits}g}" for c in p) + ")"
+
+
+def fmt_pair(want, got):
+    """Both values to the fewest digits (4 at least, 15 at most) at which they read differently."""
+    for digits in range(4, 16):
+        a, b = fmt(want, digits), fmt(got, digits)
+        if a != b:
+            return a, b
+    return a, b
 
 
 def fmt_dt(dt):

@@ -4,24 +4,17 @@ as written. Each item judges its own term, so one mistake fails the items it bel
 
 import numpy as np
 
-from sim.methods import REGISTRY
-from sim.reference import SpringModel
-
-from . import terms
-from .handout import DT0, H, fmt, fmt_dt, key_for, springs_of
+from . import behaviour, residual, terms
+from .behaviour import ACCEPTED
+from .handout import AGAIN, DT0, H, fmt, fmt_dt, fmt_pair, key_for
 from .measure import drift_tau, fit
+from .messages import say
 from .update import identify_method, update_numbers
-
-TRAJECTORY = 1e-6  # a whole trajectory agrees with the answer key (relative)
-ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it
-    "default": {m.name for m in REGISTRY if m.explicit},
-    7: {m.name for m in REGISTRY if m.explicit and m.task7},
-}
 
 
 def _fit_data(ctx, variant, key):
     """[(x, v, a)] from a measuring variant's fit probes, its τ, and the knots that never moved; or None."""
-    probes = ctx.variant_probes(variant)
+    probes = [p for p in ctx.variant_probes(variant) if p.name != AGAIN]
     trajs = [ctx.traj(p.name, variant) for p in probes]
     if any(t is None for t in trajs) or not all(np.isfinite(t[0]).all() and np.isfinite(t[1]).all() for t in trajs):
         return None
@@ -55,6 +48,7 @@ def measure(ctx):
     f1 = fit(st, d1[0], d1[2]) if d1 is not None else None
     dt_w = ctx.constant("dt", H)
     m = {"key": key, "fit0": f0, "fit1": f1, "tau0": tau0, "stuck": stuck, "dt_literal": dt_literal}
+    m["states0"] = states
     m["dt_w"] = dt_w if isinstance(dt_w, float) and dt_w > 0 else H
     m["update"] = update_numbers(ctx, m)
     m_w = ctx.constant("m", key.m)
@@ -79,7 +73,6 @@ def check_physics(ctx):
     if ctx.task == 3:
         _others_stay(ctx)
     m = measure(ctx)
-    method = None
     if m is None:
         errors = [e for (var, _), e in ctx.run.errors.items() if var != "written"]
         unloaded = ctx.run.module.get("variants", {}).get("small-dt", {}).get("error")
@@ -89,13 +82,15 @@ def check_physics(ctx):
             ctx.add("item.measure", "error", "measure.failed", error=errors[0])
         else:
             ctx.add("item.measure", "fail", "measure.nan")
+    elif (why := residual.unexplained(ctx, m)) is not None:  # no term item may guess at a cause then
+        ctx.add("item.forces", "fail", why[0], why[1])
     else:
         _forces(ctx, m)
-        method = _update(ctx, m)
+        _update(ctx, m)
     _fixed(ctx, m)
     if ctx.task >= 4:
         _meet(ctx)
-    _trajectory(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"), method, m)  # last: any mistake fails it
+    _behaviour(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"))  # last: it fails only where no item did
 
 
 def _others_stay(ctx):
@@ -164,14 +159,15 @@ def _mass_and_constants(ctx, m):
 def _update(ctx, m):
     """The update item (and the forces-first item); returns the accepted method or None."""
     method, problem = identify_method(ctx, m)
+    order = method.partition(":")[0] if method is not None and ":" in method else None
     if ctx.task >= 4:
-        looped = method is not None and method.startswith("loop:")
-        ctx.add("item.forces_first", "fail" if looped else "pass", "loop.moved" if looped else "loop.ok")
+        cause = {None: "loop.ok", "loop": "loop.moved", "vloop": "loop.velocity", "first": "loop.first"}[order]
+        ctx.add("item.forces_first", "fail" if order else "pass", cause)
     name = "item.update.heun" if ctx.task == 7 else ("item.update.net" if ctx.task == 8 else "item.update")
     if problem:
         ctx.add(name, "fail", problem[0], **problem[1])
         return None
-    if method.startswith("loop:"):
+    if order:  # the forces-first item says what is wrong; the rule of the update itself is right
         ctx.add(name, "pass", "update.looped")
         return None
     accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
@@ -187,12 +183,22 @@ def _update(ctx, m):
 
 
 def _fixed(ctx, m):
-    p = ctx.probes["random"]
-    x, v = ctx.traj("random")
-    pinned = p.fixed.astype(bool)
-    moved = np.abs(x[:, pinned] - p.x0[pinned]).max()
-    speed = np.abs(v[:, pinned]).max()
-    if moved > 0:
+    moved = speed = held = 0.0
+    for name in ("random", "held0", "held1"):
+        p, traj = ctx.probes.get(name), ctx.traj(name)
+        if p is None or traj is None:
+            continue
+        x, v = traj
+        pinned = p.fixed.astype(bool)
+        if not pinned.any():
+            continue
+        step = np.abs(x[:, pinned] - p.x0[pinned]).max(axis=(0, 2))
+        moved = max(moved, step.max())
+        held = max(held, step[p.fixed[pinned] == 2].max(initial=0.0))
+        speed = max(speed, np.abs(v[:, pinned]).max())
+    if held > 0 and held >= moved:
+        ctx.add("item.fixed", "fail", "fixed.held_moved", d=fmt(held))
+    elif moved > 0:
         ctx.add("item.fixed", "fail", "fixed.moved", d=fmt(moved))
     elif speed > 0:
         ctx.add("item.fixed", "fail", "fixed.velocity", s=fmt(speed))
@@ -202,40 +208,50 @@ def _fixed(ctx, m):
         ctx.add("item.fixed", "pass", "fixed.ok")
 
 
-def _trajectory(ctx, probe, method, m):
-    p = ctx.probes[probe]
-    name = f"item.trajectory.{probe}"
-    if ctx.probe_missing(probe, name, frames=p.frames):
-        return
-    x, _ = ctx.traj(probe)
+def _behaviour(ctx, probe):
+    """The verdict by behaviour (exercises/behaviour.py): a pass names the method; a difference fails here only
+    when no item has failed, since an item that names the cause has said it already."""
+    failed = any(c.status != "pass" for c in ctx.out)
     key = key_for(ctx.task)
-    method = method or ("heun-seed" if ctx.task == 7 else "semi-implicit-euler")
-    axial = m is not None and key.net and terms.judge_damper(m["fit0"], key, 1.0)[1] == "damper.axial_ok"
-    model = SpringModel(springs_of(key, key.stencil()), key.k, key.c, key.m, key.g, "axial" if axial else "relative")
-    pinned = p.fixed.astype(bool)
-    xr, vr = p.x0, p.v0
-    scale = max(np.abs(p.x0).max(), 1.0)
-    for f in range(1, p.frames + 1):
-        xr, vr = model.step(method, xr, vr, H, pinned)
-        err = np.abs(xr - x[f]).max() / scale
-        if not np.isfinite(err) or err > TRAJECTORY:
-            i = int(np.nanargmax(np.abs(xr - x[f]).max(axis=1))) if np.isfinite(x[f]).all() else 0
-            ctx.add(name, "fail", "trajectory.off", frames=p.frames, f=f, a=key.stencil().knot_name(i),
-                    want=fmt(xr[i]), got=fmt(x[f][i]))  # fmt: skip
+    ran = behaviour.situations(ctx, key)
+    for variant, p, _, _ in ran:
+        err = ctx.error(p.name, variant.name)
+        if err and not failed:
+            where = say(*behaviour.where_of(variant, p, key), ctx.lang)
+            ctx.add("item.behaviour", "error", "behaviour.raised", where=where, error=err)
             return
-    extra = {}
-    if probe == "handout":
-        ys = x[:, 1, 1]
-        extra = {"lo": f"{ys.min():.3f}", "hi": f"{ys.max():.3f}"}
-    ctx.add(
-        name,
-        "pass",
-        "trajectory.ok.handout" if extra else "trajectory.ok",
-        frames=p.frames,
-        method=method,
-        tol=f"{TRAJECTORY:g}",
-        **extra,
-    )
+    method, miss = behaviour.judge(ctx)
+    if method is not None:
+        extra = {}
+        if probe == "handout" and ctx.traj(probe) is not None:
+            ys = ctx.traj(probe)[0][:, 1, 1]
+            extra = {"lo": f"{ys.min():.3f}", "hi": f"{ys.max():.3f}"}
+        resized = any(v.name == "resized" for v, *_ in ran)
+        more = say("behaviour.resized", ctx.lang, ni=behaviour.RESIZED[0], nj=behaviour.RESIZED[1]) if resized else ""
+        ctx.add(
+            "item.behaviour",
+            "pass",
+            "behaviour.ok.handout" if extra else "behaviour.ok",
+            method=method,
+            tol=f"{behaviour.TOL:g}",
+            count=len(ran),
+            frames=ctx.probes[probe].frames,
+            resized=more,
+            **extra,
+        )
+    elif miss is not None and not failed:
+        want, got = fmt_pair(miss.want, miss.got)
+        ctx.add(
+            "item.behaviour",
+            "fail",
+            "behaviour.off",
+            where=say(miss.situation, ctx.lang, **miss.params),
+            f=miss.frame,
+            a=miss.knot,
+            quantity=say(f"behaviour.{miss.quantity}", ctx.lang),
+            want=want,
+            got=got,
+        )
 
 
 def _meet(ctx):

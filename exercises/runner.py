@@ -19,7 +19,7 @@ import traceback
 import types
 
 BLOCKED = ("sim", "app", "exercises")
-CONSTANTS = ("dt", "l0", "k", "m", "g", "c", "h")  # reported as written, when the file defines them
+CONSTANTS = ("dt", "l0", "k", "m", "g", "c", "h", "NI", "NJ")  # reported as written, when the file defines them
 
 
 class _Block(importlib.abc.MetaPathFinder):
@@ -56,6 +56,14 @@ def rewrite(source, overrides):
             node.value = ast.copy_location(ast.parse(repr(overrides[target.id]), mode="eval").body, node.value)
             ast.fix_missing_locations(node)
             done.add(target.id)
+        elif isinstance(target, ast.Tuple) and isinstance(node.value, ast.Tuple):  # NI, NJ = 10, 10
+            pairs = list(zip(target.elts, node.value.elts, strict=False))
+            for q, (name, _) in enumerate(pairs):
+                if isinstance(name, ast.Name) and name.id in overrides and len(target.elts) == len(node.value.elts):
+                    value = ast.parse(repr(overrides[name.id]), mode="eval").body
+                    node.value.elts[q] = ast.copy_location(value, node.value.elts[q])
+                    done.add(name.id)
+            ast.fix_missing_locations(node)
     return tree, sorted(done)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 from sim.methods import REGISTRY
 from sim.settings import STAR
 
-from .handout import H, fmt, fmt_dt, variants_for
+from .handout import H, fmt, fmt_dt, fmt_pair, variants_for
 from .messages import say
 from .physics import check_physics
 from .sandbox import Probe, Variant
@@ -92,13 +92,15 @@ def _rng():
 
 def variants(task):
     """The variants the submission runs as, each with its probes (task 1 runs nothing)."""
-    if task == 1:
-        return [Variant("written", {}, [])]
+    star = np.array(STAR, float)
+    zeros, none = np.zeros_like(star), np.zeros(6, int)
+    if task == 1:  # the app calls update() every frame in task 1 too: it must run and move nothing
+        return [Variant("written", {}, [Probe("still", star, zeros, none, 2)])]
     if task == 2:
-        star = np.array(STAR, float)
-        zeros, none = np.zeros_like(star), np.zeros(6, int)
+        rng = _rng()
+        dragged = star + rng.uniform(-30, 30, star.shape)  # points where the mouse left them, not the star
         return [
-            Variant("written", {}, [Probe("star", star, zeros, none, 60)]),
+            Variant("written", {}, [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2)]),
             Variant("turned", {"dt": TURN_DT}, [Probe("star", star, zeros, none, 1)]),
         ]
     return variants_for(task, _rng())
@@ -143,6 +145,22 @@ def check_task1(ctx):
         ctx.add("item.star.place", "pass", "star.place_ok")
     else:
         ctx.add("item.star.place", "fail", "star.place", r=fmt(radii.mean()), c=fmt(centre), top=fmt(top))
+    _still(ctx)
+
+
+def _still(ctx):
+    """Task 1's update(): the app calls it every frame, so it must run, and it moves nothing yet."""
+    name = "item.star.update"
+    if not ctx.run.module.get("has_update"):
+        ctx.add(name, "fail", "still.no_update")
+    elif ctx.error("still"):
+        ctx.add(name, "fail", "still.raised", error=ctx.error("still"))
+    elif ctx.traj("still") is None:
+        ctx.add(name, "error", "probe.unusable")
+    else:
+        x, v = ctx.traj("still")
+        moved = max(np.abs(x - x[0]).max(), np.abs(v - v[0]).max())
+        ctx.add(name, "pass" if moved == 0 else "fail", "still.ok" if moved == 0 else "still.moved", d=fmt(moved))
 
 
 # ---- task 2 -----------------------------------------------------------------------------------------------------
@@ -191,6 +209,7 @@ def check_task2(ctx):
         ctx.add("item.turn.dt", "fail", "turn.dt_value", dt=fmt_dt(dt), want=fmt_dt(H))
     else:
         _turn_follows_dt(ctx, x)
+    _from_state(ctx, theta)
     r0, r60 = np.linalg.norm(x[0], axis=1), np.linalg.norm(x[-1], axis=1)
     if np.abs(r60 - r0).max() < 1e-6 * 80:
         ctx.add("item.turn.size", "pass", "size.ok")
@@ -202,6 +221,31 @@ def check_task2(ctx):
     else:
         turned = math.degrees(math.atan2(x[-1][0][0], x[-1][0][1]) - math.atan2(x[0][0][0], x[0][0][1]))
         ctx.add("item.turn.period", "fail", "period.off", off=f"{off:.4g}", deg=f"{turned % 360:.3g}")
+
+
+def _from_state(ctx, theta):
+    """Points the mouse moved turn from where they are: each frame applies the file's own map of one frame (as
+    measured on the star, right or wrong: the matrix item judges it) to the state it is given."""
+    name = "item.turn.state"
+    if ctx.probe_missing("dragged", name):
+        return
+    x, _ = ctx.traj("dragged")
+    star = ctx.traj("star")[0]
+    matrix = _frame_matrix(star[0], star[1])
+    want = [x[0]]
+    for _ in range(len(x) - 1):
+        want.append(want[-1] @ matrix.T)
+    off = np.abs(np.array(want) - x).max(axis=2)
+    f, i = np.unravel_index(int(np.argmax(off)), off.shape)
+    if off[f, i] <= 1e-9 * 80:
+        ctx.add(name, "pass", "turn.state_ok")
+        return
+    start = np.array(STAR, float)
+    # back on the handout's star (turned) while it should have turned the dragged points: a stored copy
+    stored = min(np.abs(x[f] - _rotation(start, k * theta)).max() for k in range(0, 61))
+    want_i, got_i = fmt_pair(want[f][i], x[f][i])
+    cause = "turn.snaps_back" if stored < 1e-6 * 80 else "turn.state_off"
+    ctx.add(name, "fail", cause, f=int(f), a=f"p{i}", want=want_i, got=got_i)
 
 
 def _turn_follows_dt(ctx, x):

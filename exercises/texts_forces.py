@@ -169,4 +169,27 @@ FORCES = {
         "the damper does not match f − c·(v1 − v0) with c = {c}",
         "ダンパーが f − c·(v1 − v0)（c = {c}）と一致しません",
     ),
+    "forces.memory": (
+        "the forces depend on the previous frame: the same state gave another frame when it came again. Is acc "
+        "reset (acc[i] = ..., not acc[i] += ...) every frame?",
+        "力が前のフレームに左右されています：同じ状態からもう一度動かすと、違う結果になりました。acc を毎フレーム"
+        "作り直していますか（acc[i] += ... ではなく acc[i] = ...）？",
+    ),
+    "forces.whole": (
+        "the forces come out in whole numbers ({a}: {value}): is acc, or a sum, an integer (ti.i32, 0 in place of "
+        "0.0)?",
+        "力が整数になっています（{a}：{value}）：acc や和を整数（ti.i32、0.0 でなく 0）にしていませんか？",
+    ),
+    "forces.partner": (
+        "{a} feels a force from {b}, which task {task} has no spring to: check which neighbours the loop visits "
+        "and their indices",
+        "{a} が {b} から力を受けていますが、課題{task}ではその間にばねはありません：ループがどの隣を訪ねるか、その"
+        "番号を確かめてください",
+    ),
+    "forces.unexplained": (
+        "{a}'s forces are not a sum of the task's spring, damper and gravity terms ({res} of them left unexplained "
+        "by the best such sum), so no single term can be named",
+        "{a} の力が、この課題のばね・ダンパー・重力の項の和になっていません（最もよく合う和でも {res} が残ります）。"
+        "そのため、どの項が違うとは言えません",
+    ),
 }

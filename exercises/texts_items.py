@@ -9,7 +9,15 @@ ITEMS = {
         "radius 80, centred on the origin, top at (0, 80) (the handout's picture)",
         "半径80、原点中心、頂点 (0, 80)（資料の図のとおり）",
     ),
+    "item.star.update": (
+        "update() runs every frame and moves nothing yet",
+        "update() が毎フレーム動き、まだ何も動かさない",
+    ),
     "item.turn.moves": ("the star moves", "星形が動く"),
+    "item.turn.state": (
+        "points moved with the mouse turn from where they are",
+        "マウスで動かした点は、その位置から回る",
+    ),
     "item.turn.matrix": (
         "one frame is the handout's matrix x' = cos(2π·dt)x + sin(2π·dt)y, y' = −sin(2π·dt)x + cos(2π·dt)y",
         "1フレームが資料の回転行列 x' = cos(2π·dt)x + sin(2π·dt)y, y' = −sin(2π·dt)x + cos(2π·dt)y",
@@ -75,6 +83,14 @@ ITEMS = {
         "{frames} frames from the net match the answer key",
         "網の初期状態から{frames}フレームが模範解答と一致",
     ),
+    "item.forces": (
+        "the forces are sums of the task's springs, dampers and gravity",
+        "力がこの課題のばね・ダンパー・重力の和になっている",
+    ),
+    "item.behaviour": (
+        "what update() does matches the answer key in every situation tried",
+        "どの状況でも update() の結果が模範解答と一致",
+    ),
     "item.meet": ("no NaN when two points meet (l = 0)", "2点が重なっても（l = 0）NaN にならない"),
     "item.reading": ("reading the results", "結果の読み取り"),
     "item.whole_run": ("the whole run", "実行全体"),
@@ -135,7 +151,32 @@ ITEMS = {
         "centred at {c}, top {top}",
         "資料の星形は半径80、原点中心、頂点 (0, 80) です。あなたのは半径 {r}、中心 {c}、頂点 {top}",
     ),
+    "still.ok": ("two frames of update(): every point stays", "update() を2フレーム：どの点も動かない"),
+    "still.no_update": (
+        "the file has no update(position, velocity, fixed): the app calls it every frame, even in task 1",
+        "update(position, velocity, fixed) がありません：課題1でも、アプリは毎フレームこれを呼びます",
+    ),
+    "still.raised": (
+        "update() raised {error}: the app calls it every frame, even in task 1, and would stop",
+        "update() でエラー {error}：課題1でもアプリは毎フレーム呼ぶので、そこで止まります",
+    ),
+    "still.moved": (
+        "update() moved the points by {d}: task 1 only draws, nothing moves yet",
+        "update() が点を {d} 動かしました：課題1は描くだけで、まだ何も動きません",
+    ),
     "turn.moves_ok": ("it turns", "回っている"),
+    "turn.state_ok": ("each frame turns the points as they are now", "毎フレーム、今の位置の点を回している"),
+    "turn.snaps_back": (
+        "frame {f}: {a} should be at {want}, found {got}, a point of the handout's star: the file turns a copy of "
+        "the star it started with, so a point the mouse moved snaps back. Turn position[i] as it is now",
+        "フレーム{f}：{a} は {want} のはずが {got}（資料の星形の点）でした。最初の星形のコピーを回しているので、"
+        "マウスで動かした点が元に戻ります。今の position[i] を回してください",
+    ),
+    "turn.state_off": (
+        "frame {f}: points moved with the mouse should turn from where they are: {a} should be at {want}, found "
+        "{got}",
+        "フレーム{f}：マウスで動かした点は、その位置から回るはずです。{a} は {want} のはずが {got} でした",
+    ),
     "turn.ok": ("the precomputed matrix, applied to the previous state", "あらかじめ求めた行列を前の状態に掛けている"),
     "turn.in_place": (
         "in place: y' was computed from the already-updated x' (so the star shrinks); keep the old x",

@@ -53,6 +53,18 @@ UPDATE = {
         "力のループの中で点を動かしているので、後の点が移動済みの点からの力を受けます：先にすべての力を計算し、"
         "それからすべての点を動かしてください（ループを2つに）",
     ),
+    "loop.velocity": (
+        "velocities are changed inside the force loop, so later points' dampers feel already-changed velocities: "
+        "compute every force from the state at the start of the frame, then change velocities and move points",
+        "力のループの中で速度を変えているので、後の点のダンパーが変わった後の速度を受けます：すべての力をフレーム"
+        "の始めの状態から計算し、それから速度を変え、点を動かしてください",
+    ),
+    "loop.first": (
+        "points are moved before the forces are computed, so the forces come from the moved state: compute every "
+        "force from the state at the start of the frame first, then move the points",
+        "力を計算する前に点を動かしているので、力が移動後の状態から求められています：先にフレームの始めの状態から"
+        "すべての力を計算し、それから点を動かしてください",
+    ),
     "update.half_missing": (
         "p moves by (v(t) + v(t+dt))·dt: the ½ is missing",
         "p が (v(t) + v(t+dt))·dt 動いています：½ が抜けています",
@@ -133,6 +145,12 @@ UPDATE = {
         "固定点の速度が積分され続けています（{s} に達しました）：速度の更新でも固定点を飛ばしてください。"
         "速度は0のままです",
     ),
+    "fixed.held_moved": (
+        "a knot held by the mouse (fixed = 2) moved by {d}: a knot is free only when fixed[i] == 0 (the mouse writes "
+        "2, so 1 − fixed[i] moves it backwards)",
+        "マウスでつかんだ質点（fixed = 2）が {d} 動きました：自由なのは fixed[i] == 0 のときだけです（マウスは 2 を"
+        "書くので、1 − fixed[i] では逆向きに動きます）",
+    ),
     "fixed.stuck": (
         "{a} is free (fixed = 0) but never moves: decide with fixed[i], not with a fixed index",
         "{a} は固定されていない（fixed = 0）のに動きません：番号ではなく fixed[i] で判断してください",
@@ -150,6 +168,41 @@ UPDATE = {
         "constants: [9.789, 50.211])",
         "{method}：全フレームで模範解答との差が {tol} 以内。p1 の y は [{lo}, {hi}] の範囲（資料の定数なら "
         "[9.789, 50.211]）",
+    ),
+    # ---- behaviour: every situation against the answer key -------------------------------------------------
+    "behaviour.ok": (
+        "{method}, within {tol} of the answer key in all {count} situations: random states, knots fixed and held "
+        "by the mouse (fixed = 2), {frames} frames from the start, every constant changed{resized}",
+        "{method}：{count}通りの状況すべてで模範解答との差が {tol} 以内（ランダムな状態、固定した質点とマウスで"
+        "つかんだ質点（fixed = 2）、初期状態から{frames}フレーム、すべての定数を変えた場合{resized}）",
+    ),
+    "behaviour.ok.handout": (
+        "{method}, within {tol} of the answer key in all {count} situations; p1's y stays within [{lo}, {hi}] (the "
+        "handout's constants: [9.789, 50.211])",
+        "{method}：{count}通りの状況すべてで模範解答との差が {tol} 以内。p1 の y は [{lo}, {hi}] の範囲（資料の"
+        "定数なら [9.789, 50.211]）",
+    ),
+    "behaviour.resized": (", and a {ni}×{nj} net", "、{ni}×{nj} の網"),
+    "behaviour.off": (
+        "{where}: after frame {f}, {a}'s {quantity} should be {want}, found {got}",
+        "{where}：{f}フレーム目のあと、{a} の{quantity}は {want} のはずが {got} でした",
+    ),
+    "behaviour.raised": ("{where}: update() raised {error}", "{where}：update() でエラー {error}"),
+    "behaviour.position": ("position", "位置"),
+    "behaviour.velocity": ("velocity", "速度"),
+    "behaviour.where.random": ("from a random state", "ランダムな状態から"),
+    "behaviour.where.held": (
+        "from a random state with knots fixed (fixed = 1) and held by the mouse (fixed = 2), {frames} frames",
+        "固定した質点（fixed = 1）とマウスでつかんだ質点（fixed = 2）のあるランダムな状態から{frames}フレーム",
+    ),
+    "behaviour.where.start": ("{frames} frames from the start", "初期状態から{frames}フレーム"),
+    "behaviour.where.changed": (
+        "with the constants changed ({values}; dt = {dt})",
+        "定数を変えたとき（{values}、dt = {dt}）",
+    ),
+    "behaviour.where.resized": (
+        "on a {ni}×{nj} net (NI = {ni}, NJ = {nj})",
+        "{ni}×{nj} の網で（NI = {ni}、NJ = {nj}）",
     ),
     "meet.ok": ("two knots on top of each other stay finite", "2つの質点が重なっても有限のまま"),
     "meet.nan": (

@@ -17,6 +17,11 @@ ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv
 MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)
 # the multi-stage methods, tried with the student's forces
 MULTI = tuple(m.name for m in registry.REGISTRY if m.explicit and m.kind != registry.ONE_STAGE)
+# the wrong orders of the loops, each with its one-stage methods: "loop:" each point moved right after its own
+# force, "vloop:" each point's velocity changed right after its force (positions after every force), "first:"
+# every point moved before any force is computed
+ORDERS = ("loop", "vloop", "first")
+LOOPS = tuple(f"{o}:{m}" for o in ORDERS for m in ("semi-implicit-euler", "explicit-euler", "heun-seed"))
 
 
 def _written_pair(ctx):
@@ -68,7 +73,7 @@ def identify_method(ctx, m):
         return None, ("update.gamma", {"ratio": fmt(ratio)})
     f0 = m["fit0"]
     best, err = None, math.inf
-    for method in [*MULTI, "loop:semi-implicit-euler", "loop:explicit-euler", "loop:heun-seed"]:
+    for method in [*MULTI, *LOOPS]:
         e = 0.0
         for x0, v0, x1, v1, pinned in _written_pair(ctx):
             xs, vs = _candidate(method, f0, x0, v0, dt, pinned)
@@ -89,9 +94,35 @@ def identify_method(ctx, m):
 
 def _candidate(method, f, x0, v0, dt, pinned):
     accel = lambda xx, vv: np.where(pinned[:, None], 0.0, f.accel(xx, vv))  # noqa: E731
-    if method.startswith("loop:"):
-        return moved_in_loop(method[5:], accel, x0, v0, dt, pinned)
+    order, _, name = method.rpartition(":")
+    if order:
+        return {"loop": moved_in_loop, "vloop": velocity_in_loop, "first": moved_first}[order](
+            name, accel, x0, v0, dt, pinned
+        )
     return step(method, x0, v0, accel, dt, pinned)
+
+
+def _x_step(method, v, vn):
+    return {"semi-implicit-euler": vn, "explicit-euler": v, "heun-seed": 0.5 * (v + vn)}[method]
+
+
+def velocity_in_loop(method, accel, x, v, h, pinned):
+    """Each point's velocity changed right after its own force (later points' dampers see it), then every point
+    moved in a second loop."""
+    v0, v = v.copy(), v.copy()
+    for i in range(len(x)):
+        if not pinned[i]:
+            v[i] = v[i] + h * accel(x, v)[i]
+    free = ~pinned[:, None]
+    return np.where(free, x + h * _x_step(method, v0, v), x), v
+
+
+def moved_first(method, accel, x, v, h, pinned):
+    """Every point moved by its velocity before any force is computed; the forces then from the moved state."""
+    free = ~pinned[:, None]
+    x1 = np.where(free, x + h * v, x)
+    vn = np.where(free, v + h * accel(x1, v), v)
+    return (x1 if method == "explicit-euler" else np.where(free, x + h * _x_step(method, v, vn), x)), vn
 
 
 def moved_in_loop(method, accel, x, v, h, pinned):
@@ -102,7 +133,7 @@ def moved_in_loop(method, accel, x, v, h, pinned):
             continue
         a = accel(x, v)[i]
         vn = v[i] + h * a
-        x[i] = x[i] + h * {"semi-implicit-euler": vn, "explicit-euler": v[i], "heun-seed": 0.5 * (v[i] + vn)}[method]
+        x[i] = x[i] + h * _x_step(method, v[i], vn)
         v[i] = vn
     return x, v
 

@@ -1,0 +1,178 @@
+"""The verdict by behaviour: what the submission's update() did in each situation the checker put it in, beside
+what the answer key does there (sim/reference.py's SpringModel with the handout's springs).
+
+The situations are the app's: random states, knots fixed (1) and held by the mouse (2) anywhere, one frame and
+several, every constant changed (k, c, m, l0 or h, g, dt), a net of another, non-square size. A submission
+behaves when one accepted method (and, on the net, one accepted damper) reproduces every situation.
+
+Tolerance: each situation is compared by how far the state moved, |x_f − x_key,f| / max_f |x_key,f − x0| (and
+the same for v). Rounding in f64 leaves about 1e-15 of that; a float32 accumulator (an accepted alternative,
+ε = 6e-8 a frame) about 1e-7 over the few frames of a situation; the smallest mistake the probes meet moves a
+term by 1e-3 or more. TOL = 1e-6 lies between them.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sim.methods import REGISTRY
+from sim.reference import SpringModel
+
+from .handout import DT0, RESIZED, H, key_for, springs_of
+
+TOL = 1e-6
+ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it
+    "default": tuple(m.name for m in REGISTRY if m.explicit),
+    7: tuple(m.name for m in REGISTRY if m.explicit and m.task7),
+}
+# the situations judged, per variant: which of its probes, and how a message names them
+SITUATIONS = {
+    "written": ("random", "random2", "held0", "held1", "handout", "star", "net"),
+    "changed": None,  # every fit probe
+    "resized": None,
+}
+
+
+@dataclass
+class Mismatch:
+    """Where the submission first leaves the answer key: the situation, the frame, the knot, what differs."""
+
+    situation: str  # a message key: behaviour.where.<...>
+    params: dict
+    frame: int
+    knot: str
+    quantity: str  # "position" | "velocity"
+    want: np.ndarray
+    got: np.ndarray
+    error: float  # relative, as TOL measures it
+
+
+def situations(ctx, key):
+    """[(variant, probe, key constants, stencil)] of every probe that this submission ran and the judge reads."""
+    out = []
+    for variant in ctx.variants:
+        names = SITUATIONS.get(variant.name, ())
+        if variant.name not in SITUATIONS:
+            continue
+        applied = set(ctx.run.module.get("variants", {}).get(variant.name, {}).get("applied", []))
+        if variant.name == "resized" and not {"NI", "NJ"} <= applied:
+            continue  # a file without NI and NJ cannot be resized: nothing to judge there
+        if variant.name == "changed" and not set(variant.overrides) <= applied:
+            continue  # a missing constant: the constants item says which
+        k = key.as_changed() if variant.name == "changed" else key
+        st = key.stencil(RESIZED if variant.name == "resized" else None)
+        for p in variant.probes:
+            if names is None or p.name in names:
+                out.append((variant, p, k, st))
+    return out
+
+
+def _model(k, st, damper):
+    return SpringModel(springs_of(k, st, k.rest), k.k, k.c, k.m, k.g, damper)
+
+
+def _describe(variant, k):
+    if variant.name == "changed":
+        return "behaviour.where.changed", {
+            "values": ", ".join(
+                f"{n} = {_short(getattr(k, 'rest' if n in ('l0', 'h') else n))}"
+                for n in k_names(k)
+                if n != "dt"
+            ),
+            "dt": f"{DT0:g}",
+        }
+    if variant.name == "resized":
+        return "behaviour.where.resized", {"ni": RESIZED[0], "nj": RESIZED[1]}
+    return "", {}
+
+
+def k_names(k):
+    names = ["k", "m"] + (["h"] if k.net else ["l0"])
+    names += ["g"] if k.task >= 5 else []
+    names += ["c"] if k.task >= 6 else []
+    return names
+
+
+def _short(value):
+    if isinstance(value, tuple):
+        return "(" + ", ".join(f"{float(c):.6g}" for c in value) + ")"
+    return f"{float(value):.6g}"
+
+
+def _probe_where(p):
+    if p.name.startswith("held"):
+        return "behaviour.where.held", {"frames": p.frames}
+    if p.name.startswith("random"):
+        return "behaviour.where.random", {}
+    return "behaviour.where.start", {"frames": p.frames}
+
+
+def _compare(model, method, p, x, v, dt, moving=None):
+    """(relative error, frame, knot index, quantity, want, got) of the submission's frames against the key's.
+    Pinned knots, and those not in `moving` (task 3 moves p1 only), keep their state as it was."""
+    pinned = p.fixed.astype(bool)
+    if moving is not None:
+        pinned = pinned | ~np.isin(np.arange(len(pinned)), moving)
+    xr, vr = p.x0, p.v0
+    keys_x, keys_v = [], []
+    for _ in range(len(x) - 1):
+        xr, vr = model.step(method, xr, vr, dt, pinned)
+        keys_x.append(xr)
+        keys_v.append(vr)
+    kx, kv = np.array(keys_x), np.array(keys_v)
+    kx[:, pinned], kv[:, pinned] = p.x0[pinned], p.v0[pinned]
+    worst = (0.0, 0, 0, "position", None, None)
+    for quantity, key_states, got, start in (("position", kx, x[1:], p.x0), ("velocity", kv, v[1:], p.v0)):
+        moved = np.abs(key_states - start).max() if key_states.size else 0.0
+        scale = moved + 1e-12 * max(np.abs(start).max(), 1.0)
+        diff = np.abs(got - key_states).max(axis=2)  # (frames, knots)
+        if not np.isfinite(got).all():
+            bad = ~np.isfinite(got).all(axis=2)
+            f, i = np.argwhere(bad)[0]
+            return (math.inf, int(f) + 1, int(i), quantity, key_states[f, i], got[f, i])
+        f, i = np.unravel_index(int(np.argmax(diff)), diff.shape)
+        err = diff[f, i] / scale
+        if err > worst[0]:
+            worst = (float(err), int(f) + 1, int(i), quantity, key_states[f, i], got[f, i])
+    return worst
+
+
+def judge(ctx, dampers=None):
+    """(the accepted method that reproduces every situation, None) or (None, the Mismatch of the method that
+    comes closest); (None, None) when the submission ran no situation (the probe items say why)."""
+    key = key_for(ctx.task)
+    cases = []
+    for variant, p, k, st in situations(ctx, key):
+        traj = ctx.traj(p.name, variant.name)
+        if traj is None or ctx.error(p.name, variant.name):
+            continue
+        cases.append((variant, p, k, st, traj))
+    if not cases:
+        return None, None
+    dampers = dampers or (("relative", "axial") if key.net else ("relative",))
+    best = None
+    for method in ACCEPTED.get(ctx.task, ACCEPTED["default"]):
+        for damper in dampers:
+            worst = None
+            for variant, p, k, st, (x, v) in cases:
+                model = _model(k, st, damper)
+                err = _compare(model, method, p, x, v, DT0 if variant.name == "changed" else H, key.fitted())
+                if worst is None or err[0] > worst[0][0]:
+                    worst = (err, variant, p, k, st)
+                if err[0] > TOL and best is not None and err[0] >= best[0][0][0]:
+                    break  # already worse than the best candidate so far
+            if best is None or worst[0][0] < best[0][0][0]:
+                best = (worst, method)
+            if worst[0][0] <= TOL:
+                return method, None
+    (err, f, i, quantity, want, got), variant, p, k, st = best[0]
+    situation, params = where_of(variant, p, key)
+    return None, Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got), err)
+
+
+def where_of(variant, p, key):
+    """(message key, params) naming the situation of probe p of `variant` (key: the task's answer key)."""
+    situation, params = _describe(variant, key.as_changed() if variant.name == "changed" else key)
+    where, more = _probe_where(p)
+    return situation or where, {**more, **params}

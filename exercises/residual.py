@@ -1,0 +1,78 @@
+"""Reading what the term fit leaves unexplained (measure.Fit.residual): when the forces are not sums of the task's
+terms, no term item may name a cause, since the fit spreads whatever is left over the terms it has. Instead,
+say what the residual shows:
+- the forces depend on what ran before (the first fit probe's state, run again last, gives another frame):
+  an accumulator such as acc is not reset;
+- the forces come out in whole numbers: an integer field or accumulator;
+- a knot feels a force from a knot it has no spring to: the fit with that one extra partner explains it;
+- otherwise, plainly, that the forces are not sums of the task's springs, dampers and gravity.
+
+A correct file leaves about 1e-12 unexplained (rounding), a float32 accumulator about 1e-7; the mistakes above
+leave 1e-4 or more. RESIDUAL lies between.
+"""
+
+import numpy as np
+
+from .handout import AGAIN, fmt
+from .measure import columns
+
+RESIDUAL = 1e-5
+
+
+def _extra(x, v, i, j):
+    """The spring and damper columns of one more partner j of knot i: (U=3, D) for one state."""
+    d = x[i] - x[j]
+    length = np.linalg.norm(d)
+    e = d / length if length > 0 else np.zeros_like(d)
+    return np.stack([d, e, v[i] - v[j]])
+
+
+def _residual(a_mat, b):
+    norm = np.linalg.norm(a_mat, axis=0)
+    norm[norm == 0] = 1.0
+    sol = np.linalg.lstsq(a_mat / norm, b, rcond=None)[0] / norm
+    return np.abs(a_mat @ sol - b).max() / max(np.abs(b).max(), 1e-300)
+
+
+def partner(stencil, states, i):
+    """The knot j whose spring to knot i (not one of its stencil's) explains i's forces, or None."""
+    n = stencil.n
+    near = 2 * stencil.shape[1] + 2 if len(stencil.shape) == 2 else n  # a net: index slips stay this close
+    have = set(stencil.partner[i][stencil.partner[i] >= 0])
+    base = [columns(stencil, x, v)[i] for x, v, _ in states]  # (U, D) each
+    b = np.concatenate([a[i] for _, _, a in states])
+    best, best_res = None, RESIDUAL
+    for j in range(max(0, i - near), min(n, i + near + 1)):
+        if j == i or j in have:
+            continue
+        cols = [np.concatenate([c, _extra(x, v, i, j)]) for c, (x, v, _) in zip(base, states, strict=True)]
+        a_mat = np.concatenate([c.T for c in cols])  # (P·D, U + 3)
+        use = np.abs(a_mat).sum(axis=0) > 0
+        res = _residual(a_mat[:, use], b)
+        if res < best_res:
+            best, best_res = j, res
+    return best
+
+
+def unexplained(ctx, m):
+    """None when the fit explains the forces; else (message key, params) for the one item that says why."""
+    again = ctx.traj(AGAIN, "small-dt")
+    first = ctx.traj("fit0", "small-dt")
+    if again is not None and first is not None:
+        scale = max(np.abs(first[1][1] - first[1][0]).max(), 1e-300)
+        if np.abs(again[1][1] - first[1][1]).max() > RESIDUAL * scale:
+            return "forces.memory", {}
+    f0 = m["fit0"]
+    worst = int(f0.knots[np.argmax(f0.residual[f0.knots])])
+    if f0.residual[worst] <= RESIDUAL:
+        return None
+    st, states = f0.stencil, m["states0"]
+    name = st.knot_name
+    acc = np.stack([a[f0.knots] for _, _, a in states]) * m["tau0"] / m["dt_w"] if m["dt_literal"] else None
+    a = np.stack([s[2][f0.knots] for s in states]) if acc is None else acc
+    if np.abs(a).max() > 0 and np.abs(a - np.round(a)).max() < 1e-6 * np.abs(a).max():
+        return "forces.whole", {"a": name(worst), "value": fmt(states[0][2][worst])}
+    j = partner(st, states, worst)
+    if j is not None:
+        return "forces.partner", {"a": name(worst), "b": name(j), "task": ctx.task}
+    return "forces.unexplained", {"a": name(worst), "res": f"{f0.residual[worst]:.2g}"}
