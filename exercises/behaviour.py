@@ -23,8 +23,8 @@ from .handout import DT0, RESIZED, H, key_for, springs_of
 
 TOL = 1e-6
 ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it
-    "default": tuple(m.name for m in REGISTRY if m.explicit),
-    7: tuple(m.name for m in REGISTRY if m.explicit and m.task7),
+    "default": {m.name for m in REGISTRY if m.explicit},
+    7: {m.name for m in REGISTRY if m.explicit and m.task7},
 }
 # the situations judged, per variant: which of its probes, and how a message names them
 SITUATIONS = {
@@ -152,7 +152,8 @@ def judge(ctx, dampers=None):
         return None, None
     dampers = dampers or (("relative", "axial") if key.net else ("relative",))
     best = None
-    for method in ACCEPTED.get(ctx.task, ACCEPTED["default"]):
+    accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
+    for method in [m.name for m in REGISTRY if m.name in accepted]:  # the registry's order: a stable answer
         for damper in dampers:
             worst = None
             for variant, p, k, st, (x, v) in cases:

@@ -82,7 +82,7 @@ def check_physics(ctx):
             ctx.add("item.measure", "error", "measure.failed", error=errors[0])
         else:
             ctx.add("item.measure", "fail", "measure.nan")
-    elif (why := residual.unexplained(ctx, m)) is not None:  # no term item may guess at a cause then
+    elif (why := _unexplained(ctx, m)) is not None:  # no term item may guess at a cause then
         ctx.add("item.forces", "fail", why[0], why[1])
     else:
         _forces(ctx, m)
@@ -91,6 +91,17 @@ def check_physics(ctx):
     if ctx.task >= 4:
         _meet(ctx)
     _behaviour(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"))  # last: it fails only where no item did
+
+
+def _unexplained(ctx, m):
+    """What the fit leaves unexplained, unless a wrong order of the loops explains it: points moved inside the
+    force loop shift the later points' forces a little even at the measuring dt."""
+    why = residual.unexplained(ctx, m)
+    if why is not None and why[0] == "forces.unexplained":
+        method, _ = identify_method(ctx, m)
+        if method is not None and ":" in method:
+            return None
+    return why
 
 
 def _others_stay(ctx):

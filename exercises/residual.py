@@ -34,24 +34,38 @@ def _residual(a_mat, b):
     return np.abs(a_mat @ sol - b).max() / max(np.abs(b).max(), 1e-300)
 
 
-def partner(stencil, states, i):
-    """The knot j whose spring to knot i (not one of its stencil's) explains i's forces, or None."""
+def partner(stencil, states, i, most=4):
+    """The first of up to `most` knots (not among i's in the stencil) whose springs to knot i, added one at a
+    time, each the one that explains most, explain i's forces; or None."""
     n = stencil.n
     near = 2 * stencil.shape[1] + 2 if len(stencil.shape) == 2 else n  # a net: index slips stay this close
     have = set(stencil.partner[i][stencil.partner[i] >= 0])
-    base = [columns(stencil, x, v)[i] for x, v, _ in states]  # (U, D) each
+    cols = [columns(stencil, x, v)[i] for x, v, _ in states]  # (U, D) each
     b = np.concatenate([a[i] for _, _, a in states])
-    best, best_res = None, RESIDUAL
-    for j in range(max(0, i - near), min(n, i + near + 1)):
-        if j == i or j in have:
-            continue
-        cols = [np.concatenate([c, _extra(x, v, i, j)]) for c, (x, v, _) in zip(base, states, strict=True)]
-        a_mat = np.concatenate([c.T for c in cols])  # (P·D, U + 3)
-        use = np.abs(a_mat).sum(axis=0) > 0
-        res = _residual(a_mat[:, use], b)
-        if res < best_res:
-            best, best_res = j, res
-    return best
+    found = []
+    for _ in range(most):
+        best, best_res = None, np.inf
+        for j in range(max(0, i - near), min(n, i + near + 1)):
+            if j == i or j in have or j in found:
+                continue
+            a_mat = _matrix(
+                [np.concatenate([c, _extra(x, v, i, j)]) for c, (x, v, _) in zip(cols, states, strict=True)]
+            )
+            res = _residual(a_mat, b)
+            if res < best_res:
+                best, best_res = j, res
+        if best is None:
+            return None
+        found.append(best)
+        cols = [np.concatenate([c, _extra(x, v, i, best)]) for c, (x, v, _) in zip(cols, states, strict=True)]
+        if best_res < RESIDUAL:
+            return found[0]
+    return None
+
+
+def _matrix(cols):
+    a_mat = np.concatenate([c.T for c in cols])  # (P·D, U)
+    return a_mat[:, np.abs(a_mat).sum(axis=0) > 0]
 
 
 def unexplained(ctx, m):

@@ -204,7 +204,8 @@ def check_task2(ctx):
     elif np.allclose(matrix @ matrix.T, np.eye(2), atol=1e-6):
         ctx.add("item.turn.matrix", "fail", "turn.angle", deg=f"{turned:.4g}", want=f"{360 * H:.4g}")
     else:
-        ctx.add("item.turn.matrix", "fail", "turn.other", want=fmt(candidates["turn.ok"][0]), got=fmt(x[1][0]))
+        want, got = fmt_pair(candidates["turn.ok"][0], x[1][0])
+        ctx.add("item.turn.matrix", "fail", "turn.other", want=want, got=got)
     if abs(dt - H) > 1e-9:
         ctx.add("item.turn.dt", "fail", "turn.dt_value", dt=fmt_dt(dt), want=fmt_dt(H))
     else:

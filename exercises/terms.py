@@ -98,15 +98,24 @@ def _presence(presence, fit, key, cls):
     for i, s in slots:
         by_dir.setdefault(st.direction[s], []).append((i, s) in presence)
     gone = [d for d, flags in by_dir.items() if all(flags)]
-    if gone and len(gone) < len(by_dir):
-        i, s = next(q for q in missing if st.direction[q[1]] in gone)
+    one_way = [d for d in gone if _opposite(d) not in gone]  # a spring felt at one end and not the other
+    if one_way and len(gone) < len(by_dir):
+        i, s = next(q for q in missing if st.direction[q[1]] == one_way[0])
         j = st.partner[i, s]
-        return "spring.one_way", {"a": st.knot_name(j), "b": st.knot_name(i), "dirs": ", ".join(map(_dir, gone))}
+        return "spring.one_way", {"a": st.knot_name(j), "b": st.knot_name(i), "dirs": ", ".join(map(_dir, one_way))}
+    if gone and len(gone) < len(by_dir):  # both ends of these springs feel nothing: the springs are not there
+        return f"spring.missing_axis.{cls}", {"dirs": ", ".join(map(_dir, gone))}
     ends = {0, st.n - 1}
     if not key.net and {i for i, _ in missing} <= ends:
         return "spring.ends", {}
     i, s = sorted(missing)[0]
     return "spring.missing_one", {"a": st.knot_name(i), "b": st.knot_name(st.partner[i, s])}
+
+
+def _opposite(d):
+    if isinstance(d, str):
+        return {"prev": "next", "next": "prev"}[d]
+    return (-d[0], -d[1])
 
 
 def _dir(d):

@@ -38,6 +38,18 @@ FORCES = {
         "両端の点にばねの力がかかっていません：position[0] は position[1] とのばね、position[points − 1] は "
         "position[points − 2] とのばねの力を受けます",
     ),
+    "spring.missing_axis.structural": (
+        "there are no structural springs along {dirs}: neither end of such a spring feels it",
+        "{dirs} 方向の構造ばねがありません：そのばねの両端のどちらにも力がかかっていません",
+    ),
+    "spring.missing_axis.shear": (
+        "there are no shear springs along {dirs}: neither end of such a spring feels it",
+        "{dirs} 方向のせん断ばねがありません：そのばねの両端のどちらにも力がかかっていません",
+    ),
+    "spring.missing_axis.bending": (
+        "there are no bending springs along {dirs}: neither end of such a spring feels it",
+        "{dirs} 方向の曲げばねがありません：そのばねの両端のどちらにも力がかかっていません",
+    ),
     "spring.missing_one": ("{a} feels no spring to {b}", "{a} に {b} とのばねの力がかかっていません"),
     "spring.unnormalised": (
         "the spring force grows as (l − l0)·d: e = d/l is missing (the direction must be a unit vector: divide by l)",
@@ -141,7 +153,7 @@ FORCES = {
     ),
     "damper.axial_ok": (
         "an axial dashpot (projected on each spring), c = {c}: accepted",
-        "ばね方向に射影したダンパー、c = {c}：可",
+        "ばね方向に射影したダンパー、c = {c}：正解として受け付けます",
     ),
     "damper.ok": ("c = {c}, on the relative velocity", "c = {c}、相対速度にかかる"),
     "damper.sign": (

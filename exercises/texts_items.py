@@ -116,7 +116,7 @@ ITEMS = {
     ),
     "measure.nan": (
         "update() gives NaN or Inf (or moves no free point) on the checker's states, so its forces cannot be measured",
-        "チェッカーの状態で update() が NaN や Inf を返す（または自由な点が動かない）ため、力を測定できません",
+        "チェッカーの状態で update() の結果が NaN や Inf になる（または自由な点が動かない）ため、力を測定できません",
     ),
     # ---- tasks 1 and 2 ------------------------------------------------------------------------------------
     "star.points_bad": ("position must be a list of (x, y) points", "position は (x, y) の点のリストにしてください"),
@@ -149,7 +149,7 @@ ITEMS = {
     "star.place": (
         "the handout's star has radius 80 centred on the origin with its top at (0, 80); yours has radius {r} "
         "centred at {c}, top {top}",
-        "資料の星形は半径80、原点中心、頂点 (0, 80) です。あなたのは半径 {r}、中心 {c}、頂点 {top}",
+        "資料の星形は半径80、原点中心、頂点 (0, 80) です。このファイルでは半径 {r}、中心 {c}、頂点 {top}",
     ),
     "still.ok": ("two frames of update(): every point stays", "update() を2フレーム：どの点も動かない"),
     "still.no_update": (

@@ -102,10 +102,10 @@ UPDATE = {
         "0、修正オイラー法：½）",
     ),
     "update.unknown": (
-        "with your own forces, one frame matches no method the checker knows: {a} should be at {want} (the "
+        "with this file's own forces, one frame matches no method the checker knows: {a} should be at {want} (the "
         "handout's update), found {got}",
-        "あなたの力を使っても、1フレームがどの方法とも一致しません：{a} は（資料の更新なら）{want} のはずが {got} "
-        "でした",
+        "このファイルの力を使っても、1フレームがどの方法とも一致しません：{a} は（資料の更新なら）{want} のはずが "
+        "{got} でした",
     ),
     "update.looped": (
         "semi-implicit Euler (but see: all forces before any point moves)",

@@ -10,7 +10,7 @@ import numpy as np
 from sim import methods as registry
 from sim.reference import step
 
-from .handout import fmt, fmt_dt
+from .handout import fmt, fmt_dt, fmt_pair
 from .measure import one_stage
 
 ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
@@ -89,7 +89,8 @@ def identify_method(ctx, m):
     want = "heun-seed" if ctx.task == 7 else "semi-implicit-euler"
     xs, _ = _candidate(want, f0, x0, v0, dt, pinned)
     i = int(np.argmax(np.abs(xs - x1).max(axis=1)))
-    return None, ("update.unknown", {"a": f0.stencil.knot_name(i), "want": fmt(xs[i]), "got": fmt(x1[i])})
+    want_i, got_i = fmt_pair(xs[i], x1[i])
+    return None, ("update.unknown", {"a": f0.stencil.knot_name(i), "want": want_i, "got": got_i})
 
 
 def _candidate(method, f, x0, v0, dt, pinned):

@@ -65,7 +65,7 @@ REGISTRY = [
             "that is forward (explicit) Euler: p uses v(t), not the new v; the handout's code uses the new v "
             "(semi-implicit Euler), which is stable here while forward Euler is not. Accepted.",
             "それは前進（陽的）オイラー法です：p に新しい v ではなく v(t) を使っています。資料のコードは新しい v を使う"
-            "半陰的オイラー法で、ここでは安定ですが前進オイラー法は安定ではありません。可。",
+            "半陰的オイラー法で、ここでは安定ですが前進オイラー法は安定ではありません。正解として受け付けます。",
         ),
     ),
     Method(
@@ -85,7 +85,7 @@ REGISTRY = [
         note=(
             "that is the true two-stage Heun (a second force evaluation at the predicted state): second order, more "
             "accurate than the handout's form. Accepted.",
-            "それは本来の2段のホイン法です（予測した状態で力をもう一度評価）：2次精度で、資料の形より正確です。可。",
+            "それは本来の2段のホイン法です（予測した状態で力をもう一度評価）：2次精度で、資料の形より正確です。正解として受け付けます。",
         ),
     ),
     Method(
@@ -95,7 +95,7 @@ REGISTRY = [
         note=(
             "that is the true two-stage midpoint method: second order, more accurate than the handout's form. "
             "Accepted.",
-            "それは本来の2段の中点法（改良オイラー法）です：2次精度で、資料の形より正確です。可。",
+            "それは本来の2段の中点法（改良オイラー法）です：2次精度で、資料の形より正確です。正解として受け付けます。",
         ),
     ),
     Method(
@@ -106,7 +106,7 @@ REGISTRY = [
             "that is velocity Verlet (the handout's Verlet method, \"famous for Mario's jump\"): second order and "
             "symplectic: the energy of an undamped system stays bounded. Accepted.",
             "それは速度ベレ法です（資料の「マリオのジャンプで有名なベレ法」）：2次精度のシンプレクティックな方法で、"
-            "減衰のない網のエネルギーは増え続けません。可。",
+            "減衰のない網のエネルギーは増え続けません。正解として受け付けます。",
         ),
     ),
     Method(
@@ -115,7 +115,7 @@ REGISTRY = [
         a=((0.5,), (0.0, 0.5), (0.0, 0.0, 1.0)), b=(1 / 6, 1 / 3, 1 / 3, 1 / 6),
         note=(
             "that is fourth-order Runge–Kutta: far more accurate than asked. Accepted.",
-            "それは4次のルンゲ＝クッタ法です：求められたよりずっと正確です。可。",
+            "それは4次のルンゲ＝クッタ法です：求められたよりずっと正確です。正解として受け付けます。",
         ),
     ),
     Method(
@@ -125,7 +125,7 @@ REGISTRY = [
         b=(1 / 6, (2 - _R2) / 6, (2 + _R2) / 6, 1 / 6),
         note=(
             "that is Runge–Kutta–Gill (fourth order, Gill's √2 coefficients): far more accurate than asked. Accepted.",
-            "それはルンゲクッタギル法です（4次精度、ギルの√2の係数）：求められたよりずっと正確です。可。",
+            "それはルンゲクッタギル法です（4次精度、ギルの√2の係数）：求められたよりずっと正確です。正解として受け付けます。",
         ),
     ),
     Method(

@@ -1,0 +1,152 @@
+"""Issue 22's classes of mistakes, each applied to every task it fits (not one instance each): the file fails with
+its own item and cause, and no other item fails. Plus the situations the app reaches that the old probes did not
+(a knot held by the mouse, a dragged point, task 1's update(), a resized net) and the mistake that is no mistake
+(velocities changed in the force loop, with no damper to feel them)."""
+
+import os
+import re
+
+import pytest
+from conftest import ROOT, tier
+
+from exercises.checker import check
+
+CHAIN = (4, 5, 6, 7)
+
+
+def solution(task):
+    with open(os.path.join(ROOT, "exercises", "solutions", f"task{task}.py"), encoding="utf-8") as fh:
+        return fh.read()
+
+
+def changed(text, old, new, count=1):
+    assert text.count(old) >= count, (old, text)
+    return text.replace(old, new)
+
+
+def held_moves(task):
+    """`!= 1` for `== 0`: a knot the mouse holds (fixed = 2) moves."""
+    text = solution(task)
+    return re.sub(r"if fixed\[(\w+)\] == 0:", r"if fixed[\1] != 1:", text)
+
+
+def memory(task):
+    """The acceleration accumulated over frames: acc is never reset."""
+    index = "me" if task == 8 else "i"
+    return changed(solution(task), f"acc[{index}] = f / m", f"acc[{index}] += f / m")
+
+
+def whole(task):
+    """An integer acceleration field."""
+    dim = 3 if task == 8 else 2
+    return changed(solution(task), f"ti.Vector.field({dim}, float", f"ti.Vector.field({dim}, ti.i32")
+
+
+def partner(task):
+    """A spring from the first point to the last, which the chain does not have (task 8: a row's end wraps)."""
+    text = solution(task)
+    if task == 8:
+        return changed(
+            text,
+            "if 0 <= ii < NI and 0 <= jj < NJ:\n                other = ii * NJ + jj",
+            "other = ii * NJ + jj\n            if 0 <= other < NI * NJ:",
+        )
+    call = re.search(r"( *)f \+= force\(position\[i \+ 1\](.*)\n", text)
+    extra = call.group(0).replace("i + 1", "n - 1")
+    indent = call.group(1)[:-4]
+    return text.replace(f"{indent}if i < n - 1:\n", f"{indent}if i == 0:\n{extra}{indent}if i < n - 1:\n", 1)
+
+
+def velocity_in_loop(task):
+    """Each point's velocity changed right after its own force, before the next point's force."""
+    early = "        acc[i] = f / m + ti.Vector(g)\n        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n"
+    text = changed(solution(task), "        acc[i] = f / m + ti.Vector(g)\n", early)
+    both = "            velocity[i] += acc[i] * dt\n            position[i] += velocity[i] * dt"
+    return changed(text, both, "            position[i] += velocity[i] * dt")
+
+
+def moved_first(task):
+    """Every point moved before any force is computed."""
+    text = solution(task)
+    loop = re.search(r"    for i in range\(n\):  #[^\n]*\n", text).group(0)
+    text = text.replace(
+        loop, "    for i in range(n):\n        if fixed[i] == 0:\n            position[i] += velocity[i] * dt\n" + loop
+    )
+    return changed(text, "            velocity[i] += acc[i] * dt\n            position[i] += velocity[i] * dt",
+                   "            velocity[i] += acc[i] * dt")  # fmt: skip
+
+
+CASES = (
+    [(f"held {t}", t, held_moves, "item.fixed", "fixed.held_moved") for t in (*CHAIN, 8)]
+    + [(f"memory {t}", t, memory, "item.forces", "forces.memory") for t in (*CHAIN, 8)]
+    + [(f"whole {t}", t, whole, "item.forces", "forces.whole") for t in (*CHAIN, 8)]
+    + [(f"partner {t}", t, partner, "item.forces", "forces.partner") for t in (*CHAIN, 8)]
+    + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
+    + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
+    + [
+        ("NI for NJ", 8, lambda t: solution(t).replace("* NJ + j", "* NI + j"), "item.behaviour", "behaviour.off"),
+        (
+            "range(100)",
+            8,
+            lambda t: changed(solution(t), "range(NI * NJ)", "range(100)"),
+            "item.behaviour",
+            "behaviour.off",
+        ),  # fmt: skip
+        (
+            "update raises",
+            1,
+            lambda t: changed(solution(t), "    pass  # task 1 only draws", "    position[0][0] = 1.0 / 0.0"),
+            "item.star.update",
+            "still.raised",
+        ),  # fmt: skip
+    ]
+)
+FAST = {"held 6", "memory 8", "partner 5", "moved first 6"}
+
+
+def failing(result):
+    return {(t["id"], t["cause"]) for t in result["tests"] if t["status"] != "pass"}
+
+
+@pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])
+def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
+    name, task, make, item, cause = case
+    path = tmp_path / f"{name.replace(' ', '_')}.py"
+    path.write_text(make(task))
+    result = check(task, str(path))
+    assert result["status"] == "fail" and failing(result) == {(item, cause)}, (result["status"], failing(result))
+
+
+def test_a_resized_net_is_named_in_the_message(tmp_path):
+    path = tmp_path / "ni.py"
+    path.write_text(solution(8).replace("* NJ + j", "* NI + j"))
+    result = check(8, str(path))
+    line = next(t["message"] for t in result["tests"] if t["status"] == "fail")
+    assert "7×12 net" in line and "should be" in line, line
+    want, got = re.search(r"should be (\(.*?\)), found (\(.*?\))", line).groups()
+    assert want != got  # printed to the digits that show the difference
+
+
+def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):
+    """A file that turns its own copy of the first star by the total angle: a dragged point snaps back."""
+    text = changed(solution(2), "@ti.kernel", "start = ti.Vector.field(2, float, shape=6)\nstart.from_numpy("
+                   "__import__('numpy').array(position))\nframe = ti.field(int, shape=())\n\n\n@ti.kernel")  # fmt: skip
+    text = re.sub(
+        r"    for i in position:\n.*",
+        "    frame[None] += 1\n    a = 2.0 * 3.141592653589793 * dt * frame[None]\n    for i in position:\n"
+        "        p = start[i]\n        position[i] = ti.Vector([ti.cos(a) * p[0] + ti.sin(a) * p[1], "
+        "-ti.sin(a) * p[0] + ti.cos(a) * p[1]])\n",
+        text,
+        flags=re.S,
+    )
+    path = tmp_path / "copy.py"
+    path.write_text(text)
+    assert failing(check(2, str(path))) == {("item.turn.state", "turn.snaps_back")}
+
+
+def test_velocities_in_the_force_loop_without_a_damper_are_no_mistake(tmp_path):
+    """Task 5 has no damper: a velocity changed early is felt by no force, so the frame is the answer key's."""
+    path = tmp_path / "early.py"
+    path.write_text(velocity_in_loop(5))
+    result = check(5, str(path))
+    assert result["status"] == "pass", failing(result)
