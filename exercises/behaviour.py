@@ -28,7 +28,7 @@ ACCEPTED = {  # the methods the update item passes (with the registry's note); a
 }
 # the situations judged, per variant: which of its probes, and how a message names them
 SITUATIONS = {
-    "written": ("random", "random2", "held0", "held1", "handout", "star", "net"),
+    "written": ("random", "random2", "held0", "held1", "close", "handout", "star", "net"),
     "changed": None,  # every fit probe
     "resized": None,
 }
@@ -76,9 +76,7 @@ def _describe(variant, k):
     if variant.name == "changed":
         return "behaviour.where.changed", {
             "values": ", ".join(
-                f"{n} = {_short(getattr(k, 'rest' if n in ('l0', 'h') else n))}"
-                for n in k_names(k)
-                if n != "dt"
+                f"{n} = {_short(getattr(k, 'rest' if n in ('l0', 'h') else n))}" for n in k_names(k) if n != "dt"
             ),
             "dt": f"{DT0:g}",
         }
@@ -101,6 +99,8 @@ def _short(value):
 
 
 def _probe_where(p):
+    if p.name == "close":
+        return "behaviour.where.close", {}
     if p.name.startswith("held"):
         return "behaviour.where.held", {"frames": p.frames}
     if p.name.startswith("random"):

@@ -42,8 +42,14 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
         ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
     tests = [
         dict(
-            name=c.name, status=c.status, message=c.message, output=c.output, task_id=c.task_id, id=c.id,
-            note=c.note, cause=c.cause,
+            name=c.name,
+            status=c.status,
+            message=c.message,
+            output=c.output,
+            task_id=c.task_id,
+            id=c.id,
+            note=c.note,
+            cause=c.cause,
         )  # fmt: skip
         for c in ctx.out
     ]

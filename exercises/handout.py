@@ -24,6 +24,7 @@ FIT_PROBES = {"chain": 12, "net": 32}
 NET = (10, 10)  # the handout's net (NI, NJ)
 RESIZED = (7, 12)  # the "resized" variant's net: not square, so that i * NI + j in place of i * NJ + j shows
 AGAIN = "again"  # the last probe of a measuring variant: its first fit probe's state run again
+CLOSE = 0.02  # the "close" probe: two knots this fraction of the spacing apart (a threshold on l shows)
 HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
 
 
@@ -161,7 +162,8 @@ def held_probes(key, st, rng, count=2):
 
 
 def _written_probes(key, rng):
-    """Two random states (the update rule, fixed points), a whole trajectory, and two knots on top of each other."""
+    """Two random states (the update rule, fixed points), a whole trajectory, two knots on top of each other, and
+    two knots very close."""
     star = np.array(STAR, float)
     zeros = np.zeros_like(star)
     fixed0 = np.array([1, 0, 0, 0, 0, 0])
@@ -175,6 +177,9 @@ def _written_probes(key, rng):
             v = zeros.copy()
             v[1] = rng.normal(0, 50, 2)
             probes.append(Probe(name, rand, v, fixed0, 1))
+        close = two.copy()
+        close[1] = close[0] + CLOSE * 30.0 * _unit(rng, 2)
+        probes.append(Probe("close", close, zeros, fixed0, 2))
         return probes
     if key.task < 8:
         st, rest, speed, fixed = chain_stencil(6), 30.0, 30.0, np.array([1, 0, 0, 1, 0, 0])
@@ -201,6 +206,9 @@ def _written_probes(key, rng):
     meet[meet_pair[0]] = meet[meet_pair[1]]
     probes.append(Probe(long_name, start, np.zeros_like(start), long_fixed, 30 if key.net else 60))
     probes.append(Probe("meet", meet, np.zeros_like(start), long_fixed, 2))
+    close = start.copy()
+    close[meet_pair[0]] = close[meet_pair[1]] + CLOSE * rest * _unit(rng, start.shape[1])
+    probes.append(Probe("close", close, np.zeros_like(start), long_fixed, 2))
     return probes
 
 

@@ -173,8 +173,7 @@ ITEMS = {
         "マウスで動かした点が元に戻ります。今の position[i] を回してください",
     ),
     "turn.state_off": (
-        "frame {f}: points moved with the mouse should turn from where they are: {a} should be at {want}, found "
-        "{got}",
+        "frame {f}: points moved with the mouse should turn from where they are: {a} should be at {want}, found {got}",
         "フレーム{f}：マウスで動かした点は、その位置から回るはずです。{a} は {want} のはずが {got} でした",
     ),
     "turn.ok": ("the precomputed matrix, applied to the previous state", "あらかじめ求めた行列を前の状態に掛けている"),

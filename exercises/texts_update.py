@@ -195,6 +195,10 @@ UPDATE = {
         "from a random state with knots fixed (fixed = 1) and held by the mouse (fixed = 2), {frames} frames",
         "固定した質点（fixed = 1）とマウスでつかんだ質点（fixed = 2）のあるランダムな状態から{frames}フレーム",
     ),
+    "behaviour.where.close": (
+        "from two knots very close together (l = 2 % of the rest length)",
+        "2つの質点がとても近いとき（l は自然長の 2 %）",
+    ),
     "behaviour.where.start": ("{frames} frames from the start", "初期状態から{frames}フレーム"),
     "behaviour.where.changed": (
         "with the constants changed ({values}; dt = {dt})",
