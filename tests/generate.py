@@ -5,7 +5,8 @@ written as its literal value, dt and h raised or rooted, whole-number constants 
 Each mutant is judged apart from the checker: it runs beside the reference solution itself (the file, not the
 checker's NumPy answer key) in the app's own situations, and it is *equivalent* if it does the same there to
 EQUAL. The situations are the app's: the task's start with its pins, a knot held by the mouse away from rest,
-a knot dragged onto its neighbour (l = 0), random pins of every value the app writes, each constant changed alone, and the net at another, non-square size.
+a knot dragged onto its neighbour (l = 0), random pins of every value the app writes, each constant changed
+alone, and the net at another, non-square size.
 An equivalent mutant must pass the checker; any other must fail it.
 
 `python tests/generate.py [N]` prints the counts per task (N mutants drawn a task, all by default) for
