@@ -180,6 +180,9 @@ def _written_probes(key, rng):
         close = two.copy()
         close[1] = close[0] + CLOSE * 30.0 * _unit(rng, 2)
         probes.append(Probe("close", close, zeros, fixed0, 2))
+        meet = two.copy()
+        meet[1] = meet[0]  # p1 dragged onto p0
+        probes.append(Probe("meet", meet, zeros, fixed0, 2))
         return probes
     if key.task < 8:
         st, rest, speed, fixed = chain_stencil(6), 30.0, 30.0, np.array([1, 0, 0, 1, 0, 0])

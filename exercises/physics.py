@@ -88,8 +88,7 @@ def check_physics(ctx):
         _forces(ctx, m)
         _update(ctx, m)
     _fixed(ctx, m)
-    if ctx.task >= 4:
-        _meet(ctx)
+    _meet(ctx)  # task 3 too: p1 can be dragged onto p0
     _behaviour(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"))  # last: it fails only where no item did
 
 
