@@ -2,12 +2,18 @@
 CLI in a child process."""
 
 import os
+import signal
 import subprocess
 import sys
 
 import pytest
 
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+# A shell's background job (how CI runners and scripts often start the suite) begins with Ctrl-C ignored, and its
+# children inherit that: a Python child then installs no KeyboardInterrupt handler, and the tests of what Ctrl-C
+# does would see a program that cannot be interrupted. A Python handler here becomes the default in each child.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 # every check this test process starts (also through the CLI) carries this tag, so that leftover_checks() sees
 # only this worker's checks, never a parallel worker's that are still running
 CHECK_GROUP = f"pytest{os.getpid()}-"
