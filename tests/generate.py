@@ -69,10 +69,12 @@ def mutants(task):
     text = solution(task)
     tree = ast.parse(text)
     values = _values(tree)
-    count = sum(1 for _ in _sites(tree))
+    sites = list(_sites(tree))
     out = []
-    for index in range(count):
+    for index, original in enumerate(sites):
         for change in _changes(task, values):
+            if not _applies(change, original):
+                continue
             mutated = copy.deepcopy(tree)
             node = list(_sites(mutated))[index]
             what = change(node, mutated)
@@ -85,6 +87,13 @@ def mutants(task):
             seen.add(source.strip())
             unique.append((name, source))
     return unique
+
+
+def _applies(change, node):
+    """Whether `change` would change this node (tried on a copy of the node alone; a deletion on a statement)."""
+    if change.__name__ == "delete":
+        return isinstance(node, (ast.Assign, ast.AugAssign, ast.Expr))
+    return change(copy.deepcopy(node), None) is not None
 
 
 def _changes(task, values):

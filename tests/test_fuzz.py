@@ -248,7 +248,7 @@ def test_fuzz_suite_size():
 
 STAGE_AND_DIE = textwrap.dedent(
     """
-    import os, signal, sys, threading, time
+    import os, signal, sys
     sys.path.insert(0, {root!r})
     from app import files
     out = sys.argv[1]
@@ -257,33 +257,35 @@ STAGE_AND_DIE = textwrap.dedent(
         with open(stage.path(f"f{{i:02d}}.txt"), "w") as fh:
             fh.write("new")
     real = os.replace
-    def slow(a, b):
-        time.sleep(0.005)
+    done = []
+    after = int(sys.argv[2])
+    def replace(a, b):  # the signal comes during the `after`-th rename
+        done.append(b)
+        if len(done) == after:
+            os.kill(os.getpid(), signal.SIGTERM)
         real(a, b)
-    files.os.replace = slow
-    delay = float(sys.argv[2])
-    threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGTERM)).start()
-    time.sleep(0.02)
+    files.os.replace = replace
     stage.commit()
-    time.sleep(1)
     """
 )
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("delay", [0.025, 0.04, 0.06, 0.09])
-def test_an_interrupt_during_the_renames_leaves_the_old_or_the_new_set(tmp_path, delay):
+@pytest.mark.parametrize("after", [1, 5, 10, 20])
+def test_an_interrupt_during_the_renames_leaves_the_new_set(tmp_path, after):
+    """Once the renames have begun, held signals let them all finish: the new set, whole (the signal comes from
+    inside the after-th rename, so there is no timing to race; before the commit the old set stays, which
+    test_interrupted_render_leaves_the_old_set checks)."""
     out = tmp_path / "set"
     out.mkdir()
     for i in range(20):
         (out / f"f{i:02d}.txt").write_text("old")
     script = tmp_path / "stage.py"
     script.write_text(STAGE_AND_DIE.format(root=ROOT))
-    r = subprocess.run([sys.executable, str(script), str(out), str(delay)], capture_output=True, timeout=60)
-    assert r.returncode == -signal.SIGTERM
+    r = subprocess.run([sys.executable, str(script), str(out), str(after)], capture_output=True, timeout=60)
+    assert r.returncode == -signal.SIGTERM, r.stderr
     contents = {(out / f"f{i:02d}.txt").read_text() for i in range(20)}
-    assert contents in ({"old"}, {"new"}), contents
-    assert contents == {"new"}  # the renames had begun: held signals let them all finish
+    assert contents == {"new"}, contents
     assert [p.name for p in tmp_path.iterdir() if p.name.endswith(".partial")] == []
 
 

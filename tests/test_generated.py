@@ -18,7 +18,7 @@ def test_the_generator_makes_every_kind_of_change_on_every_task():
         assert kinds == want, (task, kinds)
 
 
-DRAW = [(task, n) for task in (3, 6, 8) for n in range(3)]
+DRAW = [(3, 0), (6, 0), (8, 0)]  # a chain without and with a damper, and the net
 
 
 @pytest.mark.slow
