@@ -96,7 +96,8 @@ def _unexplained(ctx, m):
     """What the fit leaves unexplained, unless a wrong order of the loops explains it: points moved inside the
     force loop shift the later points' forces a little even at the measuring dt."""
     why = residual.unexplained(ctx, m)
-    if why is not None and why[0] != "forces.memory":  # memory is seen directly; the rest are readings of the fit
+    small = m["fit0"].residual[m["fit0"].knots].max() < residual.LOOPED  # what a loop's order leaves, no more
+    if why is not None and why[0] != "forces.memory" and small:  # memory is seen directly, not read from the fit
         method, _ = identify_method(ctx, m)
         if method is not None and ":" in method:
             return None

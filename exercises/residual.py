@@ -17,6 +17,7 @@ from .handout import AGAIN, fmt
 from .measure import columns
 
 RESIDUAL = 1e-5
+LOOPED = 1e-4  # points moved inside the force loop leave 1e-6 to 1e-5 even at dt = 1e-6: below this, try that first
 
 
 def _extra(x, v, i, j):

@@ -21,10 +21,33 @@ pytestmark = [
 DEMO = {}  # the demo that start_demo started: what xdo reports when its window is gone
 
 
+def find_window(env):
+    """The newest visible window of the demo (xdotool search waits for one)."""
+    found = subprocess.run(
+        ["xdotool", "search", "--sync", "--onlyvisible", "--name", "Biyooooooooon"],
+        env=env,
+        timeout=120,
+        capture_output=True,
+        text=True,
+    )
+    return found.stdout.split()[-1]
+
+
 def xdo(env, *args):
     done = subprocess.run(["xdotool", *args], env=env, timeout=30, capture_output=True, text=True)
+    proc = DEMO.get("proc")
+    if (
+        done.returncode
+        and "BadWindow" in done.stderr
+        and "--window" in args
+        and proc is not None
+        and proc.poll() is None
+    ):
+        # CI once found the id gone while the demo ran on: look the window up again, once
+        at = args.index("--window") + 1
+        args = (*args[:at], find_window(env), *args[at + 1 :])
+        done = subprocess.run(["xdotool", *args], env=env, timeout=30, capture_output=True, text=True)
     if done.returncode:
-        proc = DEMO.get("proc")
         gone = proc is not None and proc.poll() is not None
         err = proc.communicate(timeout=60)[1][-3000:] if gone else "(the demo still runs)"
         pytest.fail(f"xdotool {' '.join(args)}: {done.stderr.strip()}; demo exit {proc and proc.returncode}: {err}")
@@ -42,10 +65,7 @@ def start_demo(display, tmp_path, *args):
         text=True,
     )
     DEMO["proc"] = proc
-    found = subprocess.run(
-        ["xdotool", "search", "--sync", "--name", "Biyooooooooon"], env=env, timeout=120, capture_output=True, text=True
-    )
-    wid = found.stdout.split()[0]
+    wid = find_window(env)
     time.sleep(1.0)
     return proc, env, wid, stats
 
