@@ -17,6 +17,7 @@ from .handout import AGAIN, fmt
 from .measure import columns
 
 RESIDUAL = 1e-5
+SEARCHED = 8  # knots, the least explained first, searched for extra partners (one found is enough to name)
 LOOPED = 1e-4  # points moved inside the force loop leave 1e-6 to 1e-5 even at dt = 1e-6: below this, try that first
 
 
@@ -35,7 +36,7 @@ def _residual(a_mat, b):
     return np.abs(a_mat @ sol - b).max() / max(np.abs(b).max(), 1e-300)
 
 
-def partner(stencil, states, i, most=4):
+def partner(stencil, states, i, most=5):
     """The first of up to `most` knots (not among i's in the stencil) whose springs to knot i, added one at a
     time, each the one that explains most, explain i's forces; or None."""
     n = stencil.n
@@ -78,7 +79,8 @@ def unexplained(ctx, m):
         if np.abs(again[1][1] - first[1][1]).max() > RESIDUAL * scale:
             return "forces.memory", {}
     f0 = m["fit0"]
-    worst = int(f0.knots[np.argmax(f0.residual[f0.knots])])
+    order = f0.knots[np.argsort(-f0.residual[f0.knots])]  # the least explained knot first
+    worst = int(order[0])
     if f0.residual[worst] <= RESIDUAL:
         return None
     st, states = f0.stencil, m["states0"]
@@ -87,7 +89,8 @@ def unexplained(ctx, m):
     a = np.stack([s[2][f0.knots] for s in states]) if acc is None else acc
     if np.abs(a).max() > 0 and np.abs(a - np.round(a)).max() < 1e-6 * np.abs(a).max():
         return "forces.whole", {"a": name(worst), "value": fmt(states[0][2][worst])}
-    j = partner(st, states, worst)
-    if j is not None:
-        return "forces.partner", {"a": name(worst), "b": name(j), "task": ctx.task}
+    for i in [int(q) for q in order[:SEARCHED] if f0.residual[q] > RESIDUAL]:  # a knot with few extra partners
+        j = partner(st, states, i)
+        if j is not None:
+            return "forces.partner", {"a": name(i), "b": name(j), "task": ctx.task}
     return "forces.unexplained", {"a": name(worst), "res": f"{f0.residual[worst]:.2g}"}
