@@ -45,7 +45,6 @@ class Mismatch:
     quantity: str  # "position" | "velocity"
     want: np.ndarray
     got: np.ndarray
-    error: float  # relative, as TOL measures it
 
 
 def situations(ctx, key):
@@ -76,20 +75,13 @@ def _describe(variant, k):
     if variant.name == "changed":
         return "behaviour.where.changed", {
             "values": ", ".join(
-                f"{n} = {_short(getattr(k, 'rest' if n in ('l0', 'h') else n))}" for n in k_names(k) if n != "dt"
+                f"{n} = {_short(getattr(k, 'rest' if n in ('l0', 'h') else n))}" for n in k.names if n != "dt"
             ),
             "dt": f"{DT0:g}",
         }
     if variant.name == "resized":
         return "behaviour.where.resized", {"ni": RESIZED[0], "nj": RESIZED[1]}
     return "", {}
-
-
-def k_names(k):
-    names = ["k", "m"] + (["h"] if k.net else ["l0"])
-    names += ["g"] if k.task >= 5 else []
-    names += ["c"] if k.task >= 6 else []
-    return names
 
 
 def _short(value):
@@ -167,9 +159,9 @@ def judge(ctx, dampers=None):
                 best = (worst, method)
             if worst[0][0] <= TOL:
                 return method, None
-    (err, f, i, quantity, want, got), variant, p, k, st = best[0]
+    (_, f, i, quantity, want, got), variant, p, k, st = best[0]
     situation, params = where_of(variant, p, key)
-    return None, Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got), err)
+    return None, Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got))
 
 
 def where_of(variant, p, key):

@@ -71,18 +71,6 @@ ITEMS = {
     ),
     "item.update.net": ("the time step", "時間刻みの更新"),
     "item.fixed": ("fixed points stay where they are, with zero velocity", "固定点は動かず、速度は0のまま"),
-    "item.trajectory.handout": (
-        "{frames} frames from the handout's start match the answer key",
-        "資料の初期状態から{frames}フレームが模範解答と一致",
-    ),
-    "item.trajectory.star": (
-        "{frames} frames from the star match the answer key",
-        "星形から{frames}フレームが模範解答と一致",
-    ),
-    "item.trajectory.net": (
-        "{frames} frames from the net match the answer key",
-        "網の初期状態から{frames}フレームが模範解答と一致",
-    ),
     "item.forces": (
         "the forces are sums of the task's springs, dampers and gravity",
         "力がこの課題のばね・ダンパー・重力の和になっている",

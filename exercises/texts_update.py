@@ -155,20 +155,6 @@ UPDATE = {
         "{a} is free (fixed = 0) but never moves: decide with fixed[i], not with a fixed index",
         "{a} は固定されていない（fixed = 0）のに動きません：番号ではなく fixed[i] で判断してください",
     ),
-    "trajectory.off": (
-        "frame {f}: {a} should be at {want}, found {got}",
-        "フレーム{f}：{a} は {want} のはずが {got} でした",
-    ),
-    "trajectory.ok": (
-        "{method}, every frame within {tol} of the answer key",
-        "{method}：全フレームで模範解答との差が {tol} 以内",
-    ),
-    "trajectory.ok.handout": (
-        "{method}, every frame within {tol} of the answer key; p1's y stays within [{lo}, {hi}] (the handout's "
-        "constants: [9.789, 50.211])",
-        "{method}：全フレームで模範解答との差が {tol} 以内。p1 の y は [{lo}, {hi}] の範囲（資料の定数なら "
-        "[9.789, 50.211]）",
-    ),
     # ---- behaviour: every situation against the answer key -------------------------------------------------
     "behaviour.ok": (
         "{method}, within {tol} of the answer key in all {count} situations: random states, knots fixed and held "
