@@ -143,6 +143,14 @@ class Fit:
         return Fit(self.stencil, self.coef * factor, self.g * factor, self.absolute * factor, self.residual, self.knots)
 
 
+def solve(a_mat, b):
+    """Least squares with every column scaled to unit length: (coefficients, largest residual relative to b)."""
+    norm = np.linalg.norm(a_mat, axis=0)
+    norm[norm == 0] = 1.0
+    sol = np.linalg.lstsq(a_mat / norm, b, rcond=None)[0] / norm
+    return sol, np.abs(a_mat @ sol - b).max() / max(np.abs(b).max(), 1e-300)
+
+
 def fit(stencil, states, knots):
     """Fit the terms to [(x, v, a)] at the given knots; slots without a partner get 0."""
     n, dim = states[0][0].shape
@@ -154,13 +162,7 @@ def fit(stencil, states, knots):
     for i in knots:
         use = np.flatnonzero(np.abs(cols[:, i]).sum(axis=(0, 2)) > 0)  # drop slots with no partner
         a_mat = cols[:, i][:, use, :].transpose(0, 2, 1).reshape(-1, len(use))
-        b = target[:, i].reshape(-1)
-        norm = np.linalg.norm(a_mat, axis=0)
-        norm[norm == 0] = 1.0
-        sol = np.linalg.lstsq(a_mat / norm, b, rcond=None)[0] / norm
-        theta[i, use] = sol
-        scale = max(np.abs(b).max(), 1e-300)
-        residual[i] = np.abs(a_mat @ sol - b).max() / scale
+        theta[i, use], residual[i] = solve(a_mat, target[:, i].reshape(-1))
     coef = theta[:, : 5 * s].reshape(n, s, 5)
     return Fit(stencil, coef, theta[:, 5 * s : 5 * s + dim], theta[:, -1], residual, np.asarray(knots))
 

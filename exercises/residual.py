@@ -4,7 +4,7 @@ say what the residual shows:
 - the forces depend on what ran before (the first fit probe's state, run again last, gives another frame):
   an accumulator such as acc is not reset;
 - the forces come out in whole numbers: an integer field or accumulator;
-- a knot feels a force from a knot it has no spring to: the fit with that one extra partner explains it;
+- a knot feels a force from a knot it has no spring to: the fit with up to five extra partners explains it;
 - otherwise, plainly, that the forces are not sums of the task's springs, dampers and gravity.
 
 A correct file leaves about 1e-12 unexplained (rounding), a float32 accumulator about 1e-7; the mistakes above
@@ -14,7 +14,7 @@ leave 1e-4 or more. RESIDUAL lies between.
 import numpy as np
 
 from .handout import AGAIN, fmt
-from .measure import columns
+from .measure import columns, solve
 
 RESIDUAL = 1e-5
 SEARCHED = 8  # knots, the least explained first, searched for extra partners (one found is enough to name)
@@ -27,13 +27,6 @@ def _extra(x, v, i, j):
     length = np.linalg.norm(d)
     e = d / length if length > 0 else np.zeros_like(d)
     return np.stack([d, e, v[i] - v[j]])
-
-
-def _residual(a_mat, b):
-    norm = np.linalg.norm(a_mat, axis=0)
-    norm[norm == 0] = 1.0
-    sol = np.linalg.lstsq(a_mat / norm, b, rcond=None)[0] / norm
-    return np.abs(a_mat @ sol - b).max() / max(np.abs(b).max(), 1e-300)
 
 
 def partner(stencil, states, i, most=5):
@@ -53,7 +46,7 @@ def partner(stencil, states, i, most=5):
             a_mat = _matrix(
                 [np.concatenate([c, _extra(x, v, i, j)]) for c, (x, v, _) in zip(cols, states, strict=True)]
             )
-            res = _residual(a_mat, b)
+            _, res = solve(a_mat, b)
             if res < best_res:
                 best, best_res = j, res
         if best is None:
