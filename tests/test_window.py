@@ -35,22 +35,28 @@ def find_window(env):
 
 def xdo(env, *args):
     done = subprocess.run(["xdotool", *args], env=env, timeout=30, capture_output=True, text=True)
-    proc = DEMO.get("proc")
-    if (
-        done.returncode
-        and "BadWindow" in done.stderr
-        and "--window" in args
-        and proc is not None
-        and proc.poll() is None
-    ):
-        # CI once found the id gone while the demo ran on: look the window up again, once
-        at = args.index("--window") + 1
-        args = (*args[:at], find_window(env), *args[at + 1 :])
-        done = subprocess.run(["xdotool", *args], env=env, timeout=30, capture_output=True, text=True)
     if done.returncode:
+        proc = DEMO.get("proc")
         gone = proc is not None and proc.poll() is not None
         err = proc.communicate(timeout=60)[1][-3000:] if gone else "(the demo still runs)"
         pytest.fail(f"xdotool {' '.join(args)}: {done.stderr.strip()}; demo exit {proc and proc.returncode}: {err}")
+
+
+def close_with(proc, env, wid, key):
+    """Send the key that closes the window; the demo's exit. The window can close on the key's press, before
+    xdotool sends its release to that window, and xdotool then exits 1 with BadWindow (CI met it twice): that
+    is a close, if the demo then exits."""
+    done = subprocess.run(["xdotool", "key", "--window", wid, key], env=env, timeout=30, capture_output=True, text=True)
+    try:
+        out, err = proc.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        out, err = proc.communicate()
+        pytest.fail(f"the demo ran on 120 s after {key} (xdotool exit {done.returncode}: {done.stderr.strip()})")
+    if done.returncode and "BadWindow" not in done.stderr:
+        pytest.fail(f"xdotool key {key}: {done.stderr.strip()}")
+    assert proc.returncode == 0, err
+    return out, err
 
 
 def start_demo(display, tmp_path, *args):
@@ -77,9 +83,7 @@ def press_keys(display, tmp_path, task, keys, pause, settle):
         xdo(env, "key", "--window", wid, key)
         time.sleep(pause)
     time.sleep(settle)
-    xdo(env, "key", "--window", wid, "q")
-    out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 0, err
+    close_with(proc, env, wid, "q")
     return json.loads(stats.read_text())
 
 
@@ -134,9 +138,7 @@ def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     time.sleep(0.3)
     xdo(env, "mouseup", "--window", wid, "1")
     time.sleep(0.5)
-    xdo(env, "key", "--window", wid, "Escape")
-    out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 0, err
+    close_with(proc, env, wid, "Escape")
     data = json.loads(stats.read_text())
     assert data["fixed_at_exit"] == [0, 2]
     x3 = data["x_at_exit"][3]
