@@ -1,4 +1,4 @@
-"""`biyon check TASK FILE.py|DIR`: the exercise checker (exercises/checker.py) on the command line.
+"""`biyon check TASK FILE.py|DIR`: the exercise checker (exercises/checker/) on the command line.
 
 A folder checks every .py file in it: one results file each and one summary table (summary.csv), moved into
 place together when the class is done. An interrupt leaves the old results as they were, and puts the files
@@ -74,7 +74,7 @@ def _timeout(text):
 
 def _weights(text):
     """{item id: weight} from `item.a=2,item.b=0.5`; every id must be a checker item."""
-    from exercises.messages import M
+    from exercises.checker.texts import M
 
     out = {}
     for part in filter(None, (p.strip() for p in (text or "").split(","))):
@@ -92,8 +92,8 @@ def _weights(text):
 
 
 def run(args):
-    from exercises.messages import default_lang, say
-    from exercises.sandbox import sandbox_kind
+    from exercises.checker.texts import default_lang, say
+    from exercises.checker.sandbox import sandbox_kind
 
     task, timeout = _task(args.task), _timeout(args.timeout)
     lang = args.lang or default_lang()
@@ -143,8 +143,8 @@ def _write_json(path, result):
 
 def _folder(task, args, timeout, lang):
     from exercises.checker import EXIT, check
-    from exercises.messages import say
-    from exercises.sandbox import sandbox_kind
+    from exercises.checker.texts import say
+    from exercises.checker.sandbox import sandbox_kind
 
     from .args import Terminated
 

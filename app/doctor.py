@@ -145,7 +145,7 @@ def check_display():
 
 
 def check_sandbox():
-    from exercises.sandbox import sandbox_kind
+    from exercises.checker.sandbox import sandbox_kind
 
     if sandbox_kind() == "bwrap":
         return "ok", "sandbox", "bubblewrap runs: the checker sandboxes every file", ""

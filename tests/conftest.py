@@ -94,7 +94,7 @@ def shared_folder(tmp_path_factory, name, fill):
 
 def folder_flags():
     """What a class check needs here: nothing with bubblewrap, --no-sandbox without it (a folder is refused)."""
-    from exercises.sandbox import sandbox_kind
+    from exercises.checker.sandbox import sandbox_kind
 
     return [] if sandbox_kind() == "bwrap" else ["--no-sandbox"]
 

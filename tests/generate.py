@@ -163,10 +163,11 @@ def _replace(node, new, what):
 
 
 def situations(task, seed=3):
-    """The judge's variants: the app's situations (exercises.sandbox Variant and Probe)."""
+    """The judge's variants: the app's situations (exercises/checker/sandbox.py Variant and Probe)."""
     sys.path.insert(0, ROOT)
-    from exercises.handout import RESIZED, held_probes, key_for
-    from exercises.sandbox import Probe, Variant
+    from exercises.checker.answer_key import RESIZED, key_for
+    from exercises.checker.probes import held_probes
+    from exercises.checker.sandbox import Probe, Variant
     from sim import build
     from sim.settings import STAR
     from sim.topology import start_positions
@@ -208,7 +209,7 @@ def situations(task, seed=3):
 
 
 def trajectories(path, plan):
-    from exercises import sandbox
+    from exercises.checker import sandbox
 
     run = sandbox.run(path, plan, timeout=60)
     return run

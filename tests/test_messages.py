@@ -9,7 +9,7 @@ import string
 import pytest
 from conftest import ROOT, biyon
 
-from exercises import messages
+from exercises.checker import texts as messages
 
 FIELD = string.Formatter()
 
@@ -36,7 +36,7 @@ def test_japanese_is_japanese():
 
 def test_every_key_the_checker_uses_exists():
     used = set()
-    for folder in ("exercises", "app"):
+    for folder in ("exercises", "exercises/checker", "app"):
         for name in os.listdir(os.path.join(ROOT, folder)):
             if name.endswith(".py"):
                 with open(os.path.join(ROOT, folder, name), encoding="utf-8") as fh:

@@ -12,19 +12,19 @@ from sim import INTEGRATORS, methods
 def test_everything_that_names_methods_reads_the_registry():
     from app import chart
     from app.args import SETTINGS_EPILOG
-    from exercises import messages, physics, update
+    from exercises.checker import behaviour, judge_update, texts
 
     names = [m.name for m in methods.REGISTRY]
     assert list(INTEGRATORS) == names and list(EXPECTED_ORDER) == names
     assert list(chart.MARKERS) == names and list(chart.COLOURS) == names
     assert all(f"  {name} " in SETTINGS_EPILOG for name in names)
     explicit = {m.name for m in methods.REGISTRY if m.explicit}
-    assert physics.ACCEPTED["default"] == explicit
-    assert {"verlet", "rk-gill", "heun-seed"} <= physics.ACCEPTED[7] < explicit
-    assert set(update.MULTI) == {m.name for m in methods.REGISTRY if m.kind in (methods.RK, methods.VERLET)}
+    assert behaviour.ACCEPTED["default"] == explicit
+    assert {"verlet", "rk-gill", "heun-seed"} <= behaviour.ACCEPTED[7] < explicit
+    assert set(judge_update.MULTI) == {m.name for m in methods.REGISTRY if m.kind in (methods.RK, methods.VERLET)}
     for m in methods.REGISTRY:
         if m.note:
-            assert messages.say(f"method.{m.name}", "ja") == m.note[1]
+            assert texts.say(f"method.{m.name}", "ja") == m.note[1]
 
 
 RALSTON = """

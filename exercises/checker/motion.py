@@ -13,7 +13,7 @@ import numpy as np
 from sim.reference import SpringModel
 from sim.settings import STAR
 
-from .handout import H, key_for, springs_of
+from .answer_key import H, key_for, springs_of
 
 FRAMES = 16  # frames kept of each trajectory (the first, the last and evenly between)
 DIGITS = 3

@@ -1,5 +1,5 @@
 """The checker's item names, shared words, tasks 1 and 2 and its own messages (English, Japanese);
-messages.py merges them."""
+texts.py merges them."""
 
 ITEMS = {
     # ---- item names ---------------------------------------------------------------------------------------

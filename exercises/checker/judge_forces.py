@@ -4,7 +4,8 @@ coefficients, so a wrong damper never fails the springs."""
 
 import numpy as np
 
-from .handout import CHANGE, M1, fmt
+from .answer_key import CHANGE, M1
+from .texts import fmt
 
 TOL = 1e-3  # relative: the measurement is exact up to about 1e-6
 

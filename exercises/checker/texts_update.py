@@ -1,5 +1,5 @@
 """The checker's judgements of the mass and constants, the update and the fixed points (English, Japanese);
-messages.py merges them."""
+texts.py merges them."""
 
 UPDATE = {
     # ---- mass and constants -------------------------------------------------------------------------------

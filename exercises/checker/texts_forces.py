@@ -1,4 +1,4 @@
-"""The checker's judgements of the springs, gravity and the damper (English, Japanese): merged by messages.py."""
+"""The checker's judgements of the springs, gravity and the damper (English, Japanese): merged by texts.py."""
 
 FORCES = {
     # ---- springs ------------------------------------------------------------------------------------------

@@ -10,8 +10,8 @@ import numpy as np
 from sim import methods as registry
 from sim.reference import step
 
-from .handout import fmt, fmt_dt, fmt_pair
-from .measure import one_stage
+from .fit import one_stage
+from .texts import fmt, fmt_dt, fmt_pair
 
 ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
 MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)

@@ -13,8 +13,9 @@ leave 1e-4 or more. RESIDUAL lies between.
 
 import numpy as np
 
-from .handout import AGAIN, fmt
-from .measure import columns, solve
+from .fit import columns, solve
+from .probes import AGAIN
+from .texts import fmt
 
 RESIDUAL = 1e-5
 SEARCHED = 8  # knots, the least explained first, searched for extra partners (one found is enough to name)

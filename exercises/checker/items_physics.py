@@ -1,15 +1,16 @@
-"""Tasks 3–8: the checks, in the handout's order. The forces are measured term by term (exercises/measure.py) on
+"""Tasks 3–8: the checks, in the handout's order. The forces are measured term by term (fit.py) on
 the small-dt and changed variants; the update rule, the fixed points, a whole trajectory and l = 0 on the file
 as written. Each item judges its own term, so one mistake fails the items it belongs to and no other."""
 
 import numpy as np
 
-from . import behaviour, residual, terms
+from . import behaviour, judge_forces, residual
+from .answer_key import DT0, H, key_for
 from .behaviour import ACCEPTED
-from .handout import AGAIN, DT0, H, fmt, fmt_dt, fmt_pair, key_for
-from .measure import drift_tau, fit
-from .messages import say
-from .update import identify_method, update_numbers
+from .fit import drift_tau, fit
+from .judge_update import identify_method, update_numbers
+from .probes import AGAIN
+from .texts import fmt, fmt_dt, fmt_pair, say
 
 
 def _fit_data(ctx, variant, key):
@@ -53,7 +54,7 @@ def measure(ctx):
     m["update"] = update_numbers(ctx, m)
     m_w = ctx.constant("m", key.m)
     m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
-    scale = terms.common_scale(m["fit0"], key, m["m_w"])
+    scale = judge_forces.common_scale(m["fit0"], key, m["m_w"])
     if scale is not None:  # every term off alike: the update's factor, not the forces'
         m["fit0"] = m["fit0"].scaled(1 / scale)
         m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
@@ -116,22 +117,22 @@ def _others_stay(ctx):
 
 def _forces(ctx, m):
     key, f0, m_w = m["key"], m["fit0"], m["m_w"]
-    defects = terms.slot_defects(f0, key, m_w)
+    defects = judge_forces.slot_defects(f0, key, m_w)
     missing = {q for q, d in defects.items() if d[0] == "missing"}
     if key.net:
         for cls in ("structural", "shear", "bending"):
-            ctx.add(f"item.spring.{cls}", *terms.judge_class(defects, f0, key, cls, "all"))
+            ctx.add(f"item.spring.{cls}", *judge_forces.judge_class(defects, f0, key, cls, "all"))
     else:
-        ctx.add("item.spring.law", *terms.judge_class(defects, f0, key, "segment", "law"))
+        ctx.add("item.spring.law", *judge_forces.judge_class(defects, f0, key, "segment", "law"))
         if ctx.task >= 4:
-            ctx.add("item.spring.segments", *terms.judge_class(defects, f0, key, "segment", "presence"))
+            ctx.add("item.spring.segments", *judge_forces.judge_class(defects, f0, key, "segment", "presence"))
         else:
-            status, msg, params = terms.judge_class(defects, f0, key, "segment", "presence")
+            status, msg, params = judge_forces.judge_class(defects, f0, key, "segment", "presence")
             if status != "pass":
                 ctx.add("item.spring.segments", status, msg, params)
     for item, verdict in (
-        ("item.gravity", terms.judge_gravity(f0, key)),
-        ("item.damper", terms.judge_damper(f0, key, m_w, missing)),
+        ("item.gravity", judge_forces.judge_gravity(f0, key)),
+        ("item.damper", judge_forces.judge_damper(f0, key, m_w, missing)),
     ):
         if verdict is not None:
             ctx.add(item, *verdict)
@@ -145,8 +146,8 @@ def _mass_and_constants(ctx, m):
         failed = changed.get("error") or next((e for (v, _), e in ctx.run.errors.items() if v == "changed"), "")
         ctx.add("item.constants", "fail", "constants.changed_failed", error=failed or "no usable numbers")
         return
-    ratios = terms.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed())
-    ctx.add("item.mass", *terms.mass_verdict(ratios))
+    ratios = judge_forces.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed())
+    ctx.add("item.mass", *judge_forces.mass_verdict(ratios))
     problems = []
     applied = set(changed.get("applied", []))
     wants = {"dt": H, "k": key.k, "m": key.m, "l0": key.rest, "h": key.rest, "g": key.g, "c": key.c}
@@ -156,7 +157,7 @@ def _mass_and_constants(ctx, m):
             problems.append(("constants.missing", {"name": name}))
         elif not np.allclose(np.asarray(value, float), np.asarray(wants[name], float), rtol=1e-9, atol=1e-12):
             problems.append(("constants.value", {"name": name, "value": fmt(value), "want": fmt(wants[name])}))
-    for name, value in terms.literal_verdicts(ratios, key):
+    for name, value in judge_forces.literal_verdicts(ratios, key):
         if name in applied:
             problems.append(("constants.literal", {"name": name, "value": fmt(value)}))
     if m["dt_literal"]:
@@ -220,7 +221,7 @@ def _fixed(ctx, m):
 
 
 def _behaviour(ctx, probe):
-    """The verdict by behaviour (exercises/behaviour.py): a pass names the method; a difference fails here only
+    """The verdict by behaviour (behaviour.py): a pass names the method; a difference fails here only
     when no item has failed, since an item that names the cause has said it already."""
     failed = any(c.status != "pass" for c in ctx.out)
     key = key_for(ctx.task)

@@ -19,7 +19,7 @@ import numpy as np
 from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
-from .handout import DT0, RESIZED, H, key_for, springs_of
+from .answer_key import DT0, RESIZED, H, key_for, springs_of
 
 TOL = 1e-6
 ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it

@@ -4,16 +4,20 @@ Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does no
 """
 
 from . import sandbox
-from .messages import say
-from .tasks import CHECKS, Ctx, variants
+from .context import Ctx
+from .items_physics import check_physics
+from .items_star import check_task1, check_task2
+from .probes import variants
+from .texts import say
 
 TASKS = tuple(range(1, 9))
+CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
 
 def check(task, path, timeout=15.0, lang="en", motion=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
-    dict, is filled with the submission's motion beside the answer key's (exercises/motion.py) for a report."""
+    dict, is filled with the submission's motion beside the answer key's (motion.py) for a report."""
     plan = variants(task)
     run = sandbox.run(path, plan, timeout=timeout)
     if motion is not None:
@@ -65,7 +69,7 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
 
 
 def _plain(id_, name, status, message, task):
-    from .tasks import Check
+    from .context import Check
 
     return Check(id_, name, status, message, task)
 

@@ -1,108 +1,41 @@
-"""Each physics task's answer key as numbers: its constants, the springs it has, and the probes the checker runs.
-
-Three variants of the submission run (exercises/runner.py rewrites the module's constants):
-- "written": the file as it is, at the handout's dt; the update rule, fixed points, whole trajectories, l = 0;
-- "small-dt": dt = DT0 only, tiny, so that Δv = a·dt for every method and loop order; measures the forces;
-- "changed": every constant changed (DT0 too); the forces must follow, so a literal where a constant belongs,
-  or a mass used the wrong way, shows as a term that did not change as it should.
+"""The probes: the states a submission's update() runs from, in each variant, and for how many frames. They are
+the app's situations: the preset's start, random states, knots fixed (1) and held by the mouse (2) anywhere, two
+knots on top of each other or very close, and the first fit probe's state run again (memory shows).
 """
-
-from dataclasses import dataclass
 
 import numpy as np
 
 from sim.settings import STAR
 
-from .measure import REST_FACTOR, chain_stencil, net_stencil, rest_state
+from .answer_key import CHAIN, DT0, NET, RESIZED, key_for
+from .fit import chain_stencil, net_stencil, rest_state
 from .sandbox import Probe, Variant
 
-H = 1.0 / 60.0  # the handout's dt
-DT0 = 1e-6  # the measuring variants' dt
-CHANGE = {"k": 1.37, "c": 0.73, "l0": 1.19, "h": 1.23, "g": 1.29}  # factors in the "changed" variant
-M1 = 1.61  # m in the "changed" variant (the handout's m is 1)
 FIT_PROBES = {"chain": 12, "net": 32}
-NET = (10, 10)  # the handout's net (NI, NJ)
-RESIZED = (7, 12)  # the "resized" variant's net: not square, so that i * NI + j in place of i * NJ + j shows
 AGAIN = "again"  # the last probe of a measuring variant: its first fit probe's state run again
 CLOSE = 0.02  # the "close" probe: two knots this fraction of the spacing apart (a threshold on l shows)
 HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
+TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
 
 
-@dataclass
-class Key:
-    """The handout's constants of a physics task and the springs it has."""
-
-    task: int
-    k: float
-    c: float
-    m: float
-    g: tuple
-    rest: float  # l0 (chain) or h (net)
-    dt: float = H
-
-    @property
-    def net(self):
-        return self.task == 8
-
-    @property
-    def names(self):
-        """The module constants the task's template defines."""
-        names = ["dt", "k", "m"]
-        names += ["h"] if self.net else ["l0"]
-        names += ["g"] if self.task >= 5 else []
-        names += ["c"] if self.task >= 6 else []
-        return names
-
-    def stencil(self, shape=None):
-        """The knots' possible partners: the handout's 10×10 net or 6-point chain, or a net of `shape`."""
-        if self.net:
-            return net_stencil(*(shape or NET))
-        return chain_stencil(6)
-
-    def fitted(self):
-        """The knots whose forces are measured: only p1 in task 3, every knot otherwise."""
-        return np.array([1]) if self.task == 3 else np.arange(self.stencil().n)
-
-    def present(self, stencil):
-        """(n, S) bool: the slots where the handout has a spring."""
-        have = stencil.partner >= 0
-        if self.task == 3:
-            have = np.zeros_like(have)
-            have[1, 0] = have[0, 1] = True
-        return have
-
-    def rest_of(self, stencil, rest=None):
-        """(S,) rest length of each slot's spring."""
-        rest = self.rest if rest is None else rest
-        return np.array([REST_FACTOR[c] * rest for c in stencil.cls])
-
-    def changed(self):
-        """The constants of the "changed" variant."""
-        out = {"dt": DT0, "k": self.k * CHANGE["k"], "m": M1}
-        out["h" if self.net else "l0"] = self.rest * CHANGE["h" if self.net else "l0"]
-        if self.task >= 5:
-            out["g"] = tuple(float(x) * CHANGE["g"] for x in self.g)
-        if self.task >= 6:
-            out["c"] = self.c * CHANGE["c"]
-        return out
-
-    def as_changed(self):
-        ch = self.changed()
-        return Key(
-            self.task,
-            ch["k"],
-            ch.get("c", self.c),
-            ch["m"],
-            ch.get("g", self.g),
-            ch.get("h", ch.get("l0", self.rest)),
-            DT0,
-        )
+def _rng():
+    return np.random.default_rng(int.from_bytes(np.random.bytes(4), "little"))  # new states every check
 
 
-def key_for(task):
-    if task == 8:
-        return Key(8, 300.0, 5.0, 1.0, (0.0, -9.8, 0.0), 1.0)
-    return Key(task, 300.0, 5.0 if task >= 6 else 0.0, 1.0, (0.0, -980.0) if task >= 5 else (0.0, 0.0), 30.0)
+def variants(task):
+    """The variants the submission runs as, each with its probes (task 1 runs nothing)."""
+    star = np.array(STAR, float)
+    zeros, none = np.zeros_like(star), np.zeros(6, int)
+    if task == 1:  # the app calls update() every frame in task 1 too: it must run and move nothing
+        return [Variant("written", {}, [Probe("still", star, zeros, none, 2)])]
+    if task == 2:
+        rng = _rng()
+        dragged = star + rng.uniform(-30, 30, star.shape)  # points where the mouse left them, not the star
+        return [
+            Variant("written", {}, [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2)]),
+            Variant("turned", {"dt": TURN_DT}, [Probe("star", star, zeros, none, 1)]),
+        ]
+    return variants_for(task, _rng())
 
 
 def _fit_probes(key, rest, rng):
@@ -185,14 +118,14 @@ def _written_probes(key, rng):
         probes.append(Probe("meet", meet, zeros, fixed0, 2))
         return probes
     if key.task < 8:
-        st, rest, speed, fixed = chain_stencil(6), 30.0, 30.0, np.array([1, 0, 0, 1, 0, 0])
+        st, rest, speed, fixed = chain_stencil(CHAIN), 30.0, 30.0, np.array([1, 0, 0, 1, 0, 0])
         start, long_name, long_fixed, meet_pair = star, "star", fixed0, (2, 1)
     else:
         from sim import build
         from sim.topology import start_positions
 
         cfg = build("8")
-        st, rest, speed = net_stencil(10, 10), 1.0, 0.5
+        st, rest, speed = net_stencil(*NET), 1.0, 0.5
         start = start_positions(cfg)
         long_fixed = np.zeros(len(start), int)
         long_fixed[list(cfg.fixed_indices)] = 1
@@ -218,42 +151,3 @@ def _written_probes(key, rng):
 def _unit(rng, dim):
     u = rng.normal(0, 1, dim)
     return u / np.linalg.norm(u)
-
-
-def springs_of(key, stencil, rest=None):
-    """The answer key's spring list (a, b, rest) for sim.reference.SpringModel."""
-    have = key.present(stencil)
-    rests = key.rest_of(stencil, rest)
-    rows = [
-        (i, p, rests[s]) for i in range(stencil.n) for s, p in enumerate(stencil.partner[i]) if have[i, s] and p > i
-    ]
-    return np.array(rows, float).reshape(-1, 3)
-
-
-def degree(key, stencil):
-    return key.present(stencil).sum(axis=1)
-
-
-def fmt(p, digits=4):
-    if np.ndim(p) == 0:
-        return f"{float(p):.{digits}g}"
-    p = np.asarray(p, float)
-    top = np.abs(p).max() if p.size else 0.0
-    p = np.where(np.abs(p) < 1e-6 * top, 0.0, p)  # measurement noise on a zero component reads as 0
-    return "(" + ", ".join(f"{float(c):.{digits}g}" for c in p) + ")"
-
-
-def fmt_pair(want, got):
-    """Both values to the fewest digits (4 at least, 15 at most) at which they read differently."""
-    for digits in range(4, 16):
-        a, b = fmt(want, digits), fmt(got, digits)
-        if a != b:
-            return a, b
-    return a, b
-
-
-def fmt_dt(dt):
-    """A dt with its 1/N reading when it has one: '0.03333 (1/30)'."""
-    if dt > 0 and abs(1 / dt - round(1 / dt)) < 1e-6 * (1 / dt) and round(1 / dt) > 1:
-        return f"{dt:.4g} (1/{round(1 / dt)})"
-    return f"{dt:.4g}"

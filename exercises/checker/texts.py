@@ -6,6 +6,8 @@ judgement. tests/test_messages.py checks that both languages have every key and 
 
 import os
 
+import numpy as np
+
 from sim.methods import REGISTRY
 
 from .texts_forces import FORCES
@@ -39,3 +41,28 @@ def default_lang(environ=None):
         if value:
             return "ja" if value.lower().startswith("ja") else "en"
     return "en"
+
+
+def fmt(p, digits=4):
+    if np.ndim(p) == 0:
+        return f"{float(p):.{digits}g}"
+    p = np.asarray(p, float)
+    top = np.abs(p).max() if p.size else 0.0
+    p = np.where(np.abs(p) < 1e-6 * top, 0.0, p)  # measurement noise on a zero component reads as 0
+    return "(" + ", ".join(f"{float(c):.{digits}g}" for c in p) + ")"
+
+
+def fmt_pair(want, got):
+    """Both values to the fewest digits (4 at least, 15 at most) at which they read differently."""
+    for digits in range(4, 16):
+        a, b = fmt(want, digits), fmt(got, digits)
+        if a != b:
+            return a, b
+    return a, b
+
+
+def fmt_dt(dt):
+    """A dt with its 1/N reading when it has one: '0.03333 (1/30)'."""
+    if dt > 0 and abs(1 / dt - round(1 / dt)) < 1e-6 * (1 / dt) and round(1 / dt) > 1:
+        return f"{dt:.4g} (1/{round(1 / dt)})"
+    return f"{dt:.4g}"

@@ -1,110 +1,14 @@
-"""What the checker asks of each task: the variants and probes it runs a submission on, and the checks in the
-handout's order. Tasks 1 and 2 are here; the physics tasks 3–8 are in physics.py. Every name and message is a
-key of messages.py, rendered in the reader's language."""
+"""Tasks 1 and 2: the checks, in the handout's order (the physics tasks 3–8 are in items_physics.py). Every name
+and message is a key of texts.py, rendered in the reader's language."""
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
-from sim.methods import REGISTRY
 from sim.settings import STAR
 
-from .handout import H, fmt, fmt_dt, fmt_pair, variants_for
-from .messages import say
-from .physics import check_physics
-from .sandbox import Probe, Variant
-
-TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
-
-
-@dataclass
-class Check:
-    id: str
-    name: str
-    status: str  # pass | fail | error
-    message: str
-    task_id: int
-    output: str = ""
-    note: bool = False  # a pass that says something worth reading (an accepted alternative)
-    cause: str = ""  # the message's key: what a class report groups the same mistake by
-
-
-NOTES = {f"method.{m.name}" for m in REGISTRY if m.note} | {"damper.axial_ok"}
-
-
-@dataclass
-class Ctx:
-    task: int
-    run: object
-    variants: list
-    lang: str = "en"
-    out: list = field(default_factory=list)
-
-    @property
-    def probes(self):
-        return {p.name: p for p in self.variants[0].probes}
-
-    def variant_probes(self, variant):
-        return next(v.probes for v in self.variants if v.name == variant)
-
-    def add(self, name, status, message, params=None, /, **more):
-        params = {**(params or {}), **more}
-        text = say(message, self.lang, **params)
-        self.out.append(
-            Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES, cause=message)
-        )
-        return status == "pass"
-
-    def traj(self, name, variant="written"):
-        return self.run.results.get((variant, name))
-
-    def error(self, name, variant="written"):
-        return self.run.errors.get((variant, name))
-
-    def constant(self, name, default):
-        value = self.run.module.get("constants", {}).get(name, default)
-        return value if value is not None else default
-
-    def probe_missing(self, probe, name, **params):
-        """An error check when the probe did not run or raised; True if so."""
-        err = self.error(probe)
-        if err:
-            self.add(name, "error", "probe.raised", error=err, **params)
-            return True
-        if self.traj(probe) is None:
-            self.add(name, "error", "probe.unusable", **params)
-            return True
-        return False
-
-    def not_done(self, probe, name):
-        """True (and a failing check) when one frame of update() leaves every knot where it was."""
-        x, _ = self.traj(probe)
-        if len(x) > 1 and np.array_equal(x[1], x[0]):
-            self.add(name, "fail", "not_done")
-            return True
-        return False
-
-
-def _rng():
-    return np.random.default_rng(int.from_bytes(np.random.bytes(4), "little"))  # new states every check
-
-
-def variants(task):
-    """The variants the submission runs as, each with its probes (task 1 runs nothing)."""
-    star = np.array(STAR, float)
-    zeros, none = np.zeros_like(star), np.zeros(6, int)
-    if task == 1:  # the app calls update() every frame in task 1 too: it must run and move nothing
-        return [Variant("written", {}, [Probe("still", star, zeros, none, 2)])]
-    if task == 2:
-        rng = _rng()
-        dragged = star + rng.uniform(-30, 30, star.shape)  # points where the mouse left them, not the star
-        return [
-            Variant("written", {}, [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2)]),
-            Variant("turned", {"dt": TURN_DT}, [Probe("star", star, zeros, none, 1)]),
-        ]
-    return variants_for(task, _rng())
-
+from .answer_key import H
+from .texts import fmt, fmt_dt, fmt_pair
 
 # ---- task 1 -----------------------------------------------------------------------------------------------------
 
@@ -261,7 +165,3 @@ def _turn_follows_dt(ctx, x):
         ctx.add("item.turn.dt", "fail", "constants.literal", name="dt", value=fmt_dt(H))
     else:
         ctx.add("item.turn.dt", "pass", "turn.dt_ok")
-
-
-CHECKS = {1: check_task1, 2: check_task2}
-CHECKS.update({t: check_physics for t in range(3, 9)})

@@ -19,13 +19,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim import topology
+from sim.topology import HALF_STENCIL
+
 TERMS = ("d", "e", "ld", "w", "axial")  # the per-partner columns, in order
-NET_OFFSETS = (
-    [((0, 1), "structural"), ((1, 0), "structural"), ((0, -1), "structural"), ((-1, 0), "structural")]
-    + [((1, 1), "shear"), ((1, -1), "shear"), ((-1, 1), "shear"), ((-1, -1), "shear")]
-    + [((0, 2), "bending"), ((2, 0), "bending"), ((0, -2), "bending"), ((-2, 0), "bending")]
-)
-REST_FACTOR = {"structural": 1.0, "shear": math.sqrt(2.0), "bending": 2.0, "segment": 1.0}
+NET_OFFSETS = [  # the net's 12 partners, from the app's stencil (sim/topology.py): each kind's half, then its negation
+    (o, kind) for kind, half in HALF_STENCIL.items() for o in (*half, *((-di, -dj) for di, dj in half))
+]
+REST_FACTOR = {**topology.REST_FACTOR, "segment": 1.0}  # a chain's segment: l0
 
 
 @dataclass

@@ -1,0 +1,28 @@
+"""`biyon check`: the checker, beside the templates that students open (exercises/task1.py … task8.py).
+
+Running a submission:
+- check.py      `biyon check` for one file: run it, judge it, report (exercism v3); CHECKS, TASKS, EXIT
+- sandbox.py    the child process that runs the file (bubblewrap where there is one), its timeout
+- runner.py     inside that child: imports the file, runs update() from the given states, writes the numbers
+
+What it is judged against:
+- answer_key.py the handout's constants (from sim/presets.py) and springs, the "changed" variant's constants
+- probes.py     the variants and the states each probe starts from
+- behaviour.py  the answer key run in each situation beside the file: the verdict by behaviour
+
+Why it differs (each item judges its own term):
+- fit.py        the term fit: each knot's acceleration as a sum of candidate terms; the stencils and states
+- residual.py   what the fit leaves unexplained: memory, whole numbers, a partner without a spring
+- judge_forces.py  the springs of each class, gravity, the damper, the mass and the constants
+- judge_update.py  the update rule of one frame and the order of its loops
+- items_star.py, items_physics.py  the items of tasks 1–2 and of tasks 3–8, in the handout's order
+- context.py    what one check carries (its run, variants, items said)
+
+What it says:
+- texts.py      say(key, lang): every message in English and Japanese, merged from texts_*.py; number formats
+- motion.py     the file's motion beside the answer key's, for the class report
+"""
+
+from .check import CHECKS, EXIT, TASKS, check, summary_lines
+
+__all__ = ["CHECKS", "EXIT", "TASKS", "check", "summary_lines"]

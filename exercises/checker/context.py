@@ -1,0 +1,78 @@
+"""What one check of a submission carries: its run's numbers (trajectories and errors), its variants and probes,
+and the items it has said (Check), each rendered in the reader's language."""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sim.methods import REGISTRY
+
+from .texts import say
+
+
+@dataclass
+class Check:
+    id: str
+    name: str
+    status: str  # pass | fail | error
+    message: str
+    task_id: int
+    output: str = ""
+    note: bool = False  # a pass that says something worth reading (an accepted alternative)
+    cause: str = ""  # the message's key: what a class report groups the same mistake by
+
+
+NOTES = {f"method.{m.name}" for m in REGISTRY if m.note} | {"damper.axial_ok"}
+
+
+@dataclass
+class Ctx:
+    task: int
+    run: object
+    variants: list
+    lang: str = "en"
+    out: list = field(default_factory=list)
+
+    @property
+    def probes(self):
+        return {p.name: p for p in self.variants[0].probes}
+
+    def variant_probes(self, variant):
+        return next(v.probes for v in self.variants if v.name == variant)
+
+    def add(self, name, status, message, params=None, /, **more):
+        params = {**(params or {}), **more}
+        text = say(message, self.lang, **params)
+        self.out.append(
+            Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES, cause=message)
+        )
+        return status == "pass"
+
+    def traj(self, name, variant="written"):
+        return self.run.results.get((variant, name))
+
+    def error(self, name, variant="written"):
+        return self.run.errors.get((variant, name))
+
+    def constant(self, name, default):
+        value = self.run.module.get("constants", {}).get(name, default)
+        return value if value is not None else default
+
+    def probe_missing(self, probe, name, **params):
+        """An error check when the probe did not run or raised; True if so."""
+        err = self.error(probe)
+        if err:
+            self.add(name, "error", "probe.raised", error=err, **params)
+            return True
+        if self.traj(probe) is None:
+            self.add(name, "error", "probe.unusable", **params)
+            return True
+        return False
+
+    def not_done(self, probe, name):
+        """True (and a failing check) when one frame of update() leaves every knot where it was."""
+        x, _ = self.traj(probe)
+        if len(x) > 1 and np.array_equal(x[1], x[0]):
+            self.add(name, "fail", "not_done")
+            return True
+        return False
