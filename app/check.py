@@ -92,8 +92,8 @@ def _weights(text):
 
 
 def run(args):
-    from exercises.checker.texts import default_lang, say
     from exercises.checker.sandbox import sandbox_kind
+    from exercises.checker.texts import default_lang, say
 
     task, timeout = _task(args.task), _timeout(args.timeout)
     lang = args.lang or default_lang()
@@ -143,8 +143,8 @@ def _write_json(path, result):
 
 def _folder(task, args, timeout, lang):
     from exercises.checker import EXIT, check
-    from exercises.checker.texts import say
     from exercises.checker.sandbox import sandbox_kind
+    from exercises.checker.texts import say
 
     from .args import Terminated
 

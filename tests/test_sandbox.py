@@ -12,8 +12,7 @@ import uuid
 import pytest
 from conftest import ROOT, biyon, leftover_checks
 
-from exercises.checker import sandbox
-from exercises.checker import check
+from exercises.checker import check, sandbox
 
 needs_bwrap = pytest.mark.skipif(sandbox.sandbox_kind() != "bwrap", reason="bwrap is not usable on this machine")
 

@@ -1,0 +1,95 @@
+"""`biyon check`: run a submission in a sandbox, judge it in this process, report in the exercism v3 shape.
+
+Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does not import, raises, hangs, exits).
+"""
+
+from . import sandbox
+from .context import Ctx
+from .items_physics import check_physics
+from .items_star import check_task1, check_task2
+from .probes import variants
+from .texts import say
+
+TASKS = tuple(range(1, 9))
+CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
+EXIT = {"pass": 0, "fail": 1, "error": 2}
+
+
+def check(task, path, timeout=15.0, lang="en", motion=None):
+    """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
+    dict, is filled with the submission's motion beside the answer key's (motion.py) for a report."""
+    plan = variants(task)
+    run = sandbox.run(path, plan, timeout=timeout)
+    if motion is not None:
+        from .motion import motion as motion_of
+
+        try:
+            motion.update(motion_of(task, run, plan))
+        except Exception as exc:  # a file whose numbers cannot be drawn: the report says so
+            motion.update(error=f"no motion to draw ({type(exc).__name__}: {exc})"[:200])
+    problem = say(run.problem[0], lang, **run.problem[1]) if run.problem else None
+    extra = {"lang": lang, "sandbox": run.sandbox}
+    if run.module.get("error"):
+        return _error(say("error.load", lang, path=path, error=run.module["error"]), run, lang, extra)
+    if problem and not run.results:
+        return _error(problem, run, lang, extra)
+    if not run.module:
+        return _error(problem or say("error.silent", lang), run, lang, extra)
+    if task > 1 and not run.module.get("has_update"):
+        return _error(say("error.no_update", lang), run, lang, extra)
+    ctx = Ctx(task, run, plan, lang)
+    try:
+        CHECKS[task](ctx)
+    except Exception as exc:  # a check that cannot read the numbers is an error, not a crash
+        ctx.add("item.reading", "error", "error.judge", error=f"{type(exc).__name__}: {exc}")
+    if problem:
+        ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
+    tests = [
+        dict(
+            name=c.name,
+            status=c.status,
+            message=c.message,
+            output=c.output,
+            task_id=c.task_id,
+            id=c.id,
+            note=c.note,
+            cause=c.cause,
+        )  # fmt: skip
+        for c in ctx.out
+    ]
+    if tests and run.output:
+        tests[0]["output"] = run.output
+    statuses = {t["status"] for t in tests}
+    status = "error" if "error" in statuses else "fail" if "fail" in statuses else "pass"
+    result = {"version": 3, "status": status, "tests": tests, **extra}
+    if status != "pass":
+        first = next(t for t in tests if t["status"] == status)
+        result["message"] = f"{first['name']}: {first['message']}"
+    return result
+
+
+def _plain(id_, name, status, message, task):
+    from .context import Check
+
+    return Check(id_, name, status, message, task)
+
+
+def _error(message, run, lang, extra):
+    result = {"version": 3, "status": "error", "message": message, "tests": [], **extra}
+    if run.output:
+        result["message"] += "\n" + say("error.output", lang, output=run.output)
+    return result
+
+
+def summary_lines(result, name, lang="en"):
+    """The terminal summary: one line per check, then the verdict."""
+    marks = {s: say(f"status.{s}", lang) for s in EXIT}
+    width = max(len(m) for m in marks.values())
+    lines = [f"{name}: {marks[result['status']]}"]
+    for t in result["tests"]:
+        lines.append(f"  [{marks[t['status']]:>{width}}] {t['name']}")
+        if t["status"] != "pass" or t.get("note"):
+            lines.append(f"          {t['message']}")
+    if not result["tests"]:
+        lines.append(f"  {result['message']}")
+    return lines
