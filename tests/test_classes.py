@@ -57,6 +57,12 @@ def partner(task):
     return text.replace(f"{indent}if i < n - 1:\n", f"{indent}if i == 0:\n{extra}{indent}if i < n - 1:\n", 1)
 
 
+def hidden_literal(task):
+    """k written as a literal while m has its handout value: the constants changed all together hide it (m is no
+    longer 1 then), k changed alone shows it."""
+    return changed(solution(task), "-k * (l - ", "-(k if m != 1.0 else 300.0) * (l - ")
+
+
 def velocity_in_loop(task):
     """Each point's velocity changed right after its own force, before the next point's force."""
     early = "        acc[i] = f / m + ti.Vector(g)\n        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n"
@@ -81,6 +87,7 @@ CASES = (
     + [(f"memory {t}", t, memory, "item.forces", "forces.memory") for t in (*CHAIN, 8)]
     + [(f"whole {t}", t, whole, "item.forces", "forces.whole") for t in (*CHAIN, 8)]
     + [(f"partner {t}", t, partner, "item.forces", "forces.partner") for t in (*CHAIN, 8)]
+    + [(f"hidden literal {t}", t, hidden_literal, "item.behaviour", "behaviour.off") for t in (*CHAIN, 8)]
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [
@@ -101,7 +108,7 @@ CASES = (
         ),  # fmt: skip
     ]
 )
-FAST = {"held 6", "memory 8", "partner 5", "moved first 6"}
+FAST = {"held 6", "memory 8", "partner 5", "moved first 6", "hidden literal 7"}
 
 
 def failing(result):
@@ -125,6 +132,13 @@ def test_a_resized_net_is_named_in_the_message(tmp_path):
     assert "7×12 net" in line and "should be" in line, line
     want, got = re.search(r"should be (\(.*?\)), found (\(.*?\))", line).groups()
     assert want != got  # printed to the digits that show the difference
+
+
+def test_a_constant_changed_alone_is_named_in_the_message(tmp_path):
+    path = tmp_path / "hidden.py"
+    path.write_text(hidden_literal(5))
+    line = next(t["message"] for t in check(5, str(path))["tests"] if t["status"] == "fail")
+    assert "with k alone changed to 411" in line and "should be" in line, line
 
 
 def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):

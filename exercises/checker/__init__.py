@@ -1,7 +1,7 @@
 """`biyon check`: the checker, beside the templates that students open (exercises/task1.py … task8.py).
 
 Running a submission:
-- check.py      `biyon check` for one file: run it, judge it, report (exercism v3); CHECKS, TASKS, EXIT
+- results.py    `biyon check` for one file: run it, judge it, its results (exercism v3); CHECKS, TASKS, EXIT
 - sandbox.py    the child process that runs the file (bubblewrap where there is one), its timeout
 - runner.py     inside that child: imports the file, runs update() from the given states, writes the numbers
 
@@ -23,6 +23,6 @@ What it says:
 - motion.py     the file's motion beside the answer key's, for the class report
 """
 
-from .check import CHECKS, EXIT, TASKS, check, summary_lines
+from .results import CHECKS, EXIT, TASKS, check, summary_lines
 
 __all__ = ["CHECKS", "EXIT", "TASKS", "check", "summary_lines"]

@@ -7,9 +7,12 @@ are in probes.py):
 - "small-dt": dt = DT0 only, tiny, so that Δv = a·dt for every method and loop order; measures the forces;
 - "changed": every constant changed (DT0 too); the forces must follow, so a literal where a constant belongs,
   or a mass used the wrong way, shows as a term that did not change as it should;
-- "resized" (task 8): a net of another, not square, size.
+- "resized" (task 8): a net of another, not square, size;
+- "alone.<name>": one constant changed, the others as the handout's, at the handout's dt (dt itself: ALONE_DT),
+  and on the net NI or NJ alone: a mistake that one change hides behind another shows in one of them.
 """
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,6 +29,7 @@ M1 = 1.61  # m in the "changed" variant (the handout's m is 1)
 NET = preset(8).size  # the handout's net (NI, NJ)
 CHAIN = len(STAR)  # the handout's chain: the star's six points
 RESIZED = (7, 12)  # the "resized" variant's net: not square, so that i * NI + j in place of i * NJ + j shows
+ALONE_DT = 1.0 / 47.0  # dt in the variant that changes dt alone: a frame of another ordinary length
 
 
 @dataclass
@@ -87,16 +91,32 @@ class Key:
         return out
 
     def as_changed(self):
-        ch = self.changed()
-        return Key(
-            self.task,
-            ch["k"],
-            ch.get("c", self.c),
-            ch["m"],
-            ch.get("g", self.g),
-            ch.get("h", ch.get("l0", self.rest)),
-            DT0,
+        return self._with(self.changed())
+
+    def _with(self, ch):
+        return dataclasses.replace(
+            self,
+            k=ch.get("k", self.k),
+            c=ch.get("c", self.c),
+            m=ch.get("m", self.m),
+            g=ch.get("g", self.g),
+            rest=ch.get("h", ch.get("l0", self.rest)),
+            dt=ch.get("dt", self.dt),
         )
+
+    @property
+    def alone_names(self):
+        """The constants the "alone" variants change one at a time: the template's, and the net's NI and NJ."""
+        return self.names + (["NI", "NJ"] if self.net else [])
+
+    def alone(self, name):
+        """(overrides, Key, net shape or None) of the variant that changes `name` alone, at the handout's dt:
+        the "changed" value of a constant, ALONE_DT for dt, RESIZED's NI or NJ with the other as the handout's."""
+        if name in ("NI", "NJ"):
+            shape = (RESIZED[0], NET[1]) if name == "NI" else (NET[0], RESIZED[1])
+            return {name: shape[name == "NJ"]}, self, shape
+        value = ALONE_DT if name == "dt" else self.changed()[name]
+        return {name: value}, self._with({name: value}), None
 
 
 def key_for(task):

@@ -2,7 +2,8 @@
 what the answer key does there (sim/reference.py's SpringModel with the handout's springs).
 
 The situations are the app's: random states, knots fixed (1) and held by the mouse (2) anywhere, one frame and
-several, every constant changed (k, c, m, l0 or h, g, dt), a net of another, non-square size. A submission
+several, every constant changed (k, c, m, l0 or h, g, dt) all together and one at a time, a net of another,
+non-square size (NI and NJ together and each alone). A submission
 behaves when one accepted method (and, on the net, one accepted damper) reproduces every situation.
 
 Tolerance: each situation is compared by how far the state moved, |x_f − x_key,f| / max_f |x_key,f − x0| (and
@@ -19,7 +20,8 @@ import numpy as np
 from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
-from .answer_key import DT0, RESIZED, H, key_for, springs_of
+from .answer_key import DT0, RESIZED, key_for, springs_of
+from .texts import fmt_dt
 
 TOL = 1e-6
 ACCEPTED = {  # the methods the update item passes (with the registry's note); anything else fails it
@@ -51,16 +53,21 @@ def situations(ctx, key):
     """[(variant, probe, key constants, stencil)] of every probe that this submission ran and the judge reads."""
     out = []
     for variant in ctx.variants:
-        names = SITUATIONS.get(variant.name, ())
-        if variant.name not in SITUATIONS:
+        alone = variant.name.startswith("alone.")
+        if variant.name not in SITUATIONS and not alone:
             continue
+        names = SITUATIONS.get(variant.name)
         applied = set(ctx.run.module.get("variants", {}).get(variant.name, {}).get("applied", []))
-        if variant.name == "resized" and not {"NI", "NJ"} <= applied:
-            continue  # a file without NI and NJ cannot be resized: nothing to judge there
-        if variant.name == "changed" and not set(variant.overrides) <= applied:
-            continue  # a missing constant: the constants item says which
-        k = key.as_changed() if variant.name == "changed" else key
-        st = key.stencil(RESIZED if variant.name == "resized" else None)
+        if not set(variant.overrides) <= applied:
+            continue  # a missing constant: the constants item says which (a file without NI, NJ is not resized)
+        k, shape = key, None
+        if variant.name == "changed":
+            k = key.as_changed()
+        elif variant.name == "resized":
+            shape = RESIZED
+        elif alone:
+            _, k, shape = key.alone(variant.name.split(".", 1)[1])
+        st = key.stencil(shape)
         for p in variant.probes:
             if names is None or p.name in names:
                 out.append((variant, p, k, st))
@@ -81,6 +88,9 @@ def _describe(variant, k):
         }
     if variant.name == "resized":
         return "behaviour.where.resized", {"ni": RESIZED[0], "nj": RESIZED[1]}
+    if variant.name.startswith("alone."):
+        ((name, value),) = variant.overrides.items()
+        return "behaviour.where.alone", {"name": name, "value": fmt_dt(value) if name == "dt" else _short(value)}
     return "", {}
 
 
@@ -150,7 +160,7 @@ def judge(ctx, dampers=None):
             worst = None
             for variant, p, k, st, (x, v) in cases:
                 model = _model(k, st, damper)
-                err = _compare(model, method, p, x, v, DT0 if variant.name == "changed" else H, key.fitted())
+                err = _compare(model, method, p, x, v, k.dt, [1] if key.task == 3 else None)
                 if worst is None or err[0] > worst[0][0]:
                     worst = (err, variant, p, k, st)
                 if err[0] > TOL and best is not None and err[0] >= best[0][0][0]:
@@ -166,6 +176,6 @@ def judge(ctx, dampers=None):
 
 def where_of(variant, p, key):
     """(message key, params) naming the situation of probe p of `variant` (key: the task's answer key)."""
-    situation, params = _describe(variant, key.as_changed() if variant.name == "changed" else key)
+    situation, params = _describe(variant, key.as_changed())
     where, more = _probe_where(p)
     return situation or where, {**more, **params}

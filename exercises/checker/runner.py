@@ -87,14 +87,36 @@ def _number(value):
         return None
 
 
+def _memoise_front_end():
+    """sim/frontend.py's speed-up, from the copy beside this file (the variants share their source positions)."""
+    import importlib.util
+
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "frontend.py")
+    if os.path.exists(path):
+        spec = importlib.util.spec_from_file_location("_biyon_frontend", path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        module.memoise_source_positions()
+
+
 def main(job_path):
     with open(job_path) as fh:
         job = json.load(fh)
     import numpy as np
     import taichi as ti
 
-    # one thread: a racy update is then at least deterministic, and reads as the serial code it is
-    ti.init(arch=ti.cpu, default_fp=ti.f64, cpu_max_num_threads=1, log_level=ti.ERROR)
+    # one thread: a racy update is then at least deterministic, and reads as the serial code it is. Each variant
+    # compiles its kernels afresh and runs them a few frames on a few hundred knots: compiling is the cost, so
+    # Taichi's optimiser is off, and there is no offline cache to read or write (the folder goes with the check).
+    ti.init(
+        arch=ti.cpu,
+        default_fp=ti.f64,
+        cpu_max_num_threads=1,
+        log_level=ti.ERROR,
+        advanced_optimization=False,
+        offline_cache=False,
+    )
+    _memoise_front_end()
     sys.meta_path.insert(0, _Block())
     with open("submission.py", encoding="utf-8", errors="replace") as fh:
         source = fh.read()

@@ -30,6 +30,8 @@ if POSIX:
     import resource
 
 RUNNER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner.py")
+HERE = os.path.dirname(os.path.abspath(__file__))
+FRONTEND = os.path.join(os.path.dirname(os.path.dirname(HERE)), "sim", "frontend.py")  # sim/frontend.py
 OUTPUT_CHARS = 500
 OWN_PACKAGES = ("sim", "app", "exercises")
 
@@ -209,6 +211,7 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
     try:
         shutil.copy(path, os.path.join(work, "submission.py"))
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
+        shutil.copy(FRONTEND, os.path.join(work, "frontend.py"))  # the runner's front-end speed-up
         _write_job(work, variants)
         env = {
             "PATH": "/usr/bin:/bin" if POSIX else os.environ.get("PATH", ""),

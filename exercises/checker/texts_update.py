@@ -158,9 +158,11 @@ UPDATE = {
     # ---- behaviour: every situation against the answer key -------------------------------------------------
     "behaviour.ok": (
         "{method}, within {tol} of the answer key in all {count} situations: random states, knots fixed and held "
-        "by the mouse (fixed = 2), {frames} frames from the start, every constant changed{resized}",
+        "by the mouse (fixed = 2), {frames} frames from the start, the constants changed all together and one at a "
+        "time{resized}",
         "{method}：{count}通りの状況すべてで模範解答との差が {tol} 以内（ランダムな状態、固定した質点とマウスで"
-        "つかんだ質点（fixed = 2）、初期状態から{frames}フレーム、すべての定数を変えた場合{resized}）",
+        "つかんだ質点（fixed = 2）、初期状態から{frames}フレーム、定数をまとめて変えた場合と一つずつ変えた"
+        "場合{resized}）",
     ),
     "behaviour.ok.handout": (
         "{method}, within {tol} of the answer key in all {count} situations; p1's y stays within [{lo}, {hi}] (the "
@@ -189,6 +191,10 @@ UPDATE = {
     "behaviour.where.changed": (
         "with the constants changed ({values}; dt = {dt})",
         "定数を変えたとき（{values}、dt = {dt}）",
+    ),
+    "behaviour.where.alone": (
+        "with {name} alone changed to {value} (the other constants as written)",
+        "{name} だけを {value} に変えたとき（ほかの定数はそのまま）",
     ),
     "behaviour.where.resized": (
         "on a {ni}×{nj} net (NI = {ni}, NJ = {nj})",
