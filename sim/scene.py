@@ -180,7 +180,7 @@ class Scene:
                 self.lanes.substeps(self.substeps, self.h, serial=self.fused, prime=prime)  # the lanes keep their a
                 prime = False
             elif motion == "physics" and self.fused:
-                self._frame_fused(self.substeps, self.h)
+                self._frames_fused(1, self.substeps, self.h, 0)
             elif motion == "physics":
                 for q in range(self.substeps):
                     self._step(q % 2, self.h)
@@ -220,11 +220,18 @@ class Scene:
         out = np.empty(frames)
         self.bad[None] = 0
         self.peak[None] = 0.0
+        fused = self.fused and not self.lanes and self.method != "backward-euler" and self.cfg.motion == "physics"
         for start in range(0, frames, RECORD):
             n = min(RECORD, frames - start)
-            for q in range(n):
-                self.advance(1)
-                self._measure_into(q)
+            if fused:  # the block's frames and their sums in one launch
+                self.advance(0)  # verlet's priming, as advance() does it
+                self._frames_fused(n, self.substeps, self.h, 1)
+                self.frame += n
+                self.time += n * self.dt
+            else:
+                for q in range(n):
+                    self.advance(1)
+                    self._measure_into(q)
             out[start : start + n] = self.record.to_numpy()[:n]
             if self.bad[None]:
                 return False, out[: start + n], float(self.peak[None])
@@ -250,15 +257,19 @@ class Scene:
             self.a[i] = self.model.accel(self.x, self.v, i)
 
     @ti.kernel
-    def _frame_fused(self, nsub: ti.i32, h: float):
-        """A frame's substeps in one serial launch: each from states[0] into states[1] and back (one copy of the
-        step's code: compile time, which a window's Tab switch waits for, grows with every copy)."""
+    def _frames_fused(self, frames: ti.i32, nsub: ti.i32, h: float, measure: ti.i32):
+        """Frames of substeps in one serial launch: each substep from states[0] into states[1] and back (one copy
+        of the step's code: compile time, which a window's Tab switch waits for, grows with every copy). With
+        `measure`, each frame's sums go into record[frame] (energies())."""
         ti.loop_config(serialize=True)
-        for _ in range(nsub):
-            self.step.step(self.model, self.states[0], self.states[1], h)
-            for i in range(self.n):
-                self.x[i] = self.states[1].x[i]
-                self.v[i] = self.states[1].v[i]
+        for q in range(frames):
+            for _ in range(nsub):
+                self.step.step(self.model, self.states[0], self.states[1], h)
+                for i in range(self.n):
+                    self.x[i] = self.states[1].x[i]
+                    self.v[i] = self.states[1].v[i]
+            if measure:
+                self._record(q)
 
     @ti.kernel
     def _step(self, s: ti.template(), h: float):
@@ -290,6 +301,10 @@ class Scene:
 
     @ti.kernel
     def _measure_into(self, q: ti.i32):
+        self._record(q)
+
+    @ti.func
+    def _record(self, q):
         """energies(): the energy into record[q]; `bad` and `peak` keep what any frame of the run saw."""
         self._sum()
         self.record[q] = self.sums[0] + self.sums[1] + self.sums[2]

@@ -1,5 +1,9 @@
 """The sphere contact's Coulomb friction: the drape rests on its sphere with the preset's μ = 0.5 and slides off
-without it; the Taichi contact and the NumPy baseline's agree."""
+without it; the Taichi contact and the NumPy baseline's agree.
+
+The resting and sliding runs use the drape's cloth at 64² (SMALL: the same material, k = Y/h and c scaled with h as
+the preset does, so the strain under gravity m·g/(k·h) is the preset's): a quarter of the knots and fewer
+substeps, the same outcome. The 128² preset itself is run by tests/test_meter.py and tests/test_render.py."""
 
 import numpy as np
 import pytest
@@ -7,6 +11,9 @@ from conftest import scene, tier
 
 from sim import build
 from sim.numpy_net import NumpyNet
+
+
+SMALL = dict(size="64", spacing=1 / 64, k=3e4 * 64, c=1e4 / 64)
 
 
 def _on_sphere(sc):
@@ -18,7 +25,7 @@ def _on_sphere(sc):
 
 @pytest.mark.slow
 def test_the_drape_rests_on_its_sphere_with_friction():
-    sc = scene("drape")
+    sc = scene("drape", **SMALL)
     assert sc.cfg.friction == 0.5
     sc.advance(600)  # 10 s
     near, centroid = _on_sphere(sc)
@@ -27,7 +34,7 @@ def test_the_drape_rests_on_its_sphere_with_friction():
 
 @pytest.mark.slow
 def test_without_friction_the_drape_slides_off():
-    sc = scene("drape", friction=0)
+    sc = scene("drape", friction=0, **SMALL)
     sc.advance(240)  # 4 s
     near, centroid = _on_sphere(sc)
     assert centroid < -0.3 and near < 0.5, (near, centroid)

@@ -98,12 +98,13 @@ def test_auto_substeps_stay_inside_the_limit():
 @pytest.mark.slow
 def test_field_sets_are_freed():
     """Taichi allows about 512 SNode trees per process; a scene's fields share one, and destroy() frees it, so a
-    lesson of many switches (or a study of many scenes) never runs out."""
+    lesson of many switches (or a study of many scenes) never runs out. Without destroy(), the process dies at the
+    511th tree that a kernel has used (each fill below compiles one kernel: the test's cost)."""
     import taichi as ti
 
     from sim import runtime
 
-    for _ in range(600):
+    for _ in range(540):
         fs = runtime.FieldSet()
         f = fs.vector(3, runtime.real(), 10)
         fs.finalize()
