@@ -12,7 +12,6 @@ from conftest import scene, tier
 from sim import build
 from sim.numpy_net import NumpyNet
 
-
 SMALL = dict(size="64", spacing=1 / 64, k=3e4 * 64, c=1e4 / 64)
 
 
