@@ -33,7 +33,8 @@ for cand in python3.13 python3.12 python3.11 python3.10 python3; do
 done
 [ -n "$py" ] || { echo "setup: needs Python 3.10 to 3.13" >&2; exit 1; }
 
-[ -x .venv/bin/python ] || "$py" -m venv .venv
+# a venv without pip is one whose creation was interrupted: make it again
+{ [ -x .venv/bin/python ] && .venv/bin/python -c 'import pip' 2>/dev/null; } || "$py" -m venv --clear .venv
 stamp=$(sha256sum pyproject.toml | cut -c1-16)
 if [ "$(cat .venv/.biyon-stamp 2>/dev/null)" != "$stamp" ] || [ ! -x .venv/bin/biyon ]; then
   echo "setup: installing biyon into .venv" >&2
