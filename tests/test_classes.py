@@ -63,6 +63,23 @@ def hidden_literal(task):
     return changed(solution(task), "-k * (l - ", "-(k if m != 1.0 else 300.0) * (l - ")
 
 
+def past_the_end(task):
+    """A bound that lets the last point's neighbour index run past the chain (the net: past its last row)."""
+    if task == 8:
+        return changed(solution(task), "0 <= ii < NI", "0 <= ii <= NI")
+    return changed(solution(task), "if i < n - 1:", "if i < n:")
+
+
+def sum_for_difference(task):
+    """d = p1 + p0: a force of where the knots are, not of their difference."""
+    return changed(solution(task), "d = p1 - p0", "d = p1 + p0")
+
+
+def root_of_2h(task):
+    """One shear direction's rest length as sqrt(2 * h): √2·h at h = 1 only."""
+    return changed(solution(task), "(1, 1, math.sqrt(2) * h)", "(1, 1, math.sqrt(2 * h))")
+
+
 def velocity_in_loop(task):
     """Each point's velocity changed right after its own force, before the next point's force."""
     early = "        acc[i] = f / m + ti.Vector(g)\n        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n"
@@ -88,6 +105,10 @@ CASES = (
     + [(f"whole {t}", t, whole, "item.forces", "forces.whole") for t in (*CHAIN, 8)]
     + [(f"partner {t}", t, partner, "item.forces", "forces.partner") for t in (*CHAIN, 8)]
     + [(f"hidden literal {t}", t, hidden_literal, "item.behaviour", "behaviour.off") for t in (*CHAIN, 8)]
+    + [(f"past the end {t}", t, past_the_end, "item.forces", "forces.ends") for t in CHAIN]
+    + [("past the edge 8", 8, past_the_end, "item.forces", "forces.edges")]
+    + [(f"p1 + p0 {t}", t, sum_for_difference, "item.forces", "forces.position") for t in (*CHAIN, 8)]
+    + [("sqrt(2 * h) 8", 8, root_of_2h, "item.constants", "constants.rest_follows.shear")]
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [
@@ -108,7 +129,7 @@ CASES = (
         ),  # fmt: skip
     ]
 )
-FAST = {"held 6", "memory 8", "partner 5", "moved first 6", "hidden literal 7"}
+FAST = {"held 6", "memory 8", "partner 5", "moved first 6", "hidden literal 7", "past the end 4", "p1 + p0 8"}
 
 
 def failing(result):

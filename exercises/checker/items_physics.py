@@ -9,13 +9,13 @@ from .answer_key import DT0, H, key_for
 from .behaviour import ACCEPTED
 from .fit import drift_tau, fit
 from .judge_update import identify_method, update_numbers
-from .probes import AGAIN
+from .probes import CHECKS_OF_FIT
 from .texts import fmt, fmt_dt, fmt_pair, say
 
 
 def _fit_data(ctx, variant, key):
     """[(x, v, a)] from a measuring variant's fit probes, its τ, and the knots that never moved; or None."""
-    probes = [p for p in ctx.variant_probes(variant) if p.name != AGAIN]
+    probes = [p for p in ctx.variant_probes(variant) if p.name not in CHECKS_OF_FIT]
     trajs = [ctx.traj(p.name, variant) for p in probes]
     if any(t is None for t in trajs) or not all(np.isfinite(t[0]).all() and np.isfinite(t[1]).all() for t in trajs):
         return None
@@ -160,6 +160,11 @@ def _mass_and_constants(ctx, m):
     for name, value in judge_forces.literal_verdicts(ratios, key):
         if name in applied:
             problems.append(("constants.literal", {"name": name, "value": fmt(value)}))
+    name = "h" if key.net else "l0"
+    for cls, towards, got, want in judge_forces.rest_verdicts(m["fit0"], m["fit1"], key) if name in applied else ():
+        towards = f"(di, dj) = {towards}" if key.net else {"prev": "i − 1", "next": "i + 1"}[towards]
+        params = {"name": name, "value": fmt(key.as_changed().rest), "rest": fmt(got), "want": fmt(want)}
+        problems.append((f"constants.rest_follows.{cls}", {**params, "towards": towards}))
     if m["dt_literal"]:
         problems.append(("constants.literal", {"name": "dt", "value": fmt_dt(m["tau0"])}))
     if problems:

@@ -5,6 +5,7 @@ coefficients, so a wrong damper never fails the springs."""
 import numpy as np
 
 from .answer_key import CHANGE, M1
+from .fit import REST_FACTOR
 from .texts import fmt
 
 TOL = 1e-3  # relative: the measurement is exact up to about 1e-6
@@ -312,4 +313,33 @@ def literal_verdicts(ratios, key):
         if term.startswith("rest.") and abs(r - 1 / CHANGE[name]) < TOL:
             out.append((name, key.rest))
             break
+    return out
+
+
+def slot_rests(fit, key):
+    """{(class, direction): the median over knots of measured rest / expected rest} of one fit."""
+    st, have, rests = fit.stencil, key.present(fit.stencil), key.rest_of(fit.stencil)
+    out = {}
+    for i in fit.knots:
+        for s in np.flatnonzero(have[i]):
+            kd = -fit.coef[i, s, 0]
+            if kd:
+                out.setdefault((st.cls[s], st.direction[s]), []).append(fit.coef[i, s, 1] / kd / rests[s])
+    return {slot: float(np.median(v)) for slot, v in out.items()}
+
+
+def rest_verdicts(fit0, fit1, key):
+    """[(class, direction, measured rest, expected rest)] in the changed variant, for each spring class and
+    direction whose rest length changed otherwise than h (or l0) did: a literal in one direction of a class
+    (the class's median hides it), or sqrt(2 * h) in place of sqrt(2) * h, which equals it at h = 1 only."""
+    changed = key.as_changed()
+    r0, r1 = slot_rests(fit0, key), slot_rests(fit1, changed)
+    out = []
+    for slot, a in r0.items():
+        b = r1.get(slot)
+        if b is None or not a or abs(a - 1) > TOL:
+            continue  # the rest length is wrong already as written: the springs' items say so
+        if abs(b / a - 1) > TOL:
+            want = REST_FACTOR[slot[0]] * changed.rest
+            out.append((slot[0], slot[1], b * want, want))
     return out

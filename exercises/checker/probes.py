@@ -12,7 +12,9 @@ from .fit import chain_stencil, net_stencil, rest_state
 from .sandbox import Probe, Variant
 
 FIT_PROBES = {"chain": 12, "net": 32}
-AGAIN = "again"  # the last probe of a measuring variant: its first fit probe's state run again
+AGAIN = "again"  # a measuring variant's probe: its first fit probe's state run again (memory shows)
+SHIFTED = "shifted"  # and that state with every knot moved by one vector (a force that is not of p1 − p0 shows)
+CHECKS_OF_FIT = (AGAIN, SHIFTED)  # the measuring variants' probes that the fit leaves out
 CLOSE = 0.02  # the "close" probe: two knots this fraction of the spacing apart (a threshold on l shows)
 HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
 TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
@@ -52,6 +54,8 @@ def _fit_probes(key, rest, rng):
         probes.append(Probe(f"fit{r}", x, rng.normal(0, speed, x.shape), none, 1))
     # fit0's state once more, after every other: a file without memory gives the same frame again
     probes.append(Probe(AGAIN, probes[1].x0, probes[1].v0, none, 1))
+    shift = rng.normal(0, 3 * rest, x.shape[1])
+    probes.append(Probe(SHIFTED, probes[1].x0 + shift, probes[1].v0, none, 1))
     return probes
 
 

@@ -5,6 +5,9 @@ say what the residual shows:
   an accumulator such as acc is not reset;
 - the forces come out in whole numbers: an integer field or accumulator;
 - a knot feels a force from a knot it has no spring to: the fit with up to five extra partners explains it;
+- the forces change when every knot is moved by one vector: a force of p1 + p0, or of a position, not of p1 − p0;
+- only the knots at the chain's ends (the net's edges) are unexplained: an index past the end, a bound that lets
+  a spring reach outside;
 - otherwise, plainly, that the forces are not sums of the task's springs, dampers and gravity.
 
 A correct file leaves about 1e-12 unexplained (rounding), a float32 accumulator about 1e-7; the mistakes above
@@ -14,7 +17,7 @@ leave 1e-4 or more. RESIDUAL lies between.
 import numpy as np
 
 from .fit import columns, solve
-from .probes import AGAIN
+from .probes import AGAIN, SHIFTED
 from .texts import fmt
 
 RESIDUAL = 1e-5
@@ -72,6 +75,13 @@ def unexplained(ctx, m):
         scale = max(np.abs(first[1][1] - first[1][0]).max(), 1e-300)
         if np.abs(again[1][1] - first[1][1]).max() > RESIDUAL * scale:
             return "forces.memory", {}
+        shifted = ctx.traj(SHIFTED, "small-dt")
+        if shifted is not None:
+            off = np.abs(shifted[1][1] - first[1][1]).max(axis=1)
+            if off.max() > RESIDUAL * scale:  # at the ends alone: an index past the end reads what is not a knot
+                st = m["fit0"].stencil
+                where = {"a": st.knot_name(int(np.argmax(off)))}
+                return _at_edges(st, np.flatnonzero(off > RESIDUAL * scale)) or ("forces.position", where)
     f0 = m["fit0"]
     order = f0.knots[np.argsort(-f0.residual[f0.knots])]  # the least explained knot first
     worst = int(order[0])
@@ -87,4 +97,14 @@ def unexplained(ctx, m):
         j = partner(st, states, i)
         if j is not None:
             return "forces.partner", {"a": name(i), "b": name(j), "task": ctx.task}
-    return "forces.unexplained", {"a": name(worst), "res": f"{f0.residual[worst]:.2g}"}
+    bad = [int(i) for i in f0.knots if f0.residual[i] > RESIDUAL]
+    return _at_edges(st, bad) or ("forces.unexplained", {"a": name(worst), "res": f"{f0.residual[worst]:.2g}"})
+
+
+def _at_edges(stencil, bad):
+    """("forces.ends" | "forces.edges", params) when every knot in `bad` is one that a spring past the chain's end
+    or the net's edge would reach out of (it has a slot with no partner) and some knots are not; else None."""
+    edge = (stencil.partner < 0).any(axis=1)
+    if len(bad) and edge[bad].all() and not edge.all():
+        return ("forces.edges" if len(stencil.shape) == 2 else "forces.ends"), {"a": stencil.knot_name(int(bad[0]))}
+    return None

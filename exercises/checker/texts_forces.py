@@ -198,6 +198,24 @@ FORCES = {
         "{a} が {b} から力を受けていますが、課題{task}ではその間にばねはありません：ループがどの隣を訪ねるか、その"
         "番号を確かめてください",
     ),
+    "forces.position": (
+        "the forces change when every knot is moved by the same vector (most at {a}): a spring's force depends only "
+        "on d = p1 − p0, not on where the two knots are",
+        "すべての質点を同じだけ平行移動すると力が変わります（{a} で最大）：ばねの力は d = p1 − p0 だけで決まり、"
+        "点の位置そのものにはよらないはずです",
+    ),
+    "forces.ends": (
+        "{a}'s forces are off, and only at the chain's ends, where a neighbour's index would run past the end: check "
+        "each bound before its index (i > 0 before position[i − 1], i < n − 1 before position[i + 1])",
+        "鎖の端の点（{a}）だけ力が合いません：隣の番号が端を越えています。添字の前の条件を確かめてください"
+        "（position[i − 1] の前に i > 0、position[i + 1] の前に i < n − 1）",
+    ),
+    "forces.edges": (
+        "{a}'s forces are off, and only near the net's edges, where a spring would reach outside the net: check the "
+        "bounds before each neighbour's index (0 <= ii < NI and 0 <= jj < NJ)",
+        "網の縁に近い質点（{a} など）だけ力が合いません：ばねが網の外に届いています。隣の番号を使う前の条件を確かめて"
+        "ください（0 <= ii < NI かつ 0 <= jj < NJ）",
+    ),
     "forces.unexplained": (
         "{a}'s forces are not a sum of the task's spring, damper and gravity terms ({res} of them left unexplained "
         "by the best such sum), so no single term can be named",

@@ -45,6 +45,27 @@ UPDATE = {
         "{value} is written where {name} belongs: when the checker changed {name}, the physics did not follow",
         "{name} のところに {value} と直接書かれています：チェッカーが {name} を変えても、物理が変わりませんでした",
     ),
+    "constants.rest_follows.segment": (
+        "the springs' rest length (towards {towards}) does not follow {name}: with {name} = {value} it measured "
+        "{rest}, and should be l0 = {want}",
+        "{name} を {value} に変えると、ばね（{towards} 向き）の自然長は {rest} でした。l0 = {want} のはずです",
+    ),
+    "constants.rest_follows.structural": (
+        "the structural springs' rest length ({towards}) does not follow {name}: with {name} = {value} it "
+        "measured {rest}, and should be h = {want}",
+        "{name} を {value} に変えると、構造ばね（{towards}）の自然長は {rest} でした。h = {want} のはずです",
+    ),
+    "constants.rest_follows.shear": (
+        "the shear springs' rest length ({towards}) does not follow {name}: with {name} = {value} it measured "
+        "{rest}, and should be √2·h = {want} (√2 times h, not the root of 2·h)",
+        "{name} を {value} に変えると、せん断ばね（{towards}）の自然長は {rest} でした。√2·h = {want} のはずです"
+        "（2·h の平方根ではなく、h の √2 倍）",
+    ),
+    "constants.rest_follows.bending": (
+        "the bending springs' rest length ({towards}) does not follow {name}: with {name} = {value} it measured "
+        "{rest}, and should be 2·h = {want}",
+        "{name} を {value} に変えると、曲げばね（{towards}）の自然長は {rest} でした。2·h = {want} のはずです",
+    ),
     # ---- the update ---------------------------------------------------------------------------------------
     "loop.ok": ("forces first, then moves", "力を先に、移動は後"),
     "loop.moved": (
