@@ -252,11 +252,12 @@ def judged(task, count=None, seed=0):
     return out
 
 
-GENERIC = {"behaviour.off", "forces.unexplained", "probe.raised", "probe.unusable"}
+GENERIC = {"behaviour.off", "forces.unexplained", "probe.unusable", "measure.failed"}  # say where, not why
+RAISED = "probe.raised"  # a file that raises: named by its exception and line, counted apart too
 
 
 def verdicts(task, count=None, seed=0):
-    """Per mutant: (name, equivalent, the checker's status, its first failing cause)."""
+    """Per mutant: (name, equivalent, the checker's status, its first failing cause, how many items failed)."""
     from exercises.checker import check
 
     rows = []
@@ -266,8 +267,8 @@ def verdicts(task, count=None, seed=0):
             with open(path, "w") as fh:
                 fh.write(source)
             result = check(task, path)
-            cause = next((t["cause"] for t in result["tests"] if t["status"] != "pass"), "")
-            rows.append((name, equivalent, result["status"], cause))
+            failed = [t["cause"] for t in result["tests"] if t["status"] != "pass"]
+            rows.append((name, equivalent, result["status"], failed[0] if failed else "", len(failed)))
     return rows
 
 
@@ -280,7 +281,9 @@ def counts(rows):
         failing=sum(r[2] != "pass" for r in wrong),
         false_passes=sum(r[2] == "pass" for r in wrong),
         false_fails=sum(r[2] != "pass" for r in eq),
-        named=sum(r[2] == "fail" and r[3] not in GENERIC for r in wrong),
+        named=sum(r[2] != "pass" and r[3] not in GENERIC for r in wrong),
+        raised=sum(r[3] == RAISED for r in wrong),
+        several=sum(r[4] > 1 for r in wrong),  # more than one item failed: a cascade, or two mistakes
     )
 
 
@@ -292,6 +295,6 @@ if __name__ == "__main__":  # docs/checker.md's table
     for task in tasks:
         rows = verdicts(task, count)
         print(f"task {task}: {counts(rows)}", flush=True)
-        for name, equivalent, status, cause in rows:
+        for name, equivalent, status, cause, _ in rows:
             if (status == "pass") != equivalent:
                 print(f"  {'FALSE PASS' if status == 'pass' else 'FALSE FAIL'}: {name} ({status} {cause})", flush=True)

@@ -80,6 +80,12 @@ def root_of_2h(task):
     return changed(solution(task), "(1, 1, math.sqrt(2) * h)", "(1, 1, math.sqrt(2 * h))")
 
 
+def velocity_never_changed(task):
+    """The velocity update deleted: the points drift at their velocity and no force acts."""
+    index = "n" if task == 8 else "i"
+    return changed(solution(task), f"            velocity[{index}] += acc[{index}] * dt\n", "")
+
+
 def velocity_in_loop(task):
     """Each point's velocity changed right after its own force, before the next point's force."""
     early = "        acc[i] = f / m + ti.Vector(g)\n        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n"
@@ -109,6 +115,7 @@ CASES = (
     + [("past the edge 8", 8, past_the_end, "item.forces", "forces.edges")]
     + [(f"p1 + p0 {t}", t, sum_for_difference, "item.forces", "forces.position") for t in (*CHAIN, 8)]
     + [("sqrt(2 * h) 8", 8, root_of_2h, "item.constants", "constants.rest_follows.shear")]
+    + [(f"velocity never changed {t}", t, velocity_never_changed, "item.forces", "forces.none") for t in (4, 5, 6, 8)]
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [
@@ -150,7 +157,8 @@ def test_a_resized_net_is_named_in_the_message(tmp_path):
     path.write_text(solution(8).replace("* NJ + j", "* NI + j"))
     result = check(8, str(path))
     line = next(t["message"] for t in result["tests"] if t["status"] == "fail")
-    assert "7×12 net" in line and "should be" in line, line
+    # the net of another size: both resized (7×12), or NI or NJ alone, whichever differs most this draw
+    assert ("7×12 net" in line or re.search(r"with N[IJ] alone changed to \d+", line)) and "should be" in line, line
     want, got = re.search(r"should be (\(.*?\)), found (\(.*?\))", line).groups()
     assert want != got  # printed to the digits that show the difference
 

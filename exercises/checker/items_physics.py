@@ -73,8 +73,10 @@ def check_physics(ctx):
     ctx.add(what, "pass", "moves.ok")
     if ctx.task == 3:
         _others_stay(ctx)
-    m = measure(ctx)
-    if m is None:
+    m = None if _velocity_still(ctx) else measure(ctx)
+    if m is None and _velocity_still(ctx):  # no force reaches the velocity: nothing to measure, one cause
+        ctx.add("item.forces", "fail", "forces.none")
+    elif m is None:
         errors = [e for (var, _), e in ctx.run.errors.items() if var != "written"]
         unloaded = ctx.run.module.get("variants", {}).get("small-dt", {}).get("error")
         if unloaded:  # the file refuses another dt (an assert, a check of its own)
@@ -91,6 +93,16 @@ def check_physics(ctx):
     _fixed(ctx, m)
     _meet(ctx)  # task 3 too: p1 can be dragged onto p0
     _behaviour(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"))  # last: it fails only where no item did
+
+
+def _velocity_still(ctx):
+    """True when no free knot's velocity changed in a frame from a stretched random state (the positions may have
+    moved by v·dt): the velocity update, or the acceleration it adds, is missing."""
+    x, v = ctx.traj("random")
+    free = ctx.probes["random"].fixed == 0
+    if ctx.task == 3:
+        free = free & (np.arange(len(free)) == 1)
+    return len(v) > 1 and bool(free.any()) and np.array_equal(v[1][free], v[0][free])
 
 
 def _unexplained(ctx, m):

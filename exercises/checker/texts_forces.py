@@ -198,6 +198,12 @@ FORCES = {
         "{a} が {b} から力を受けていますが、課題{task}ではその間にばねはありません：ループがどの隣を訪ねるか、その"
         "番号を確かめてください",
     ),
+    "forces.none": (
+        "update() moves the points but never changes their velocity, so no force acts: each free point needs "
+        "velocity[i] += acc[i] * dt, with acc[i] = f / m computed before it",
+        "update() で点は動きますが速度が変わらないため、どの力も働いていません：自由な点ごとに、先に "
+        "acc[i] = f / m を求めてから velocity[i] += acc[i] * dt としてください",
+    ),
     "forces.position": (
         "the forces change when every knot is moved by the same vector (most at {a}): a spring's force depends only "
         "on d = p1 − p0, not on where the two knots are",
