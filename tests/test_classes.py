@@ -157,8 +157,7 @@ def test_a_resized_net_is_named_in_the_message(tmp_path):
     path.write_text(solution(8).replace("* NJ + j", "* NI + j"))
     result = check(8, str(path))
     line = next(t["message"] for t in result["tests"] if t["status"] == "fail")
-    # the net of another size: both resized (7×12), or NI or NJ alone, whichever differs most this draw
-    assert ("7×12 net" in line or re.search(r"with N[IJ] alone changed to \d+", line)) and "should be" in line, line
+    assert "7×12 net" in line and "should be" in line, line
     want, got = re.search(r"should be (\(.*?\)), found (\(.*?\))", line).groups()
     assert want != got  # printed to the digits that show the difference
 

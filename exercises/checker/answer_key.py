@@ -8,8 +8,10 @@ are in probes.py):
 - "changed": every constant changed (DT0 too); the forces must follow, so a literal where a constant belongs,
   or a mass used the wrong way, shows as a term that did not change as it should;
 - "resized" (task 8): a net of another, not square, size;
-- "alone.<name>": one constant changed, the others as the handout's, at the handout's dt (dt itself: ALONE_DT),
-  and on the net NI or NJ alone: a mistake that one change hides behind another shows in one of them.
+- "alone.<name>": one constant changed, the others as the handout's, at the handout's dt (dt itself: ALONE_DT):
+  a mistake that one change hides behind another shows in one of them. They run after the others, in the same
+  child, and only when every item has passed on those (results.py): a file that fails already learns nothing
+  from them.
 """
 
 import dataclasses
@@ -104,19 +106,11 @@ class Key:
             dt=ch.get("dt", self.dt),
         )
 
-    @property
-    def alone_names(self):
-        """The constants the "alone" variants change one at a time: the template's, and the net's NI and NJ."""
-        return self.names + (["NI", "NJ"] if self.net else [])
-
     def alone(self, name):
-        """(overrides, Key, net shape or None) of the variant that changes `name` alone, at the handout's dt:
-        the "changed" value of a constant, ALONE_DT for dt, RESIZED's NI or NJ with the other as the handout's."""
-        if name in ("NI", "NJ"):
-            shape = (RESIZED[0], NET[1]) if name == "NI" else (NET[0], RESIZED[1])
-            return {name: shape[name == "NJ"]}, self, shape
+        """(overrides, Key) of the variant that changes `name` alone, at the handout's dt: the "changed" value of
+        a constant, ALONE_DT for dt. (NI and NJ change together, in the "resized" variant's net, not square.)"""
         value = ALONE_DT if name == "dt" else self.changed()[name]
-        return {name: value}, self._with({name: value}), None
+        return {name: value}, self._with({name: value})
 
 
 def key_for(task):

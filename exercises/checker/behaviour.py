@@ -3,7 +3,7 @@ what the answer key does there (sim/reference.py's SpringModel with the handout'
 
 The situations are the app's: random states, knots fixed (1) and held by the mouse (2) anywhere, one frame and
 several, every constant changed (k, c, m, l0 or h, g, dt) all together and one at a time, a net of another,
-non-square size (NI and NJ together and each alone). A submission
+non-square size. A submission
 behaves when one accepted method (and, on the net, one accepted damper) reproduces every situation.
 
 Tolerance: each situation is compared by how far the state moved, |x_f − x_key,f| / max_f |x_key,f − x0| (and
@@ -66,7 +66,7 @@ def situations(ctx, key):
         elif variant.name == "resized":
             shape = RESIZED
         elif alone:
-            _, k, shape = key.alone(variant.name.split(".", 1)[1])
+            _, k = key.alone(variant.name.split(".", 1)[1])
         st = key.stencil(shape)
         for p in variant.probes:
             if names is None or p.name in names:

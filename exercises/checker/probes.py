@@ -69,9 +69,9 @@ def variants_for(task, rng):
     if key.net:
         sized = {"NI": RESIZED[0], "NJ": RESIZED[1]}
         out.append(Variant("resized", sized, held_probes(key, key.stencil(RESIZED), rng)))
-    for name in key.alone_names:  # one constant at a time: a held state, HELD_FRAMES frames
-        overrides, alone, shape = key.alone(name)
-        out.append(Variant(f"alone.{name}", overrides, held_probes(alone, key.stencil(shape), rng, count=1)))
+    for name in key.names:  # one constant at a time: a held state, HELD_FRAMES frames
+        overrides, alone = key.alone(name)
+        out.append(Variant(f"alone.{name}", overrides, held_probes(alone, key.stencil(), rng, count=1)))
     return out
 
 

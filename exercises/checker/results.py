@@ -11,6 +11,7 @@ from .probes import variants
 from .texts import say
 
 TASKS = tuple(range(1, 9))
+ALONE = "alone."  # the variants that change one constant: run after the rest, and only when all else passes
 CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
@@ -19,7 +20,18 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
     dict, is filled with the submission's motion beside the answer key's (motion.py) for a report."""
     plan = variants(task)
-    run = sandbox.run(path, plan, timeout=timeout)
+    first = [v for v in plan if not v.name.startswith(ALONE)]
+
+    def go_on(partial):  # the constants changed one at a time matter only to a file that passes everything else
+        ctx = Ctx(task, partial, first, lang)
+        try:
+            CHECKS[task](ctx)
+        except Exception:
+            return False
+        return all(c.status == "pass" for c in ctx.out)
+
+    run = sandbox.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on)
+    plan = run.variants or plan
     if motion is not None:
         from .motion import motion as motion_of
 

@@ -124,6 +124,10 @@ def main(job_path):
     data = np.load("probes.npz")
     fields = {}
     for vi, variant in enumerate(job["variants"]):
+        if vi == job.get("pause_after"):  # the parent judges the first variants, then says whether to go on
+            write_json("paused.json", {})
+            if sys.stdin.readline().strip() != "go":
+                return
         try:
             module, done = load(source, f"submission_{vi}", variant["overrides"])
         except BaseException as exc:  # SyntaxError, ImportError, SystemExit, anything

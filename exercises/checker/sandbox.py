@@ -67,6 +67,7 @@ class Run:
     problem: tuple | None = None  # (message key, params): timed out, killed, exited early
     seconds: float = 0.0
     sandbox: str = "bwrap"  # or "none"
+    variants: list = field(default_factory=list)  # the variants that ran (all, or those before a pause)
 
 
 _BWRAP = None  # None: not probed yet; then True / False
@@ -189,8 +190,8 @@ def _stop(proc, token):
     kill_tagged(token)
 
 
-def _write_job(work, variants):
-    arrays, job = {}, {"variants": []}
+def _write_job(work, variants, pause_after=None):
+    arrays, job = {}, {"variants": [], "pause_after": pause_after}
     for vi, var in enumerate(variants):
         for n, p in enumerate(var.probes):
             arrays.update({f"x{vi}_{n}": p.x0, f"v{vi}_{n}": p.v0, f"fixed{vi}_{n}": p.fixed})
@@ -202,8 +203,11 @@ def _write_job(work, variants):
         json.dump(job, fh)
 
 
-def run(path, variants, timeout=15.0, memory_mb=4096):
-    """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults."""
+def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=None):
+    """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults.
+
+    With `pause_after` = k and `go_on`: the child stops after the first k variants; go_on(Run of those) says
+    whether it runs the rest (the same child: Taichi starts once). out.variants says which variants ran."""
     work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
     out = Run(sandbox=sandbox_kind())
     start = time.perf_counter()
@@ -212,7 +216,8 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
         shutil.copy(path, os.path.join(work, "submission.py"))
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
         shutil.copy(FRONTEND, os.path.join(work, "frontend.py"))  # the runner's front-end speed-up
-        _write_job(work, variants)
+        pause = pause_after if go_on is not None and pause_after is not None and pause_after < len(variants) else None
+        _write_job(work, variants, pause)
         env = {
             "PATH": "/usr/bin:/bin" if POSIX else os.environ.get("PATH", ""),
             "HOME": work,
@@ -233,23 +238,51 @@ def run(path, variants, timeout=15.0, memory_mb=4096):
                 argv,
                 cwd=work,
                 env=env,
-                stdin=subprocess.DEVNULL,
+                stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE,
                 stdout=log,
                 stderr=subprocess.STDOUT,
                 **_child_options(memory_mb),
             )
+            ran = variants
             try:
-                code = proc.wait(timeout=timeout)
+                if pause is not None:
+                    ran = _pause(proc, work, variants, pause, go_on, log_path, start + timeout)
+                code = proc.wait(timeout=max(start + timeout - time.perf_counter(), 0.01))
             except subprocess.TimeoutExpired:
                 code = None
                 out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
             finally:  # also on Ctrl-C or SIGTERM in the parent
                 _stop(proc, token)
-        _collect(out, work, variants, code, log_path)
+        out.variants = list(ran)
+        _collect(out, work, ran, code, log_path)
     finally:
         shutil.rmtree(work, ignore_errors=True)
         out.seconds = time.perf_counter() - start
     return out
+
+
+PAUSED = "paused.json"  # the child's mark that the first variants are done and it waits on stdin
+
+
+def _pause(proc, work, variants, k, go_on, log_path, deadline):
+    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; the
+    variants that run. Raises TimeoutExpired past the deadline."""
+    mark = os.path.join(work, PAUSED)
+    while not os.path.exists(mark):
+        if proc.poll() is not None:
+            return variants  # it ended before the pause (an error, an exit): _collect reads what there is
+        if time.perf_counter() > deadline:
+            raise subprocess.TimeoutExpired(proc.args, 0)
+        time.sleep(0.005)
+    first = Run(sandbox=sandbox_kind())
+    _collect(first, work, variants[:k], 0, log_path)
+    more = bool(go_on(first))
+    try:
+        proc.stdin.write(b"go\n" if more else b"stop\n")
+        proc.stdin.close()
+    except OSError:
+        pass  # it is gone already: its exit code says how
+    return variants if more else variants[:k]
 
 
 def _collect(out, work, variants, code, log_path):
