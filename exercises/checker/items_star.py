@@ -115,6 +115,8 @@ def check_task2(ctx):
     else:
         _turn_follows_dt(ctx, x)
     _from_state(ctx, theta)
+    if any(c.id == "item.turn.matrix" and c.status != "pass" for c in ctx.out):
+        return  # the size and the period follow from the one frame's map, which that item has judged
     r0, r60 = np.linalg.norm(x[0], axis=1), np.linalg.norm(x[-1], axis=1)
     if np.abs(r60 - r0).max() < 1e-6 * 80:
         ctx.add("item.turn.size", "pass", "size.ok")
