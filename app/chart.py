@@ -17,7 +17,7 @@ from .files import Staged, check_file, check_folder
 
 QUICK = {
     "work-precision": dict(ladder=(16, 32, 64, 128), repeats=2),
-    "stability": dict(ks=(300,), cs=(2.5,)),
+    "stability": dict(ks=(300,), cs=(2.5,), net=(6, 6)),  # a 6×6 net: its theory is 27× cheaper than 10×10's
     "energy": dict(seconds=10.0),
 }
 FULL = {

@@ -14,8 +14,9 @@ from .stability import spectral_radius, system_eigenvalues, theory_limit  # noqa
 from .study import scene_for
 
 
-def stability_scene(name, k=300.0, c=5.0, seed=3):
-    """Equilibrium (no gravity, springs at rest length) plus a small random push that excites every mode."""
+def stability_scene(name, k=300.0, c=5.0, seed=3, net=None):
+    """Equilibrium (no gravity, springs at rest length) plus a small random push that excites every mode. `net`:
+    the net's (NI, NJ), else task 8's."""
     rng = np.random.default_rng(seed)
     common = {"precision": "f64", "arch": "cpu", "g": "0,0" if name != "net" else "0,0,0", "k": k, "c": c}
     if name == "spring":
@@ -23,7 +24,7 @@ def stability_scene(name, k=300.0, c=5.0, seed=3):
     elif name == "chain":
         cfg = build("4", settings={**common, "points": ";".join(f"{30 * i},0" for i in range(6)), "c": c})
     else:
-        cfg = build("8", settings=common)
+        cfg = build("8", settings={**common, **({"size": f"{net[0]},{net[1]}"} if net else {})})
     x = topology.start_positions(cfg)
     push = rng.normal(0, 1e-3 * (cfg.l0 if cfg.scene != "net" else cfg.spacing), x.shape)
     if name == "spring":
@@ -115,14 +116,15 @@ def measured_limit(sc, x0, v0, guess, hi=1.0, rel=5e-3):
 
 
 def stability_rows(
-    scenes, methods=registry.NAMES, ks=(100, 300, 1000, 3000, 10000), cs=(1, 2.5, 5, 10, 20), progress=None
+    scenes, methods=registry.NAMES, ks=(100, 300, 1000, 3000, 10000), cs=(1, 2.5, 5, 10, 20), progress=None, net=None
 ):
-    """Rows: scene, method, k, c, measured largest stable dt, theory's, ratio."""
+    """Rows: scene, method, k, c, measured largest stable dt, theory's, ratio. `net`: the net's size (task 8's by
+    default; the quick chart's is smaller, the theory's dense eigenvalues cost the cube of its coordinates)."""
     rows, cache = [], {}
     sweeps = [(k, 5.0, "k") for k in ks] + [(300.0, c, "c") for c in cs]
     for name in scenes:
         for k, c, swept in sweeps:
-            cfg, x_eq, push, kick, pinned = stability_scene(name, k, c)
+            cfg, x_eq, push, kick, pinned = stability_scene(name, k, c, net=net)
             jx, jv = linearise(cfg, x_eq, pinned)
             for method in methods:
                 run_cfg = dataclasses.replace(cfg, integrator=method, substeps=1, stretch_limit=1.5)
