@@ -86,6 +86,17 @@ def velocity_never_changed(task):
     return changed(solution(task), f"            velocity[{index}] += acc[{index}] * dt\n", "")
 
 
+def dt_power(power):
+    """v changes by a·dt^p (a / dt, a·dt**0.5): on a task with springs only, that looks like a scaled k as well."""
+
+    def make(task):
+        if task == 3:
+            return changed(solution(task), "velocity[1] + a * dt", f"velocity[1] + a * dt**{power}")
+        return changed(solution(task), "velocity[i] += acc[i] * dt", f"velocity[i] += acc[i] * dt**{power}")
+
+    return make
+
+
 def velocity_in_loop(task):
     """Each point's velocity changed right after its own force, before the next point's force."""
     early = "        acc[i] = f / m + ti.Vector(g)\n        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n"
@@ -116,6 +127,7 @@ CASES = (
     + [(f"p1 + p0 {t}", t, sum_for_difference, "item.forces", "forces.position") for t in (*CHAIN, 8)]
     + [("sqrt(2 * h) 8", 8, root_of_2h, "item.constants", "constants.rest_follows.shear")]
     + [(f"velocity never changed {t}", t, velocity_never_changed, "item.forces", "forces.none") for t in (4, 5, 6, 8)]
+    + [(f"v by a·dt**{p} {t}", t, dt_power(p), "item.update", "update.v_dt") for t in (3, 4) for p in (-1, 0.5)]
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [

@@ -34,6 +34,9 @@ def _written_pair(ctx):
     return out
 
 
+POWERS = (-1.0, 0.0, 0.5, 2.0)  # v += a·dt^p as students write it wrong: a / dt, a, a·sqrt(dt), a·dt²
+
+
 def update_numbers(ctx, m):
     """τx, γ, τv of one frame as written, with the small-dt fit's forces; rescales the fits when v += a·dt^p."""
     f0 = m["fit0"]
@@ -49,8 +52,9 @@ def update_numbers(ctx, m):
     power = 1.0
     if res < ONE_STAGE and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
         p = math.log(tau_v / m["tau0"]) / math.log(m["dt_w"] / m["tau0"])
-        if min(abs(p), abs(p - 2)) < 0.02:
-            power = round(p)
+        near = min(POWERS, key=lambda q: abs(p - q))
+        if abs(p - near) < 0.02:  # the forces look scaled by tau0^(p−1) only because dt is used as dt^p
+            power = near
             factor = m["tau0"] ** (1 - power)
             m["fit0"] = f0.scaled(factor)
             m["fit1"] = m["fit1"].scaled(factor) if m["fit1"] is not None else None
