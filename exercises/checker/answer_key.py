@@ -128,7 +128,3 @@ def springs_of(key, stencil, rest=None):
         (i, p, rests[s]) for i in range(stencil.n) for s, p in enumerate(stencil.partner[i]) if have[i, s] and p > i
     ]
     return np.array(rows, float).reshape(-1, 3)
-
-
-def degree(key, stencil):
-    return key.present(stencil).sum(axis=1)

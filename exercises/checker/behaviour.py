@@ -21,6 +21,7 @@ from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
 from .answer_key import DT0, RESIZED, key_for, springs_of
+from .probes import ALONE
 from .texts import fmt_dt
 
 TOL = 1e-6
@@ -53,7 +54,7 @@ def situations(ctx, key):
     """[(variant, probe, key constants, stencil)] of every probe that this submission ran and the judge reads."""
     out = []
     for variant in ctx.variants:
-        alone = variant.name.startswith("alone.")
+        alone = variant.name.startswith(ALONE)
         if variant.name not in SITUATIONS and not alone:
             continue
         names = SITUATIONS.get(variant.name)
@@ -66,7 +67,7 @@ def situations(ctx, key):
         elif variant.name == "resized":
             shape = RESIZED
         elif alone:
-            _, k = key.alone(variant.name.split(".", 1)[1])
+            _, k = key.alone(variant.name.removeprefix(ALONE))
         st = key.stencil(shape)
         for p in variant.probes:
             if names is None or p.name in names:
@@ -88,7 +89,7 @@ def _describe(variant, k):
         }
     if variant.name == "resized":
         return "behaviour.where.resized", {"ni": RESIZED[0], "nj": RESIZED[1]}
-    if variant.name.startswith("alone."):
+    if variant.name.startswith(ALONE):
         ((name, value),) = variant.overrides.items()
         return "behaviour.where.alone", {"name": name, "value": fmt_dt(value) if name == "dt" else _short(value)}
     return "", {}

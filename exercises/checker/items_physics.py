@@ -73,8 +73,9 @@ def check_physics(ctx):
     ctx.add(what, "pass", "moves.ok")
     if ctx.task == 3:
         _others_stay(ctx)
-    m = None if _velocity_still(ctx) else measure(ctx)
-    if m is None and _velocity_still(ctx):  # no force reaches the velocity: nothing to measure, one cause
+    still = _velocity_still(ctx)
+    m = None if still else measure(ctx)
+    if still:  # no force reaches the velocity: nothing to measure, one cause
         ctx.add("item.forces", "fail", "forces.none")
     elif m is None:
         errors = [e for (var, _), e in ctx.run.errors.items() if var != "written"]

@@ -18,6 +18,7 @@ CHECKS_OF_FIT = (AGAIN, SHIFTED)  # the measuring variants' probes that the fit 
 CLOSE = 0.02  # the "close" probe: two knots this fraction of the spacing apart (a threshold on l shows)
 HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
 TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
+ALONE = "alone."  # the variants that change one constant: run last, and only when all else passes
 
 
 def _rng():
@@ -71,7 +72,7 @@ def variants_for(task, rng):
         out.append(Variant("resized", sized, held_probes(key, key.stencil(RESIZED), rng)))
     for name in key.names:  # one constant at a time: a held state, HELD_FRAMES frames
         overrides, alone = key.alone(name)
-        out.append(Variant(f"alone.{name}", overrides, held_probes(alone, key.stencil(), rng, count=1)))
+        out.append(Variant(f"{ALONE}{name}", overrides, held_probes(alone, key.stencil(), rng, count=1)))
     return out
 
 

@@ -7,11 +7,10 @@ from . import sandbox
 from .context import Ctx
 from .items_physics import check_physics
 from .items_star import check_task1, check_task2
-from .probes import variants
+from .probes import ALONE, variants
 from .texts import say
 
 TASKS = tuple(range(1, 9))
-ALONE = "alone."  # the variants that change one constant: run after the rest, and only when all else passes
 CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
