@@ -9,6 +9,7 @@ rounds; the ratios are the median of the per-round ratios. Taichi's example
 the same backend and its substep kernel run with the GUI left out; none of its code is in this repository.
 """
 
+import dataclasses
 import json
 import os
 import select
@@ -45,6 +46,12 @@ def add_parser(sub):
     )
     p.add_argument("--scene", choices=("net", "drape"), help="only this scene")
     p.add_argument("--json", metavar="FILE", help="write the rows as JSON")
+    p.add_argument(
+        "--record",
+        action="store_true",
+        help="keep the measured serial/flow crossing for this machine's scenes (sim/machine.py); without it the "
+        "bench changes nothing",
+    )
     p.set_defaults(run=run)
 
 
@@ -87,11 +94,15 @@ def run(args):
         rows += group
     print(_table(rows))
     crossing = bench_chart.crossing(rows)
-    if crossing:
+    if crossing and args.record:
         from sim import machine
 
         where = machine.record(crossing["lanes_serial_max_knots"], crossing)
         print(f"biyon bench: {crossing['says']}; scenes here now use it ({where})", file=sys.stderr)
+    elif crossing:
+        print(f"biyon bench: {crossing['says']}; --record keeps it for this machine's scenes", file=sys.stderr)
+    elif args.record:
+        print("biyon bench: no crossing measured (the drape at two sizes or more); nothing recorded", file=sys.stderr)
     if out:
         chart = out[: -len(".json")] + ".png"
         with atomic_path(out) as tmp, open(tmp, "w") as fh:
@@ -194,12 +205,12 @@ def _calibrate(step, sync):
     return calls
 
 
-def _serve(step, substeps_per_call, sync, compile_s):
+def _serve(step, substeps_per_call, sync, compile_s, **ready):
     """Answer the parent: one timed batch per "run", peak memory on "done"."""
     import resource
 
     calls = _calibrate(step, sync)
-    print(json.dumps(dict(compile_s=compile_s)), flush=True)
+    print(json.dumps(dict(ready, compile_s=compile_s)), flush=True)
     for command in sys.stdin:
         if command.strip() == "run":
             start = time.perf_counter()
@@ -231,12 +242,17 @@ def worker(impl, scene, n, arch):
     elif impl.startswith("biyon"):
         import taichi as ti
 
+        from sim import plan as plans
         from sim.scene import Scene
 
-        sc = Scene(cfg, fused={"biyon-serial": True, "biyon-parallel": False}.get(impl))
+        auto = plans.plan(cfg)  # biyon-serial and biyon-parallel: the same layout, one schedule each
+        flow = plans.FLOW if auto.lanes else plans.PARALLEL
+        schedule = {"biyon-serial": plans.SERIAL, "biyon-parallel": flow}.get(impl, auto.schedule)
+        sc = Scene(cfg, dataclasses.replace(auto, schedule=schedule, reason=f"{impl}: {auto.reason}"))
         per_call = max(frame, min(1000, 20000 // (n * n)))  # at least a whole frame, as the window runs it
         sc.substeps, sc.dt = per_call, h * per_call
-        _serve(lambda: sc.advance(1), per_call, ti.sync, _compile_time(lambda: sc.advance(1), ti.sync))
+        compile_s = _compile_time(lambda: sc.advance(1), ti.sync)
+        _serve(lambda: sc.advance(1), per_call, ti.sync, compile_s, plan=sc.plan.line())
     else:
         import taichi as ti
 
@@ -298,6 +314,7 @@ def _line(row):
         f"{row['impl']:<15} {row['scene']:<6} {row['n']:>4}² {row['arch']:<5} "
         f"{row['substeps_per_s']:>12,.0f} substeps/s {row['knot_substeps_per_s']:>14,.0f} knot-substeps/s "
         f"compile {row['compile_s']:.2f} s, peak {row['peak_mem_mb']:.0f} MB"
+        + (f"; {row['plan']}" if "plan" in row else "")
     )
 
 

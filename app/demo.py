@@ -134,7 +134,7 @@ class Window:
 
         self.ti, self.window, self.ctl, self.size, self.knots = ti, window, ctl, size, knots
         self.fps, self._last = 0.0, time.perf_counter()
-        self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": []}
+        self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": [], "plans": {}}
         self._drawings_for = None
         self._ran = weakref.WeakSet()  # scenes that have run a frame here: their kernels are compiled
         self._notice = {}  # the compiling notice being shown: what, and its frames left
@@ -202,6 +202,7 @@ class Window:
         if self._notice.get("what") != what:
             self._notice = {"what": what, "frames": 2}
             self.stats["compiling"].append(what)
+            self.stats["plans"][what] = [sc.plan.line() for sc in new]  # the path each scene runs (sim/plan.py)
         if self._notice["frames"] == 0:
             self._ran.update(new)
             self._notice = {}

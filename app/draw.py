@@ -14,6 +14,7 @@ import sys
 import numpy as np
 import taichi as ti
 
+from sim import plan as plans
 from sim import runtime, topology
 
 from .view import View3D
@@ -85,7 +86,7 @@ class Drawing:
         self.knot_style = knot_style
         n, self.dim = self.cfg.knots, self.cfg.dim
         self.line_color = line_color
-        self.small = n <= 4096
+        self.small = plans.small(n)  # the per-frame copies run serially (sim/plan.py)
         self.surface = self.dim == 3 and n > SURFACE_KNOTS  # a large cloth is drawn as a shaded surface
         pairs = topology.structural_lines(self.cfg).astype(np.int32).ravel()
         fs = self.fields = runtime.FieldSet()  # one SNode tree, freed by destroy()

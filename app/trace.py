@@ -1,6 +1,7 @@
 """`biyon trace`: run a scene with no window and write its trajectory as .npz."""
 
 import argparse
+import sys
 
 import numpy as np
 
@@ -80,8 +81,10 @@ def run(args):
         raise UsageError(f"--meter-every: {args.meter_every} is out of range; allowed: 1..1000000 frames")
     out = check_file(args.out, "--out", (".npz",))
     cfg = scene_config(args)
-    data = record(Scene(cfg), args.frames, args.meter_every)
+    scene = Scene(cfg)
+    data = record(scene, args.frames, args.meter_every)
     with atomic_path(out) as tmp:
         with open(tmp, "wb") as fh:
             np.savez(fh, **data)
+    print(f"biyon trace: wrote {out}; {scene.plan.line()}", file=sys.stderr)  # one line, after success
     return 0

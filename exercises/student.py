@@ -6,6 +6,7 @@ import os
 
 import numpy as np
 
+from sim import plan as plans
 from sim.scene import Scene
 from sim.settings import ConfigError
 
@@ -46,7 +47,7 @@ class StudentScene(Scene):
 
     def __init__(self, cfg, module):
         self.module = module
-        super().__init__(cfg)
+        super().__init__(cfg, plans.Plan(plans.KNOTS, plans.SERIAL, plans.small(cfg.knots), "the student's update()"))
 
     def advance(self, frames=1):
         for _ in range(frames):

@@ -13,11 +13,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHILD = """
 import sys, time
 from sim import build
+from sim import plan as plans
 from sim.scene import Scene
 import taichi as ti
 precision, lanes, method = sys.argv[1], sys.argv[2] == "lanes", sys.argv[3]
 start = time.perf_counter()
-sc = Scene(build("8", settings=dict(integrator=method, precision=precision, arch="cpu")), lanes=lanes)
+cfg = build("8", settings=dict(integrator=method, precision=precision, arch="cpu"))
+sc = Scene(cfg, plans.forced(cfg, plans.LANES if lanes else plans.KNOTS, plans.SERIAL))
 sc.advance(1)
 ti.sync()
 print(f"{time.perf_counter() - start:.1f}")

@@ -1,9 +1,9 @@
 """The lanes' speed figures of the README (Performance): each explicit method on the lanes against its per-knot
 stages on a 128² net (the lanes serial and as the flow, the per-knot stages at their better of serial and
-parallel), or (`once`) each spring once against both ends, serial lanes, on the 128² drape and a 256²
-net. f32 (or f64 with `f64`) on the CPU; best of 5 timed frames after a warm-up, in knot-substeps per second.
+parallel). f32 (or f64 with `f64`) on the CPU; best of 5 timed frames after a warm-up, in knot-substeps per
+second. Each spring once against both ends: scripts/spring_once.py.
 
-    .venv/bin/python scripts/lanes_speed.py [once] [f64] [size=N] [bytes=B] [METHOD ...]
+    .venv/bin/python scripts/lanes_speed.py [f64] [size=N] [bytes=B] [METHOD ...]
 
 size=N: an N×N net instead of 128² (the lanes are forced here, whatever work a frame has);
 bytes=B: lanes of B bytes instead of one AVX register (32), e.g. bytes=64 for 8 f64 or 16 f32 lanes.
@@ -23,6 +23,7 @@ runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402
 
 from sim import lanes as lanes_module  # noqa: E402
+from sim import plan as plans  # noqa: E402
 from sim.scene import Scene  # noqa: E402
 
 OPTIONS = dict(a.split("=", 1) for a in sys.argv[1:] if "=" in a)
@@ -43,26 +44,15 @@ def rate(sc, frames=5):
 
 
 def main(args):
-    if "once" in args:
-        for task, settings in (("drape", {}), ("8", {"size": 256})):
-            cfg = build(task, settings=dict(settings, precision=PRECISION, arch="cpu", substeps=20))
-            for lanes in (True, "once"):
-                got = rate(Scene(cfg, fused=True, lanes=lanes))
-                print(
-                    f"{task:>5} {cfg.size[0]}² {'each spring once' if lanes == 'once' else 'both ends':>16}: "
-                    f"{got / 1e6:6.1f} M knot-substeps/s",
-                    flush=True,
-                )
-        return
     names = [a for a in args if a in methods.METHODS] or [
         n for n, m in methods.METHODS.items() if m.kind != methods.IMPLICIT
     ]
     for name in names:
         substeps = max(20, 20000 // SIZE**2)  # small nets: enough substeps that a frame's copies do not dominate
         cfg = build("8", settings=dict(size=SIZE, integrator=name, precision=PRECISION, arch="cpu", substeps=substeps))
-        serial = rate(Scene(cfg, fused=True, lanes=True))
-        flow = rate(Scene(cfg, fused=False, lanes=True))
-        knots = max(rate(Scene(cfg, fused=fused, lanes=False)) for fused in (True, False))
+        serial = rate(Scene(cfg, plans.forced(cfg, plans.LANES, plans.SERIAL)))
+        flow = rate(Scene(cfg, plans.forced(cfg, plans.LANES, plans.FLOW)))
+        knots = max(rate(Scene(cfg, plans.forced(cfg, plans.KNOTS, s))) for s in (plans.SERIAL, plans.PARALLEL))
         print(
             f"{name:>20} {SIZE}² {PRECISION}, {lanes_module.lanes_for()} lanes: "
             f"lanes serial {serial / 1e6:6.1f} M, flow {flow / 1e6:6.1f} M, per-knot {knots / 1e6:6.1f} M "

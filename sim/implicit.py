@@ -38,13 +38,13 @@ class Solver:
         """One step from state_in into state_out (the same state: in place), the CG driven from Python."""
         if state_in is not state_out:
             self._copy(state_in, state_out)
-        self.frame(state_out, 1, h, fused=False)
+        self.frame(state_out, 1, h, serial=False)
 
-    def frame(self, s, substeps, h, fused):
-        """substeps steps of h on the state s, in place: in one serial launch (fused) or kernel by kernel."""
+    def frame(self, s, substeps, h, serial):
+        """substeps steps of h on the state s, in place: in one serial launch (serial) or kernel by kernel."""
         self.h_now[None] = h
-        if fused:
-            self._frame_fused(s, substeps, h, MAX_ITERATIONS, self.tol)
+        if serial:
+            self._frame_serial(s, substeps, h, MAX_ITERATIONS, self.tol)
             return
         for _ in range(substeps):
             self._start(s, h)
@@ -95,7 +95,7 @@ class Solver:
 
     # ---- small scenes: a whole frame, CG included, in one serial launch -----------------------------------
     @ti.kernel
-    def _frame_fused(self, s: ti.template(), nsub: ti.i32, h: float, maxit: ti.i32, tol: float):
+    def _frame_serial(self, s: ti.template(), nsub: ti.i32, h: float, maxit: ti.i32, tol: float):
         n = self.model.active
         ti.loop_config(serialize=True)
         for _ in range(nsub):

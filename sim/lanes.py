@@ -18,13 +18,12 @@ record: pack() copies it in before a frame's substeps, unpack() out after.
 
 A frame's substeps run in one launch: serially on one thread for small nets, or as the flow for large ones
 (_flow): every thread of Taichi's pool claims bands of rows in order and runs one pass of a band once its two
-neighbour bands have done the pass before. A parallel launch a substep paid a thread start (~0.1 ms) each time,
-and lost to one thread up to 128² here; the flow pays it once a frame, and on the 2-core machine runs the 128²
-drape 1.9× the serial sweep (README, Performance). Which of the two a scene takes: machine.py.
+neighbour bands have done the pass before. A parallel launch a substep would pay a thread start each time; the
+flow pays it once a frame (docs/performance.md). Which of the two a scene takes: its Plan (plan.py).
 
-Springs are evaluated from both ends. `once=True` evaluates each spring once, by the knot that owns it (towards
-+i/+j), into a buffer that a second pass gathers with both signs: half the spring arithmetic, but it measured
-1.5× slower here (the buffer's stores and loads cost more than the arithmetic saved; README, Performance).
+Springs are evaluated from both ends. Evaluating each spring once, by the knot that owns it, into a buffer that a
+second pass gathers with both signs, halves the spring arithmetic but measured slower (the buffer's stores and
+loads cost more than the arithmetic saved): that variant lives in scripts/spring_once.py, outside the product.
 """
 
 import taichi as ti
@@ -32,10 +31,8 @@ import taichi as ti
 from . import forces, methods, runtime
 from .integrators import one_stage, stored_slopes
 
-AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512: 2–4.6× slower)
-# bands of rows a thread, in the flow: on 2 threads 2 ran the 128² drape 1.95× the serial sweep, 1, 3 or 4 bands
-# 1.4-1.7× (and 4-row bands 1.5×)
-FLOW_BANDS = 2
+AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512, measured slower)
+FLOW_BANDS = 2  # bands of rows a thread, in the flow (the best of 1-4 measured: docs/performance.md)
 # parallel tasks of a flow launch a thread: Taichi's CPU loops hand out 512 iterations at a time (ti.loop_config's
 # block_dim does not change it), so fewer tasks would all go to one thread
 FLOW_TASKS = 512
@@ -49,46 +46,30 @@ def lanes_for(real=None):
     return AVX_BYTES // (8 if real == ti.f64 else 4)
 
 
-# a scene takes the lanes when a frame has at least this many knot-substeps: below it a frame takes well under a
-# millisecond either way, and the lanes' kernels take 5-7 times longer to compile cold (task 8 in f32: 7 s against
-# 1.3 s for semi-implicit Euler, 68 s against 9 s for rk4; scripts/compile_cold.py), a wait the window's small
-# scenes need not have.
-# Above it they pay at every width that fits: the 10×10 net at 5000 substeps a frame ran 2.3× the per-knot step
-# in f32 (8 lanes), 1.5× in f64 (4)
-MIN_WORK = 8192
-
-
 def fits(ni, nj, lanes=None):
     """Whether a net can be laid out in lanes: segments at least HALO columns long (the stencil's reach)."""
     return -(-nj // (lanes or lanes_for())) >= HALO
 
 
-def pays(knots, substeps):
-    """Whether a frame of `substeps` substeps of `knots` knots is work enough for the lanes (MIN_WORK)."""
-    return knots * substeps >= MIN_WORK
-
-
 @ti.data_oriented
 class Lanes:
-    def __init__(self, method, model, state, fs, once=False, small=False):
+    def __init__(self, method, model, state, fs, small=False):
         self.method, self.md, self.st = method, model, state
-        # once: each spring evaluated once a substep, by the knot that owns it (towards +i/+j), into a buffer that
-        # a second pass gathers with both signs; else from both ends (twice the spring arithmetic, one pass)
-        self.once = once
         rec = methods.get(method)
         self.kind, self.stages = rec.kind, rec.stages
         self.rows = tuple(rec.a) + (tuple(rec.b),)  # RK: stage t's row of a, then the weights b
-        assert self.kind != methods.IMPLICIT and not (once and self.kind != methods.ONE_STAGE)
+        assert self.kind != methods.IMPLICIT
         # passes a substep makes over the net: each reads what its neighbours wrote in the pass before
-        self.passes = {methods.ONE_STAGE: 1 + once, methods.VERLET: 2}.get(self.kind, self.stages)
+        self.passes = {methods.ONE_STAGE: 1, methods.VERLET: 2}.get(self.kind, self.stages)
         real = state.x.dtype
-        # small (at most scene.FUSE_MAX_KNOTS knots): pack and unpack run serially, since a parallel loop's start
-        # (~0.1 ms) costs more than the copy
+        # small (the Plan's): pack and unpack run serially, since a parallel loop's start costs more than the copy
         self.small = small
         self.L = lanes_for(real)
         self.ni, self.nj = model.ni, model.nj
         self.seg = -(-self.nj // self.L)  # S: columns per segment = data blocks per row
         shape = (self.ni + 2 * HALO, self.seg + 2 * HALO)
+
+        self.shape = shape
 
         def coords():
             return [fs.vector(self.L, real, shape) for _ in range(3)]
@@ -100,9 +81,6 @@ class Lanes:
         # 1 where a lane holds a knot (0 in pad rows, past the row's end and beyond the net's sides): a
         # neighbour's mask is a load, like its position, so LLVM cannot fold it differently lane by lane
         self.E = fs.vector(self.L, ti.i32, shape)
-        # S[q][c][R, B]: component c of the force on knot (R, B) from its owned spring q (md.half[q]); the
-        # other end gets minus it. Pad rows stay 0, and halo copies a lane over, like X
-        self.S = [coords() for _ in model.half] if once else []
         if self.kind in (methods.RK, methods.VERLET):  # stage states, two that alternate (verlet: one)
             count = 2 if self.kind == methods.RK and self.stages > 2 else 1
             self.XS = [coords() for _ in range(count)]
@@ -256,27 +234,16 @@ class Lanes:
     @ti.func
     def _sweep(self, s: ti.template(), h):
         """One serial substep. A pass reads its neighbours' results of the pass before, so each pass sweeps the
-        whole net, except the one-ended springs' buffer: row r's owned springs reach rows r .. r + 2, so once
-        they are done row r has all its forces and advances at once, while the rows it needs are in cache."""
-        if ti.static(self.once):
-            for r in range(self.ni):
-                for b in range(self.seg):
-                    self._own(s, r, b)
-                for b in range(self.seg):
-                    self._pass(1, s, r, b, h)
-        else:
-            for p in ti.static(range(self.passes)):
-                for r, b in ti.ndrange(self.ni, self.seg):
-                    self._pass(p, s, r, b, h)
+        whole net."""
+        for p in ti.static(range(self.passes)):
+            for r, b in ti.ndrange(self.ni, self.seg):
+                self._pass(p, s, r, b, h)
 
     @ti.func
     def _pass(self, p: ti.template(), s: ti.template(), r, b, h):
         """Pass p of a substep from copy s, at block b of row r."""
         if ti.static(self.kind == methods.ONE_STAGE):
-            if ti.static(self.once and p == 0):
-                self._own(s, r, b)
-            else:
-                self._one_stage(s, r, b, h)
+            self._one_stage(s, r, b, h)
         elif ti.static(self.kind == methods.VERLET):
             if ti.static(p == 0):
                 self._drift(s, r, b, h)
@@ -287,44 +254,30 @@ class Lanes:
 
     # ---- forces --------------------------------------------------------------------------------------
     @ti.func
-    def _own(self, s: ti.template(), r, b):
-        """The forces of the springs that block b of row r owns (md.half, towards +i/+j), into S."""
-        X, V = ti.static(self.X[s], self.V[s])
-        md = self.md
-        R, B = r + HALO, b + HALO
-        x = [X[a][R, B] for a in ti.static(range(3))]
-        v = [V[a][R, B] for a in ti.static(range(3))]
-        here = self.E[R, B] != 0  # lanes past the row's end own no spring
-        for q, o in ti.static(enumerate(md.half)):
-            ok = here & (self.E[R + o[0], B + o[1]] != 0)
-            d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-            w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-            fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
-            self._store(self.S[q], R, b, fs, 0)
-
-    @ti.func
     def _accel(self, X: ti.template(), V: ti.template(), R, B):
-        """The acceleration of block (R, B) at the state (X, V): the springs' sum (from both ends, or the
-        buffer of one-ended springs), then Model.accel_of; zero for pinned knots, as Model.accel."""
+        """The acceleration of block (R, B) at the state (X, V): the springs' sum, then Model.accel_of; zero for
+        pinned knots, as Model.accel."""
         md = self.md
         x = [X[a][R, B] for a in ti.static(range(3))]
         v = [V[a][R, B] for a in ti.static(range(3))]
-        f = [x[0] * 0, x[0] * 0, x[0] * 0]
-        if ti.static(self.once):
-            for q, o in ti.static(enumerate(md.half)):  # its own springs, and its neighbours' towards it
-                for a in ti.static(range(3)):
-                    f[a] += self.S[q][a][R, B] - self.S[q][a][R - o[0], B - o[1]]
-        else:
-            for o in ti.static(md.stencil):  # the order of Model.spring_sum, so sums round alike
-                ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
-                d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-                w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
-                fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
-                for a in ti.static(range(3)):
-                    f[a] += fs[a]
+        f = self._springs(X, V, R, B, x, v)
         acc = md.accel_of(f, v)
         free = self.P[R, B] == 0
         return [ti.select(free, acc[a], 0.0) for a in ti.static(range(3))]
+
+    @ti.func
+    def _springs(self, X: ti.template(), V: ti.template(), R, B, x, v):
+        """The springs' force on block (R, B), each from both ends."""
+        md = self.md
+        f = [x[0] * 0, x[0] * 0, x[0] * 0]
+        for o in ti.static(md.stencil):  # the order of Model.spring_sum, so sums round alike
+            ok = self.E[R + o[0], B + o[1]] != 0  # a mask, not a branch: one basic block to vectorise
+            d = [x[a] - X[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            w = [v[a] - V[a][R + o[0], B + o[1]] for a in ti.static(range(3))]
+            fs = forces.spring(d, w, ok, md.k[None], o[2], md.c[None], md.damped, md.axial)
+            for a in ti.static(range(3)):
+                f[a] += fs[a]
+        return f
 
     @ti.func
     def _finish(self, s: ti.template(), R, b, x0, xn, vn):

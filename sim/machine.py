@@ -1,6 +1,7 @@
-"""What `biyon bench` measured on this machine that scenes use: up to how many knots the SIMD lanes of a frame run
-faster in one serial launch than shared by every core (the lanes' flow). Kept in the user's cache folder, keyed by the
-CPU's model and count, so a copy carried to another machine is ignored there (its scenes use the default)."""
+"""What `biyon bench --record` measured on this machine that scenes use (through plan.py): up to how many knots
+the SIMD lanes of a frame run faster in one serial launch than shared by every core (the lanes' flow). Kept in the
+user's cache folder, keyed by the CPU's model and count, so a copy carried to another machine is ignored there (its
+scenes use the default)."""
 
 import json
 import os
@@ -31,8 +32,8 @@ def key():
     return f"{cpu_model()} × {os.cpu_count()}"
 
 
-def serial_max_knots():
-    """The bench's crossing for this machine, or the default when it has not measured one here."""
+def measured():
+    """The crossing `biyon bench --record` kept for this machine, or None."""
     try:
         with open(path()) as fh:
             saved = json.load(fh)
@@ -40,7 +41,12 @@ def serial_max_knots():
             return int(saved["lanes_serial_max_knots"])
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         pass
-    return DEFAULT_SERIAL_MAX_KNOTS
+    return None
+
+
+def serial_max_knots():
+    """The bench's crossing for this machine, or the default when it has not measured one here."""
+    return measured() or DEFAULT_SERIAL_MAX_KNOTS
 
 
 def record(knots, evidence):

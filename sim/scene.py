@@ -1,10 +1,6 @@
 """A scene: the facade that app/ and exercises/ drive. It builds the Model (model.py), two States that the steps
-ping-pong between, and the integrator its config names (integrators.py, implicit.py), and picks the path:
-
-- small scenes run a whole frame of substeps in one serial kernel launch (thread wake-up costs more than the work);
-- large ones launch one parallel kernel per substep;
-- large nets of explicit methods on the CPU take the SIMD lanes (lanes.py): a frame in one launch, serial, or
-  above the crossing the bench measured (machine.py) shared by every core (the lanes' flow).
+ping-pong between, and the integrator its config names (integrators.py, implicit.py), and runs the path that its
+Plan (plan.py) chose: per knot or the SIMD lanes (lanes.py), serial, parallel or the lanes' flow.
 
 The config's switches are read with ti.static, so a scene compiles only what it models; the constants k, c, m, g
 live in 0-D fields so that sliders need no recompile. States[0] is the state of record after every frame.
@@ -15,22 +11,19 @@ import math
 import numpy as np
 import taichi as ti
 
-from . import machine, methods, runtime, stability, topology
+from . import methods, runtime, stability, topology
+from . import plan as plans
 from .integrators import Explicit
 from .lanes import Lanes
-from .lanes import fits as lanes_fit
-from .lanes import pays as lanes_pay
 from .meter import Estimate, Meter
 from .model import Model, State
 
 RECORD = 512  # energies(): frames whose energy one read-back brings home
-FUSE_MAX_KNOTS = 4096  # CPU: below this, serial loops in one launch beat parallel loops per substep
-# ... and for the SIMD lanes up to machine.serial_max_knots(): the crossing `biyon bench` measured on this machine
 
 
 @ti.data_oriented
 class Scene:
-    def __init__(self, cfg, fused=None, lanes=None):
+    def __init__(self, cfg, plan=None):
         runtime.init(cfg.arch, cfg.precision)
         self.cfg = cfg
         self.method = cfg.integrator
@@ -49,23 +42,10 @@ class Scene:
         self.a = fs.vector(cfg.dim, runtime.real(), self.n)  # accel()'s answer
         record = methods.get(self.method)
         self.verlet = record.kind == methods.VERLET
-        self.on_cpu = on_cpu = runtime.current()["arch"] == "cpu"
-        if lanes is None:  # nets of explicit methods on the CPU with work to do: L knots per iteration (lanes.py)
-            lanes = (
-                on_cpu
-                and self.net
-                and record.kind != methods.IMPLICIT
-                and lanes_fit(model.ni, model.nj)
-                and lanes_pay(self.n, stability.planned_substeps(cfg))
-            )
-        # lanes="once": each spring once into a buffer, gathered by a second pass (measured slower: lanes.py)
-        small = self.n <= FUSE_MAX_KNOTS
-        self.lanes = Lanes(self.method, model, self.states[0], fs, once=lanes == "once", small=small) if lanes else None
-        if fused is None:  # serial below the size where a parallel loop's start (~0.1-0.2 ms) pays for itself
-            fused = on_cpu and (
-                self.n <= (machine.serial_max_knots() if self.lanes else FUSE_MAX_KNOTS) or runtime.threads() == 1
-            )
-        self.fused = fused
+        self.on_cpu = runtime.current()["arch"] == "cpu"
+        self.plan = plan or plans.plan(cfg)  # layout and schedule (plan.py)
+        self.serial = self.plan.serial  # a frame's substeps in one launch on one thread
+        self.lanes = Lanes(self.method, model, self.states[0], fs, small=self.plan.small) if self.plan.lanes else None
         if record.kind == methods.IMPLICIT:
             from .implicit import Solver
 
@@ -79,18 +59,18 @@ class Scene:
         self.frame = 0
         self.substeps = 1
         self.last_estimate = None  # the meter's last Estimate (a diverged state has none of its own)
-        self.retune(cfg, plan=False)
+        self.retune(cfg, replan=False)
         self.reset()
 
     # ---- host-side API -------------------------------------------------------------------------------
-    def retune(self, cfg, plan=True):
+    def retune(self, cfg, replan=True):
         """New constants (k, c, m, g, l0, dt, substeps) for the same compiled structure; no recompile."""
         self.cfg = cfg
         self.dt = cfg.dt  # time per frame
         self.set_params()
         if cfg.substeps != "auto":
             self.substeps = cfg.substeps
-        elif plan:
+        elif replan:
             self.replan()
 
     def estimate(self):
@@ -175,11 +155,11 @@ class Scene:
         self.primed = self.primed or prime
         for _ in range(frames):
             if motion == "physics" and self.method == "backward-euler":
-                self.solver.frame(self.states[0], self.substeps, self.h, self.fused)
+                self.solver.frame(self.states[0], self.substeps, self.h, self.serial)
             elif motion == "physics" and self.lanes:
-                self.lanes.substeps(self.substeps, self.h, serial=self.fused, prime=prime)  # the lanes keep their a
+                self.lanes.substeps(self.substeps, self.h, serial=self.serial, prime=prime)  # the lanes keep their a
                 prime = False
-            elif motion == "physics" and self.fused:
+            elif motion == "physics" and self.serial:
                 self._frames_fused(1, self.substeps, self.h, 0)
             elif motion == "physics":
                 for q in range(self.substeps):
@@ -220,7 +200,7 @@ class Scene:
         out = np.empty(frames)
         self.bad[None] = 0
         self.peak[None] = 0.0
-        fused = self.fused and not self.lanes and self.method != "backward-euler" and self.cfg.motion == "physics"
+        fused = self.serial and not self.lanes and self.method != "backward-euler" and self.cfg.motion == "physics"
         for start in range(0, frames, RECORD):
             n = min(RECORD, frames - start)
             if fused:  # the block's frames and their sums in one launch
@@ -240,19 +220,19 @@ class Scene:
     # ---- kernels -------------------------------------------------------------------------------------
     @ti.kernel
     def _copy(self, src: ti.template(), dst: ti.template()):
-        ti.loop_config(serialize=self.fused)
+        ti.loop_config(serialize=self.serial)
         for i in range(self.n):
             dst.x[i] = src.x[i]
             dst.v[i] = src.v[i]
 
     @ti.kernel
     def _prime(self):
-        ti.loop_config(serialize=self.fused)  # small scenes: a parallel loop's thread wake-up costs ~0.1 ms
+        ti.loop_config(serialize=self.serial)  # small scenes: a parallel loop's thread wake-up costs ~0.1 ms
         self.step.prime(self.model, self.states[0])
 
     @ti.kernel
     def _accel_all(self):
-        ti.loop_config(serialize=self.fused)
+        ti.loop_config(serialize=self.serial)
         for i in range(self.active):
             self.a[i] = self.model.accel(self.x, self.v, i)
 

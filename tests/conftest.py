@@ -56,13 +56,16 @@ def tier(values, fast, spread=False):
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def scene(task, **settings):
-    """A scene of `task` with settings overridden (values as strings or numbers), f64 on the CPU."""
+def scene(task, schedule=None, **settings):
+    """A scene of `task` with settings overridden (values as strings or numbers), f64 on the CPU; with
+    `schedule`, on the per-knot layout with that schedule (sim/plan.py) instead of the planned path."""
+    from sim import plan as plans
     from sim.scene import Scene
 
     raw = {k: v for k, v in settings.items()}
     raw.update(precision="f64", arch="cpu")
-    return Scene(build(str(task), settings=raw))
+    cfg = build(str(task), settings=raw)
+    return Scene(cfg, plans.forced(cfg, plans.KNOTS, schedule) if schedule else None)
 
 
 def biyon(*args, timeout=300, env=None):

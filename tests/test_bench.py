@@ -1,6 +1,7 @@
 """`biyon bench`: rows in the documented shape, interleaved workers, Taichi's example loaded from the package."""
 
 import json
+import os
 import subprocess
 import sys
 
@@ -13,8 +14,12 @@ KEYS = {"impl", "scene", "n", "arch", "substeps_per_s", "knot_substeps_per_s", "
 @pytest.mark.slow
 def test_bench_writes_one_row_per_implementation(tmp_path):
     out = tmp_path / "bench.json"
-    run = biyon("bench", "--scene", "net", "--sizes", "10", "--json", str(out))
+    cache = tmp_path / "cache"
+    run = biyon(
+        "bench", "--scene", "net", "--sizes", "10", "--json", str(out), env=dict(os.environ, XDG_CACHE_HOME=str(cache))
+    )
     assert run.returncode == 0, run.stderr
+    assert not (cache / "biyon" / "machine.json").exists(), "without --record the bench changes nothing"
     rows = json.loads(out.read_text())
     assert [r["impl"] for r in rows] == ["biyon", "numpy"]
     for r in rows:
@@ -23,6 +28,8 @@ def test_bench_writes_one_row_per_implementation(tmp_path):
         assert r["substeps_per_s"] > 0 and r["knot_substeps_per_s"] == r["substeps_per_s"] * 100
         assert r["peak_mem_mb"] > 10
     assert rows[0]["ratio_to"]["numpy"] > 0  # the median of interleaved rounds' ratios
+    assert rows[0]["plan"].startswith("plan: lanes, serial (") and "plan" not in rows[1]  # the path biyon's took
+    assert "plan: lanes, serial" in run.stderr
     assert "biyon" in run.stdout and "numpy" in run.stdout  # the table
 
 
@@ -95,7 +102,7 @@ def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
     from sim.scene import Scene
 
     cfg = build("8", settings=dict(size="16,16", substeps=32, precision="f64", arch="cpu"))  # 8192 knot-substeps
-    assert Scene(cfg).lanes is not None and not Scene(cfg).fused  # 256 knots > 100: parallel launches
+    assert Scene(cfg).lanes is not None and not Scene(cfg).serial  # 256 knots > 100: parallel launches
     saved = json.loads(open(machine.path()).read())
     saved["key"] = "another machine"
     open(machine.path(), "w").write(json.dumps(saved))

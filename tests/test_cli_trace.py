@@ -24,6 +24,7 @@ def test_trace_writes_every_array(tmp_path):
     np.testing.assert_allclose(d["x"][-1], ref.state()[0], atol=1e-12)
     assert d["energy"][-1] == pytest.approx(ref.energy(), rel=1e-12)
     assert r.stdout.count("{") == 0  # nothing machine-readable goes to stdout
+    assert f"biyon trace: wrote {out}; plan: knots, serial (100 knots, 100 knot-substeps a frame" in r.stderr
 
 
 @pytest.mark.slow

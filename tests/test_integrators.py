@@ -294,13 +294,12 @@ def test_backward_euler_step_solves_the_linearised_system(damper):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("fused", [True, False])
-def test_backward_euler_stays_bounded_where_explicit_methods_fail(fused):
+@pytest.mark.parametrize("schedule", ["serial", "parallel"])
+def test_backward_euler_stays_bounded_where_explicit_methods_fail(schedule):
     """The net at dt = 1/30 with k = 1e5: h·ω_max ≈ 52, far past every explicit method's limit."""
-    sc = scene(8, integrator="backward-euler", k=1e5, dt=1 / 30)
-    sc.fused = fused
+    sc = scene(8, schedule, integrator="backward-euler", k=1e5, dt=1 / 30)
     e0 = None
-    for _ in range(60 if fused else 15):
+    for _ in range(60 if schedule == "serial" else 15):
         sc.advance(1)
         finite, stretch = sc.health()
         assert finite and stretch < 1.1

@@ -5,6 +5,7 @@ import pytest
 from conftest import tier
 
 from sim import build, methods
+from sim import plan as plans
 from sim.scene import Scene
 
 CASES = {
@@ -30,10 +31,15 @@ CASES = {
 }
 
 
+def on(cfg, layout, schedule):
+    """A scene on a path of the test's choosing."""
+    return Scene(cfg, plans.forced(cfg, layout, schedule))
+
+
 def _pair(task, settings, serial=False):
     """(the lanes, the per-knot parallel step) on one config."""
     cfg = build(task, settings=dict(settings, precision="f64", arch="cpu"))
-    return Scene(cfg, fused=serial, lanes=True), Scene(cfg, fused=False, lanes=False)
+    return on(cfg, plans.LANES, plans.SERIAL if serial else plans.FLOW), on(cfg, plans.KNOTS, plans.PARALLEL)
 
 
 @pytest.mark.parametrize("serial", tier([False, True], {False}), ids=["parallel", "serial"])
@@ -41,7 +47,7 @@ def _pair(task, settings, serial=False):
 def test_lanes_match_the_per_knot_step(case, serial):
     task, settings = CASES[case]
     lanes, knots = _pair(task, settings, serial)
-    assert lanes.lanes is not None and knots.lanes is None and not knots.fused
+    assert lanes.lanes is not None and knots.lanes is None and not knots.serial
     rng = np.random.default_rng(7)
     x, v = lanes.state()
     spacing = lanes.cfg.spacing
@@ -62,29 +68,6 @@ def test_lanes_match_the_per_knot_step(case, serial):
         assert np.array_equal(xl[i], x[i]) and not vl[i].any(), "a pinned knot stays still"
 
 
-@pytest.mark.slow
-def test_each_spring_once_matches_the_per_knot_step():
-    """lanes="once" (each spring evaluated by its owner into a buffer, gathered with both signs: issue 14's
-    alternative, kept for `scripts/spring_once.py`) is the same physics to rounding, serial and parallel."""
-    task, settings = CASES["drape-contact"]
-    cfg = build(task, settings=dict(settings, precision="f64", arch="cpu"))
-    knots = Scene(cfg, fused=False, lanes=False)
-    rng = np.random.default_rng(5)
-    x, v = knots.state()
-    x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
-    v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
-    knots.set_state(x, v)
-    knots.advance(1)
-    for serial in (False, True):
-        once = Scene(cfg, fused=serial, lanes="once")
-        assert once.lanes.once
-        once.set_state(x, v)
-        once.advance(1)
-        (xo, vo), (xk, vk) = once.state(), knots.state()
-        np.testing.assert_allclose(xo, xk, rtol=0, atol=1e-11 * max(1.0, np.abs(xk).max()))
-        np.testing.assert_allclose(vo, vk, rtol=0, atol=1e-9 * max(1.0, np.abs(vk).max()))
-
-
 EXPLICIT = [name for name, m in methods.METHODS.items() if m.kind != methods.IMPLICIT]
 
 
@@ -94,12 +77,12 @@ def test_every_explicit_method_on_the_lanes(method):
     on the drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot)."""
     task, settings = CASES["drape-contact"]
     cfg = build(task, settings=dict(settings, integrator=method, precision="f64", arch="cpu"))
-    knots = Scene(cfg, fused=False, lanes=False)
+    knots = on(cfg, plans.KNOTS, plans.PARALLEL)
     rng = np.random.default_rng(11)
     x, v = knots.state()
     x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
     v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
-    runs = [knots] + [Scene(cfg, fused=serial, lanes=True) for serial in (False, True)]
+    runs = [knots] + [on(cfg, plans.LANES, plans.SERIAL if serial else plans.FLOW) for serial in (False, True)]
     for sc in runs:
         sc.set_state(x, v)
         sc.set_pin(5, 1)
@@ -148,8 +131,44 @@ def test_the_drape_shares_its_frames_among_the_cores(tmp_path, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS < 128 * 128
     drape = Scene(build("drape", settings=dict(precision="f64", arch="cpu")))
-    assert drape.lanes is not None and drape.fused == (runtime.threads() == 1)
-    assert Scene(build("8", settings=dict(substeps=100, precision="f64", arch="cpu"))).fused  # 100 knots: serial
+    assert drape.lanes is not None and drape.serial == (runtime.threads() == 1)
+    assert drape.plan == plans.plan(drape.cfg)
+    assert Scene(build("8", settings=dict(substeps=100, precision="f64", arch="cpu"))).serial  # 100 knots: serial
+
+
+def test_the_plan_reads_the_machine_and_says_why():
+    """sim/plan.py is the one reader of the thresholds, the thread count and the crossing; its reason names them."""
+    two = plans.Machine("cpu", 2, 2048)
+
+    def on_two(task, here=two, **settings):
+        return plans.plan(build(task, settings=dict(settings, precision="f64", arch="cpu")), here)
+
+    drape = on_two("drape")
+    assert (drape.layout, drape.schedule, drape.small) == ("lanes", "flow", False)
+    assert "over the crossing, 2048 (the default)" in drape.reason
+    measured = on_two("drape", here=plans.Machine("cpu", 2, 20000, measured=True))
+    assert measured.schedule == "serial" and "at most the crossing, 20000 (measured by biyon bench --record)" in (
+        measured.reason
+    )
+    alone = on_two("drape", here=plans.Machine("cpu", 1, 2048))  # a one-CPU affinity: threads would take turns
+    assert (alone.layout, alone.schedule) == ("lanes", "serial") and alone.reason.endswith("one thread")
+    gpu = on_two("drape", here=plans.Machine("cuda", 1, 2048))
+    assert (gpu.layout, gpu.schedule) == ("knots", "parallel")
+    net = on_two("8")
+    assert (net.layout, net.schedule, net.small) == ("knots", "serial", True)
+    assert (
+        net.line()
+        == "plan: knots, serial (100 knots, 100 knot-substeps a frame, under 8192 for the lanes; at most 4096: serial)"
+    )
+    big = on_two("8", size="100,100", integrator="backward-euler")  # the implicit solver keeps its own loops
+    assert (big.layout, big.schedule, big.small) == ("knots", "parallel", False)
+    narrow = on_two("8", size="200,4", fixed="corners", substeps=400)
+    assert narrow.layout == "knots" and "rows of 4 are too short for the lanes" in narrow.reason
+    assert on_two("6").line() == "plan: knots, serial (6 knots; at most 4096: serial)"
+    with pytest.raises(ValueError, match="the lanes are for a net"):
+        plans.forced(build("6"), plans.LANES, plans.SERIAL)
+    with pytest.raises(ValueError, match="the flow is the lanes' schedule"):
+        plans.forced(build("8"), plans.KNOTS, plans.FLOW)
 
 
 @pytest.mark.parametrize("method", tier(["semi-implicit-euler", "heun", "verlet"], {"heun"}))
@@ -158,7 +177,7 @@ def test_the_flow_gives_the_serial_sweep_bit_for_bit(method):
     what: the serial sweep's numbers exactly, over frames of many passes (heun: 2 a substep, verlet: drift, kick)."""
     task, settings = CASES["drape-contact"]
     cfg = build(task, settings=dict(settings, integrator=method, substeps=9, precision="f64", arch="cpu"))
-    flow, serial = Scene(cfg, fused=False, lanes=True), Scene(cfg, fused=True, lanes=True)
+    flow, serial = on(cfg, plans.LANES, plans.FLOW), on(cfg, plans.LANES, plans.SERIAL)
     assert flow.lanes.bands >= 3, "bands with neighbours on both sides"
     rng = np.random.default_rng(11)
     x, v = flow.state()
@@ -175,12 +194,14 @@ def test_the_flow_gives_the_serial_sweep_bit_for_bit(method):
 F32_CHILD = """
 import numpy as np
 from sim import build
+from sim import plan as plans
 from sim.scene import Scene
 DRAPE = dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto", height=0.29)
 for task, method, more in (("drape", "semi-implicit-euler", DRAPE), ("drape", "verlet", DRAPE),
                            ("8", "semi-implicit-euler", dict(substeps=4))):  # 10×10: 2 columns a lane, 3 empty
     cfg = build(task, settings=dict(more, integrator=method, precision="f32", arch="cpu"))
-    knots, lanes = Scene(cfg, fused=False, lanes=False), Scene(cfg, fused=True, lanes=True)
+    knots = Scene(cfg, plans.forced(cfg, plans.KNOTS, plans.PARALLEL))
+    lanes = Scene(cfg, plans.forced(cfg, plans.LANES, plans.SERIAL))
     assert lanes.lanes is not None and lanes.lanes.L == 8
     rng = np.random.default_rng(3)
     x, v = knots.state()
