@@ -154,23 +154,26 @@ def judge(ctx, dampers=None):
     if not cases:
         return None, None
     dampers = dampers or (("relative", "axial") if key.net else ("relative",))
-    best = None
+    # the closest method reproduces the most situations (then: the smallest worst error), so that the mismatch
+    # shown is where the file parts from the method it follows, not a situation of a method it never followed
+    best = None  # ((situations missed, worst error), the worst case, method)
     accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
     for method in [m.name for m in REGISTRY if m.name in accepted]:  # the registry's order: a stable answer
         for damper in dampers:
-            worst = None
+            worst, missed = None, 0
             for variant, p, k, st, (x, v) in cases:
                 model = _model(k, st, damper)
                 err = _compare(model, method, p, x, v, k.dt, [1] if key.task == 3 else None)
+                missed += err[0] > TOL
                 if worst is None or err[0] > worst[0][0]:
                     worst = (err, variant, p, k, st)
-                if err[0] > TOL and best is not None and err[0] >= best[0][0][0]:
-                    break  # already worse than the best candidate so far
-            if best is None or worst[0][0] < best[0][0][0]:
-                best = (worst, method)
-            if worst[0][0] <= TOL:
+                if best is not None and (missed, worst[0][0]) >= best[0]:
+                    break  # already no closer than the best candidate so far
+            if best is None or (missed, worst[0][0]) < best[0]:
+                best = ((missed, worst[0][0]), worst, method)
+            if missed == 0:
                 return method, None
-    (_, f, i, quantity, want, got), variant, p, k, st = best[0]
+    (_, f, i, quantity, want, got), variant, p, k, st = best[1]
     situation, params = where_of(variant, p, key)
     return None, Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got))
 
