@@ -40,6 +40,19 @@ def pytest_collection_modifyitems(config, items):
     items.sort(key=rank)  # stable: the order inside each module stays
 
 
+# BIYON_TIMELINE=FILE: each test's worker and end time appended there (where a suite's wall time goes: docs/testing.md)
+TIMELINE = os.environ.get("BIYON_TIMELINE")
+
+
+def pytest_runtest_logfinish(nodeid, location):
+    if TIMELINE:
+        import time
+
+        worker = os.environ.get("PYTEST_XDIST_WORKER", "main")
+        with open(TIMELINE, "a") as fh:
+            fh.write(f"{worker} {time.time():.3f} {nodeid}\n")
+
+
 def tier(values, fast, spread=False):
     """Parametrize over `values`; those not in `fast` run only in the whole suite (marked slow), so that the
     everyday tier (-m "not slow") keeps one representative of each kind. spread: each value is a tuple of several
