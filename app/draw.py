@@ -25,7 +25,7 @@ KNOT_PX = 7.0
 KNOT_STYLES = ("squares", "spheres")
 SURFACE_KNOTS = 1024
 # a surface is drawn through at most this many knots a side: lavapipe's cost grows with the vertices
-# (~0.6 µs each), and a 64² mesh of a smooth cloth looks like the 128² one
+# (docs/window.md), and a 64² mesh of a smooth cloth looks like the 128² one
 SURFACE_GRID = 64
 CLOTH = ((0.22, 0.72, 0.52), (1.0, 0.33, 0.52))
 BALL = (0.5, 0.42, 0.8)

@@ -6,8 +6,6 @@ net. A symplectic method's error stays bounded (it conserves a nearby energy exa
 import dataclasses
 import math
 
-import numpy as np
-
 from . import build
 from . import methods as registry
 from .scene import Scene
@@ -86,13 +84,3 @@ def _run(sc, name, scale, seconds):
         if status == "diverged":
             break
     return rows
-
-
-def final_spread(rows, scene, method, substeps):
-    """(largest |error| over the last fifth of the run, over the first fifth): bounded ≈ 1, drifting ≫ 1."""
-    pts = [r for r in rows if r["scene"] == scene and r["method"] == method and r["substeps"] == substeps]
-    ok = [abs(r["rel_error"]) for r in pts if r["status"] == "ok"]
-    if len(ok) < 5 or pts[-1]["status"] != "ok":
-        return math.inf, math.inf
-    fifth = max(1, len(ok) // 5)
-    return float(np.max(ok[-fifth:])), float(np.max(ok[:fifth]))

@@ -34,12 +34,6 @@ class Solver:
         self.h_now = fs.scalar(real)  # the step being solved
         self.tol = TOLERANCE[runtime.current()["precision"]]
 
-    def step(self, model, state_in, state_out, h):
-        """One step from state_in into state_out (the same state: in place), the CG driven from Python."""
-        if state_in is not state_out:
-            self._copy(state_in, state_out)
-        self.frame(state_out, 1, h, serial=False)
-
     def frame(self, s, substeps, h, serial):
         """substeps steps of h on the state s, in place: in one serial launch (serial) or kernel by kernel."""
         self.h_now[None] = h

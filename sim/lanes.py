@@ -2,7 +2,7 @@
 
 Taichi's CPU backend runs one loop iteration per knot as scalar code. Here a net row of nj knots is cut into
 L segments of S = ceil(nj / L) columns, and lane l of block b holds column l·S + b: each coordinate is a field
-of L-lane vectors, L = one AVX register (8 in f32, 4 in f64; 16 f32 lanes, AVX-512, ran 2–4.6× slower). A neighbour
+of L-lane vectors, L = one AVX register (8 in f32, 4 in f64; 16 f32 lanes, AVX-512, measured slower). A neighbour
 dj columns over is then the same lanes of block b + dj, so every neighbour is one aligned vector load, and one
 iteration does the same arithmetic on L lanes, which LLVM's SLP vectoriser turns into AVX instructions (see
 `biyon bench`). Two halo blocks at each end of a row hold the neighbouring segments' columns (copies, a lane
@@ -207,7 +207,7 @@ class Lanes:
         reads what it overwrites (each pass reads what the pass before wrote, and writes what the pass before
         read). A thread waits only for claims before its own, which running threads hold, so the flow cannot
         deadlock, with one thread or many; its results are the serial sweep's, bit for bit. A parallel launch's
-        start (~0.1 ms) is paid once a frame, not once a substep."""
+        start is paid once a frame, not once a substep."""
         for _ in range(FLOW_TASKS * ti.static(runtime.threads())):
             while True:
                 q = ti.atomic_add(self.claim[None], 1)

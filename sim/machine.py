@@ -7,7 +7,7 @@ import json
 import os
 import platform
 
-# the 2-core machine's, between 32² (the flow 0.9-1.2× the serial lanes, run to run) and 64² (1.3-1.6×)
+# the 2-core machine's, between 32² and 64² (docs/performance.md, the bench)
 DEFAULT_SERIAL_MAX_KNOTS = 2048
 
 

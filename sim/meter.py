@@ -12,29 +12,23 @@ frame converges in a few steps. The cheap bound ω_max² ≤ 2·max Σk/m (stabi
 """
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 import taichi as ti
 
 from . import forces, runtime, stability
 from . import methods as registry
+from .stability import Estimate
 
 STEPS_K = 24  # Lanczos steps on M⁻¹K from a warm start (twice from a cold one): its top Ritz values converge first
 STEPS_C = 12  # ... and on M⁻¹C, for its largest eigenvalue only
 # Forward Euler keeps a mode stable only up to h = 2·Re(−λ)/|λ|², which along-spring dampers make nearly equal for
-# dozens of modes across the spectrum: there the coupling between them sets the limit, and the uncoupled Ritz modes
-# were 13 % over on task 8 (README, the meter). On scenes of at most COUPLED_MAX free coordinates it also takes the
-# coupled theory inside a Krylov space of COUPLED_STEPS vectors (task 8's 288: 64 vectors gave 0.02207 s, 96 and
-# 128 0.02175 s, the dense theory 0.02172 s)
+# dozens of modes across the spectrum: there the coupling between them sets the limit, and the uncoupled Ritz
+# modes were over on task 8 (docs/stability.md, the meter). On scenes of at most COUPLED_MAX free coordinates it
+# also takes the coupled theory inside a Krylov space of COUPLED_STEPS vectors (task 8's 288: 64 vectors gave
+# 0.02207 s, 96 and 128 0.02175 s, the dense theory 0.02172 s)
 COUPLED_MAX = 1024
 COUPLED_STEPS = 96
-
-
-class Estimate(NamedTuple):
-    omega_max: float  # rad/s, the highest frequency
-    stable_dt: float  # s, the largest step the method takes without growth (inf: any; 0: none)
-    source: str  # "lanczos" (at the state) or "bound" (the cheap bound from k, m and the stencil)
 
 
 @ti.data_oriented

@@ -15,7 +15,7 @@ from . import methods, runtime, stability, topology
 from . import plan as plans
 from .integrators import Explicit
 from .lanes import Lanes
-from .meter import Estimate, Meter
+from .meter import Meter
 from .model import Model, State
 
 RECORD = 512  # energies(): frames whose energy one read-back brings home
@@ -49,9 +49,9 @@ class Scene:
         if record.kind == methods.IMPLICIT:
             from .implicit import Solver
 
-            self.solver = self.step = Solver(model, fs)
+            self.solver = self.stepper = Solver(model, fs)
         else:
-            self.step = Explicit(self.method, model, fs)
+            self.stepper = Explicit(self.method, model, fs)  # the method's step
         self.meter = Meter(model, self.states[0], fs)  # the stability estimate at the state
         fs.finalize()
         self.primed = False  # verlet: the integrator's `a` holds the acceleration its next step reuses
@@ -76,7 +76,7 @@ class Scene:
     def estimate(self):
         """The stability meter's Estimate (omega_max, stable_dt, source) at the state as it is now."""
         if self.cfg.motion != "physics":
-            est = Estimate(0.0, math.inf, "lanczos")
+            est = stability.Estimate(0.0, math.inf, "lanczos")
         else:
             try:
                 est = self.meter.estimate(self.cfg)
@@ -227,8 +227,8 @@ class Scene:
 
     @ti.kernel
     def _prime(self):
-        ti.loop_config(serialize=self.serial)  # small scenes: a parallel loop's thread wake-up costs ~0.1 ms
-        self.step.prime(self.model, self.states[0])
+        ti.loop_config(serialize=self.serial)  # small scenes: a parallel loop's thread wake-up costs more
+        self.stepper.prime(self.model, self.states[0])
 
     @ti.kernel
     def _accel_all(self):
@@ -244,7 +244,7 @@ class Scene:
         ti.loop_config(serialize=True)
         for q in range(frames):
             for _ in range(nsub):
-                self.step.step(self.model, self.states[0], self.states[1], h)
+                self.stepper.step(self.model, self.states[0], self.states[1], h)
                 for i in range(self.n):
                     self.x[i] = self.states[1].x[i]
                     self.v[i] = self.states[1].v[i]
@@ -254,7 +254,7 @@ class Scene:
     @ti.kernel
     def _step(self, s: ti.template(), h: float):
         """One substep from states[s] into the other, each of the method's loops in parallel."""
-        self.step.step(self.model, self.states[s], self.states[1 - s], h)
+        self.stepper.step(self.model, self.states[s], self.states[1 - s], h)
 
     @ti.kernel
     def _rotate(self, nsub: ti.i32, cs: float, sn: float):
@@ -294,8 +294,8 @@ class Scene:
     def _sum(self):
         for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
-        # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (the
-        # 128² drape: 1.9-7 ms in parallel, 0.4 ms serial)
+        # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (measured
+        # on the 128² drape: docs/performance.md)
         ti.loop_config(serialize=self.on_cpu)
         for i in range(self.n):
             for d in ti.static(range(self.cfg.dim)):

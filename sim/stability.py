@@ -5,11 +5,21 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from . import methods as registry
 from . import reference, topology
+
+
+class Estimate(NamedTuple):
+    """What the stability meter (meter.py) or the cheap bound says of a scene."""
+
+    omega_max: float  # rad/s, the highest frequency
+    stable_dt: float  # s, the largest step the method takes without growth (inf: any; 0: none)
+    source: str  # "lanczos" (at the state) or "bound" (the cheap bound from k, m and the stencil)
+
 
 NEVER = 0.0  # a method that is unstable for every h > 0 on this mode
 
@@ -66,8 +76,6 @@ def margin(cfg, substeps):
 
 def estimate_bound(cfg):
     """The cheap bound's (omega_max, stable_dt, source) from the config alone: the meter's fallback."""
-    from .meter import Estimate
-
     w = omega_max(cfg)
     lim = limit(cfg.integrator, round(zeta_at(cfg, w), 6))
     return Estimate(w, lim / w if w > 0 else math.inf, "bound")

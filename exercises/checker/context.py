@@ -17,7 +17,6 @@ class Check:
     status: str  # pass | fail | error
     message: str
     task_id: int
-    output: str = ""
     note: bool = False  # a pass that says something worth reading (an accepted alternative)
     cause: str = ""  # the message's key: what a class report groups the same mistake by
 

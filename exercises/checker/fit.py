@@ -188,18 +188,3 @@ def one_stage(x0, v0, x1, v1, a, free):
     res_v = np.abs(dv - tau_v * af).max() / max(np.abs(dv).max(), 1e-300)
     res_x = np.abs(dx - mat @ np.array([tau_x, gamma])).max() / max(np.abs(dx).max(), 1e-300)
     return float(tau_x), float(gamma), tau_v, float(max(res_v, res_x))
-
-
-def named_ratio(value, expected, dt):
-    """A short word for value/expected when it is a common slip: 'half', 'twice', 'dt²', '1 (no dt)' …"""
-    if expected == 0:
-        return None
-    r = value / expected
-    for word, target in (("twice", 2.0), ("half", 0.5), ("negative", -1.0)):
-        if abs(r - target) < 1e-3 * abs(target):
-            return word
-    if abs(value - 1.0) < 1e-6:
-        return "one"
-    if dt and abs(value - expected * expected) < 1e-6 * expected * expected:
-        return "squared"
-    return None

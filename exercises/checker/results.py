@@ -60,7 +60,7 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
             name=c.name,
             status=c.status,
             message=c.message,
-            output=c.output,
+            output="",  # the file's own printed output goes to the first item (below)
             task_id=c.task_id,
             id=c.id,
             note=c.note,

@@ -65,7 +65,6 @@ class Run:
     errors: dict = field(default_factory=dict)  # (variant, probe) -> message
     output: str = ""
     problem: tuple | None = None  # (message key, params): timed out, killed, exited early
-    seconds: float = 0.0
     sandbox: str = "bwrap"  # or "none"
     variants: list = field(default_factory=list)  # the variants that ran (all, or those before a pause)
 
@@ -257,7 +256,6 @@ def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=No
         _collect(out, work, ran, code, log_path)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-        out.seconds = time.perf_counter() - start
     return out
 
 
