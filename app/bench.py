@@ -250,7 +250,7 @@ def worker(impl, scene, n, arch):
         schedule = {"biyon-serial": plans.SERIAL, "biyon-parallel": flow}.get(impl, auto.schedule)
         sc = Scene(cfg, dataclasses.replace(auto, schedule=schedule, reason=f"{impl}: {auto.reason}"))
         per_call = max(frame, min(1000, 20000 // (n * n)))  # at least a whole frame, as the window runs it
-        sc.substeps, sc.dt = per_call, h * per_call
+        sc.retune(dataclasses.replace(cfg, substeps=per_call, dt=h * per_call))
         compile_s = _compile_time(lambda: sc.advance(1), ti.sync)
         _serve(lambda: sc.advance(1), per_call, ti.sync, compile_s, plan=sc.plan.line())
     else:

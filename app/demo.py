@@ -132,7 +132,7 @@ class Window:
     def __init__(self, window, ctl, size, knots="squares"):
         import taichi as ti
 
-        self.ti, self.window, self.ctl, self.size, self.knots = ti, window, ctl, size, knots
+        self.ti, self.window, self.ctl, self.size, self.knot_style = ti, window, ctl, size, knots
         self.fps, self._last = 0.0, time.perf_counter()
         self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": [], "plans": {}}
         self._drawings_for = None
@@ -223,7 +223,7 @@ class Window:
                 old.destroy()  # free its fields: a lesson switches scenes many times
             colours = (BLACK, (0.95, 0.5, 0.0))
             self._drawings = [
-                Drawing(sc, self.ctl.view, c, self.knots) for sc, c in zip(self.ctl.scenes, colours, strict=False)
+                Drawing(sc, self.ctl.view, c, self.knot_style) for sc, c in zip(self.ctl.scenes, colours, strict=False)
             ]
             self._drawings_for = key
         return self._drawings

@@ -79,10 +79,11 @@ def _quiet_stderr():
 
 @ti.data_oriented
 class Drawing:
-    """Draws `knots` (anything with fields x, pin and a cfg) into a window with `view` (View2D or View3D)."""
+    """Draws `drawn` (a Scene, or anything with fields x, pin and a cfg) into a window with `view` (View2D or
+    View3D)."""
 
-    def __init__(self, knots, view, line_color=BLACK, knot_style="squares"):
-        self.knots, self.view, self.cfg = knots, view, knots.cfg
+    def __init__(self, drawn, view, line_color=BLACK, knot_style="squares"):
+        self.drawn, self.view, self.cfg = drawn, view, drawn.cfg
         self.knot_style = knot_style
         n, self.dim = self.cfg.knots, self.cfg.dim
         self.line_color = line_color
@@ -143,7 +144,7 @@ class Drawing:
             p = src[i]
             c = ti.Vector([p[0] * sx + ox, p[1] * sy + oy], ti.f32)
             self.screen[i] = c
-            fixed = self.knots.pin[i] != 0
+            fixed = self.drawn.pin[i] != 0
             for layer in ti.static(range(2)):  # 0: free (red), 1: fixed (blue)
                 base = 6 * (layer * self.cfg.knots + i)
                 show = ti.static(1.0) if fixed == (layer == 1) else ti.static(0.0)
@@ -159,9 +160,9 @@ class Drawing:
             k = i
             if ti.static(self.surface):
                 k = self.knot_of[i]
-            self.verts[i] = self.rot[None] @ (ti.cast(self.knots.x[k], ti.f32) - self.pivot[0]) + self.pivot[0]
+            self.verts[i] = self.rot[None] @ (ti.cast(self.drawn.x[k], ti.f32) - self.pivot[0]) + self.pivot[0]
             if ti.static(not self.surface):
-                self.colors[i] = ti.Vector(RED) if self.knots.pin[k] == 0 else ti.Vector(BLUE)
+                self.colors[i] = ti.Vector(RED) if self.drawn.pin[k] == 0 else ti.Vector(BLUE)
         if ti.static(self.surface):
             ni, nj = ti.static(self.grid)
             for r, q in ti.ndrange(ni, nj):  # the surface normal from the neighbours across (one-sided at edges)
@@ -178,7 +179,7 @@ class Drawing:
         v = self.view
         w, h = v.width, v.height
         if self.dim == 2:
-            self._fill2d(self.knots.x, v.scale / w, v.scale / h, v.cx / w, 0.5, KNOT_PX / 2 / w, KNOT_PX / 2 / h)
+            self._fill2d(self.drawn.x, v.scale / w, v.scale / h, v.cx / w, 0.5, KNOT_PX / 2 / w, KNOT_PX / 2 / h)
             if self.has_lines:
                 canvas.lines(self.verts, width=1.2 / h, indices=self.indices, color=self.line_color)
             canvas.triangles(self.squares, per_vertex_color=self.square_colors)
@@ -212,7 +213,7 @@ class Drawing:
         if not self.squares_3d:
             return
         v = self.view
-        px = v.project(self.knots.x.to_numpy())
+        px = v.project(self.drawn.x.to_numpy())
         px = np.where(np.isfinite(px), px, -1e4)  # behind the eye: off the canvas
         self.screen.from_numpy((px / [v.width, v.height]).astype(np.float32))
         self._fill2d(self.screen, 1.0, 1.0, 0.0, 0.0, KNOT_PX / 2 / v.width, KNOT_PX / 2 / v.height)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
+from . import methods
 from .settings import SETTINGS, SPRING_KINDS, STAR, Bad, ConfigError, show
 
 
@@ -61,6 +62,11 @@ class Config:
             ni, nj = self.size
             return tuple(sorted({0, nj - 1, (ni - 1) * nj, ni * nj - 1}))
         return tuple(self.fixed)
+
+    @property
+    def method(self):
+        """The integrator's registry record (methods.py): code branches on its kind, not on the name."""
+        return methods.get(self.integrator)
 
     @property
     def gravity(self):

@@ -78,7 +78,7 @@ class Solver:
         if md.pin[i] == 0:  # the filter: pinned rows stay zero
             h = self.h_now[None]
             out = md.m[None] * self.p[i] + md.spring_sum(i, s.x, s.v, self.p, forces.MATVEC, h)
-            if ti.static(md.dragged):
+            if ti.static(md.air_drag):
                 out += h * md.m[None] * md.drag[None] * self.p[i]
         self.Ap[i] = out
 

@@ -65,20 +65,20 @@ def cheap_guess(cfg):
     return lim / w if 0 < lim < math.inf else (1.0 if lim == math.inf else 0.01)
 
 
-def measured_stable(sc, x0, v0, steps=STEPS, window=WINDOW, chunk=CHUNK):
+def measured_stable(sc, x0, v0, h, steps=STEPS, window=WINDOW, chunk=CHUNK):
     """Stable: finite, no spring past the stretch limit, the energy never above GROWTH × the start's (a blow-up
     that later saturates into a whirl still counts), and the energy of the last window not above the first
     window's (a slow growth near the limit counts too).
 
     Between the windows the steps run `chunk` at a time in one launch each (a frame of many substeps)."""
-    h = sc.dt
+    base = sc.cfg
     sc.set_state(x0, v0)
     sc.time = sc.frame = 0
     e_start = sc.measure()[2]
 
     def run(frames, n):
         """The energies of `frames` frames of n steps, or None at a blow-up."""
-        sc.dt, sc.substeps = h * n, n
+        sc.retune(dataclasses.replace(base, dt=h * n, substeps=n))
         finite, e, stretch = sc.energies(frames)
         return e if finite and stretch <= sc.cfg.stretch_limit and e.max() <= GROWTH * e_start else None
 
@@ -89,15 +89,14 @@ def measured_stable(sc, x0, v0, steps=STEPS, window=WINDOW, chunk=CHUNK):
         last = run(window, 1)
         return last is not None and last.max() <= first.max()
     finally:
-        sc.dt, sc.substeps = h, 1
+        sc.retune(base)
 
 
 def measured_limit(sc, x0, v0, guess, hi=1.0, rel=5e-3):
     """Largest stable h: scan up from `guess` by 25 % steps to the first unstable one, then bisect."""
 
     def stable(h):
-        sc.dt = h
-        return measured_stable(sc, x0, v0)
+        return measured_stable(sc, x0, v0, h)
 
     lo = min(guess, hi)
     while not stable(lo):

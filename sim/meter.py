@@ -45,7 +45,7 @@ class Meter:
             o = self.w[i] * 0
             if i < self.md.active and self.md.pin[i] == 0:
                 o = self.md.spring_sum(i, self.st.x, self.st.v, self.w, what) / self.md.m[None]
-                if ti.static(what == forces.DAMP and self.md.dragged):
+                if ti.static(what == forces.DAMP and self.md.air_drag):
                     o += self.md.drag[None] * self.w[i]
             self.out[i] = o
 
@@ -90,7 +90,7 @@ class Meter:
 
     def estimate(self, cfg):
         """An Estimate at the state as it is now, for cfg's method (its damper, drag and constants as set)."""
-        method = registry.get(cfg.integrator)
+        method = cfg.method
         free = self._free()
         if method.kind == registry.IMPLICIT or not free.any():
             return Estimate(stability.omega_max(cfg), math.inf, "lanczos")
@@ -98,7 +98,7 @@ class Meter:
         if not np.all(np.isfinite(theta)):
             return stability.estimate_bound(cfg)
         omega = np.sqrt(np.maximum(theta, 0.0))
-        damped = self.md.damped or self.md.dragged
+        damped = self.md.damped or self.md.air_drag
         zeta = np.zeros_like(omega)
         if damped:  # each Ritz mode's damping ratio from the dampers projected on the Krylov basis
             c_basis = np.array([self._product(forces.DAMP, q) for q in basis])

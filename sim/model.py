@@ -33,7 +33,7 @@ class Model:
         self.half = topology.half_stencil(cfg) if self.net else []  # each spring once (energy)
         # compile-time switches: a scene compiles only the terms it models
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
-        self.dragged, self.contact = cfg.drag > 0, bool(cfg.sphere)
+        self.air_drag, self.contact = cfg.drag > 0, bool(cfg.sphere)
         self.friction = self.contact and cfg.friction > 0
         # run-time constants: 0-D fields, so that sliders need no recompile
         self.k = fs.scalar(real)  # stiffness
@@ -100,7 +100,7 @@ class Model:
         for a in ti.static(range(len(f))):
             if ti.static(self.gravity):
                 acc[a] += self.g[0][a]
-            if ti.static(self.dragged):
+            if ti.static(self.air_drag):
                 acc[a] -= self.drag[None] * v[a]
         return acc
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import machine, methods, stability
+from . import machine, stability
 
 KNOTS, LANES = "knots", "lanes"
 SERIAL, PARALLEL, FLOW = "serial", "parallel", "flow"
@@ -74,7 +74,7 @@ class Plan:
 
 def forced(cfg, layout, schedule):
     """A Plan that a test or a script chooses (small as plan() would have it)."""
-    if layout == LANES and (cfg.scene != "net" or not methods.get(cfg.integrator).explicit):
+    if layout == LANES and (cfg.scene != "net" or not cfg.method.explicit):
         raise ValueError(f"the lanes are for a net of an explicit method, not {cfg.scene} with {cfg.integrator}")
     if schedule == FLOW and layout != LANES:
         raise ValueError("the flow is the lanes' schedule")
@@ -94,7 +94,7 @@ def plan(cfg, here: Machine | None = None) -> Plan:
         return Plan(KNOTS, PARALLEL, copies, f"{n} knots on {here.arch}")
     what = f"{n} knots"
     one = here.threads == 1
-    if cfg.motion != "physics" or not methods.get(cfg.integrator).explicit or cfg.scene != "net":
+    if cfg.motion != "physics" or not cfg.method.explicit or cfg.scene != "net":
         return Plan(KNOTS, SERIAL if copies or one else PARALLEL, copies, f"{what}; {_threads(copies, one)}")
     from .lanes import fits
 

@@ -40,13 +40,14 @@ class Scene:
         self.record = fs.scalar(runtime.real(), RECORD)  # energies(): a frame's energy each, read back once a block
         self.peak = fs.scalar(runtime.real())  # energies(): the largest stretch of any frame
         self.a = fs.vector(cfg.dim, runtime.real(), self.n)  # accel()'s answer
-        record = methods.get(self.method)
+        record = cfg.method
         self.verlet = record.kind == methods.VERLET
+        self.implicit = record.kind == methods.IMPLICIT
         self.on_cpu = runtime.current()["arch"] == "cpu"
         self.plan = plan or plans.plan(cfg)  # layout and schedule (plan.py)
         self.serial = self.plan.serial  # a frame's substeps in one launch on one thread
         self.lanes = Lanes(self.method, model, self.states[0], fs, small=self.plan.small) if self.plan.lanes else None
-        if record.kind == methods.IMPLICIT:
+        if self.implicit:
             from .implicit import Solver
 
             self.solver = self.stepper = Solver(model, fs)
@@ -57,7 +58,7 @@ class Scene:
         self.primed = False  # verlet: the integrator's `a` holds the acceleration its next step reuses
         self.time = 0.0
         self.frame = 0
-        self.substeps = 1
+        self._substeps = 1
         self.last_estimate = None  # the meter's last Estimate (a diverged state has none of its own)
         self.retune(cfg, replan=False)
         self.reset()
@@ -66,10 +67,10 @@ class Scene:
     def retune(self, cfg, replan=True):
         """New constants (k, c, m, g, l0, dt, substeps) for the same compiled structure; no recompile."""
         self.cfg = cfg
-        self.dt = cfg.dt  # time per frame
+        self._dt = cfg.dt  # time per frame
         self.set_params()
         if cfg.substeps != "auto":
-            self.substeps = cfg.substeps
+            self._substeps = cfg.substeps
         elif replan:
             self.replan()
 
@@ -90,7 +91,7 @@ class Scene:
         (the cheap bound's plan if the meter has no answer); returns the estimate."""
         est = self.estimate()
         if self.cfg.substeps == "auto":
-            self.substeps = stability.substeps_for(self.cfg, est.stable_dt)
+            self._substeps = stability.substeps_for(self.cfg, est.stable_dt)
         return est
 
     def set_params(self, k=None, c=None, m=None, g=None, l0=None):
@@ -143,6 +144,16 @@ class Scene:
         self.fields.destroy()
 
     @property
+    def dt(self):
+        """Time per frame: read-only, set by retune() (its config's dt)."""
+        return self._dt
+
+    @property
+    def substeps(self):
+        """Steps a frame: read-only, set by retune() (as set) or replan() (auto)."""
+        return self._substeps
+
+    @property
     def h(self):
         return self.dt / self.substeps
 
@@ -154,7 +165,7 @@ class Scene:
             self._prime()  # the a that verlet's first step reuses, at the state as it now is
         self.primed = self.primed or prime
         for _ in range(frames):
-            if motion == "physics" and self.method == "backward-euler":
+            if motion == "physics" and self.implicit:
                 self.solver.frame(self.states[0], self.substeps, self.h, self.serial)
             elif motion == "physics" and self.lanes:
                 self.lanes.substeps(self.substeps, self.h, serial=self.serial, prime=prime)  # the lanes keep their a
@@ -200,7 +211,7 @@ class Scene:
         out = np.empty(frames)
         self.bad[None] = 0
         self.peak[None] = 0.0
-        fused = self.serial and not self.lanes and self.method != "backward-euler" and self.cfg.motion == "physics"
+        fused = self.serial and not self.lanes and not self.implicit and self.cfg.motion == "physics"
         for start in range(0, frames, RECORD):
             n = min(RECORD, frames - start)
             if fused:  # the block's frames and their sums in one launch

@@ -136,7 +136,7 @@ def system_eigenvalues(jx, jv):
 def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3, blocks=False, floor=False):
     """Largest h with spectral radius ≤ 1, scanning up from `start` (a step known to be stable), then bisecting;
     inf past `hi`. blocks: see spectral_radius. floor: a start that is not stable means never stable (0)."""
-    if method == "backward-euler":
+    if not registry.get(method).explicit:
         return math.inf
     eig = system_eigenvalues(jx, jv) if registry.get(method).polynomial() is not None else None
     tol = 1e-9

@@ -78,7 +78,7 @@ def phase_error(x, v, x_ref, v_ref, omega):
 
 
 def force_evals_per_step(sc, iterations_before):
-    if sc.method == "backward-euler":
+    if sc.implicit:
         return 1 + (sc.solver.iterations[None] - iterations_before) / max(sc.frame * sc.substeps, 1)
     return registry.get(sc.method).stages
 
@@ -91,7 +91,7 @@ def cost(sc, frames, repeats=5):
     best = math.inf
     evals = 0.0
     for _ in range(repeats):
-        before = sc.solver.iterations[None] if sc.method == "backward-euler" else 0
+        before = sc.solver.iterations[None] if sc.implicit else 0
         sc.reset()
         ti.sync()
         start = time.perf_counter()

@@ -5,6 +5,8 @@ The resting and sliding runs use the drape's cloth at 64² (SMALL: the same mate
 the preset does, so the strain under gravity m·g/(k·h) is the preset's): a quarter of the knots and fewer
 substeps, the same outcome. The 128² preset itself is run by tests/test_meter.py and tests/test_render.py."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from conftest import scene, tier
@@ -50,7 +52,7 @@ def test_taichi_and_numpy_contact_agree(mu):
     sc.set_state(x, v)
     ref.x[:], ref.v[:] = x.reshape(ref.x.shape), v.reshape(ref.v.shape)
     h = 1e-3
-    sc.substeps, sc.dt = 1, h
+    sc.retune(dataclasses.replace(sc.cfg, substeps=1, dt=h))
     sc.advance(1)
     ref.step(h)
     xs, vs = sc.state()
