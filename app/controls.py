@@ -11,6 +11,7 @@ import numpy as np
 
 from sim import INTEGRATORS, PRESETS, build
 from sim.run import Diverged, check
+from sim.scenes import Scenes
 
 from .grab import Grabber, pick, toggle_fixed
 from .view import view_for
@@ -47,19 +48,20 @@ class Controller:
         settings=None,
         compare=None,
         size=(640, 480),
-        solution=None,
+        student=None,
         panel_px=0.0,
     ):
         self.file, self.settings, self.size = file, dict(settings or {}), size
         self.panel_px = panel_px  # how wide the panel is when shown (pixels); the view frames the rest
         self.panel = panel_px > 0  # shown
-        self.solution = solution  # a student's module: its update() drives the main scene, on its task only
-        self.tasks = [str(task)] if solution else TASKS
+        self.student = student  # a student's file (app/student.py): its update() drives the main scene, on its task
+        self.tasks = [str(task)] if student else TASKS
         self.task_index = self.tasks.index(str(task)) if str(task) in self.tasks else 0
         self.integrator, self.compare = integrator, compare
         self.paused, self.help, self.banner = False, False, None
         self.grabber = Grabber()
-        self._cache = {}
+        self._scenes = Scenes(keep=CACHE_SCENES)  # compiled scenes by structure (sim/scenes.py)
+        self._student_scene = None  # the student's scene (its update() is the module's)
         self._right = None  # (press pixel, knot under it or None, last pixel)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
@@ -75,10 +77,8 @@ class Controller:
         if self.integrator:
             settings["integrator"] = self.integrator
         cfg = build(self.task, file=self.file, settings=settings, task_wins=True)
-        if self.solution:
-            from exercises.student import configure
-
-            cfg = configure(cfg, self.solution)
+        if self.student:
+            cfg = self.student.configure(cfg)
         return cfg
 
     def config(self, integrator=None):
@@ -120,31 +120,11 @@ class Controller:
         self.banner = None
 
     def _scene(self, cfg, student=False):
-        from sim.scene import Scene
-
         if student:
-            from exercises.student import StudentScene
-
-            sc = self._cache.get("student") or StudentScene(cfg, self.solution)
-            self._cache["student"] = sc
-            sc.retune(cfg)
-            return sc
-        key = cfg.structure()
-        sc = self._cache.get(key)
-        if sc is None or any(sc is other for other in self.scenes):
-            sc = Scene(cfg)
-            if key not in self._cache:
-                self._cache[key] = sc
-                self._evict()
-        self._cache[key] = self._cache.pop(key)  # most recently used last
-        sc.retune(cfg)
-        return sc
-
-    def _evict(self, keep=CACHE_SCENES):
-        """Free the least recently used compiled scenes beyond `keep` (their fields, not their kernels)."""
-        while len(self._cache) > keep:
-            key = next(k for k, sc in self._cache.items() if all(sc is not s for s in self.scenes))
-            self._cache.pop(key).destroy()
+            self._student_scene = self._student_scene or self.student.scene(cfg)
+            self._student_scene.retune(cfg)
+            return self._student_scene
+        return self._scenes.get(cfg, busy=self.scenes)
 
     def rebuild(self, carry=True):
         """Scenes for the current settings; with carry, the motion goes on from the current state."""
@@ -153,7 +133,7 @@ class Controller:
         self.grabber.release(self.scenes)
         self.scenes = []
         for n, method in enumerate(methods):
-            sc = self._scene(self.config(method), student=self.solution is not None and n == 0)
+            sc = self._scene(self.config(method), student=self.student is not None and n == 0)
             self.scenes.append(sc)
             if carry and old:
                 (x, v), pin, t, f = old[min(n, len(old) - 1)]
@@ -192,7 +172,7 @@ class Controller:
         elif name == "p":
             self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
-            self.set_compare(None if self.compare else self.integrator if self.solution else self.next_integrator(1))
+            self.set_compare(None if self.compare else self.integrator if self.student else self.next_integrator(1))
         return True
 
     @property
@@ -212,7 +192,7 @@ class Controller:
         self.set_integrator(self.next_integrator(step))
 
     def set_integrator(self, name):
-        if name != self.integrator and not self.solution:
+        if name != self.integrator and not self.student:
             self.integrator = name
             if self.compare == name:
                 self.compare = self.next_integrator(1)

@@ -98,15 +98,13 @@ def run(args):
         window = open_window("Biyooooooooon!", size, show=True)
     except RuntimeError as exc:
         raise UsageError(str(exc)) from None
-    solution = None
+    student = None
     if args.solution:
-        from exercises.student import load
-        from sim import runtime
+        from .student import Student
 
-        runtime.init(settings.get("arch", "auto"), settings.get("precision", "f32"))
-        solution = load(args.solution)
+        student = Student.open(args.solution, settings.get("arch", "auto"), settings.get("precision", "f32"))
     panel_px = PANEL[2] * size[0]
-    ctl = Controller(task, integrator, args.config, settings, compare, size, solution=solution, panel_px=panel_px)
+    ctl = Controller(task, integrator, args.config, settings, compare, size, student=student, panel_px=panel_px)
     ctl.paused = args.paused
     return Window(window, ctl, size, args.knots).loop(args.frames, stats, shot)
 
@@ -245,7 +243,7 @@ class Window:
                 ctl.key("Left")
             if w.button("next task"):
                 ctl.key("Right")
-            if ctl.solution:
+            if ctl.student:
                 w.text("update(): your file")
             else:
                 w.text(f"integrator: {ctl.integrator}")
@@ -280,7 +278,7 @@ class Window:
             if duel != (ctl.compare is not None):
                 ctl.key("c")
             if ctl.compare:
-                w.text(f"black {'your update()' if ctl.solution else ctl.integrator}", color=(0.8, 0.8, 0.8))
+                w.text(f"black {'your update()' if ctl.student else ctl.integrator}", color=(0.8, 0.8, 0.8))
                 w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)

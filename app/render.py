@@ -67,7 +67,7 @@ def stride_for(fps, dt):
     return max(1, math.ceil(1.0 / (min(fps, MAX_GIF_FPS) * dt) - 1e-9))
 
 
-def render_task(cfg, frames, fps, size, window, progress=None, solution=None, knots="squares"):
+def render_task(cfg, frames, fps, size, window, progress=None, student=None, knots="squares"):
     """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
     from sim.run import check
     from sim.scene import Scene
@@ -75,11 +75,9 @@ def render_task(cfg, frames, fps, size, window, progress=None, solution=None, kn
     from .draw import Drawing, frame_rgb
     from .view import view_for
 
-    if solution:
-        from exercises.student import StudentScene, configure
-
-        cfg = configure(cfg, solution)
-        scene = StudentScene(cfg, solution)
+    if student:  # app/student.py
+        cfg = student.configure(cfg)
+        scene = student.scene(cfg)
     else:
         scene = Scene(cfg)
     drawing = Drawing(scene, view_for(cfg, size), knot_style=knots)
@@ -203,14 +201,12 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
         raise UsageError(str(exc)) from None
 
     start = time.perf_counter()
-    solution = None
+    student = None
     if solution_path:
-        from exercises.student import load
-        from sim import runtime
+        from .student import Student
 
-        runtime.init(configs[0].arch, configs[0].precision)
-        solution = load(solution_path)
-    results = _render_all(configs, frames, fps, size, window, solution)
+        student = Student.open(solution_path, configs[0].arch, configs[0].precision)
+    results = _render_all(configs, frames, fps, size, window, student)
     write_all(out, configs, results, formats)
     count = sum(len(images) for images, _ in results)
     names = ", ".join(f"task{c.task}.{ext}" for c in configs for ext in formats if ext != "png")
@@ -224,7 +220,7 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
     return 0
 
 
-def _render_all(configs, frames, fps, size, window, solution=None):
+def _render_all(configs, frames, fps, size, window, student=None):
     """Render every config before writing anything, so a divergence leaves nothing half done."""
     total = len(configs) * (frames + 1)
     results = []
@@ -235,7 +231,7 @@ def _render_all(configs, frames, fps, size, window, solution=None):
             job = bar.add_task("rendering", total=total)
             for cfg in configs:
                 bar.update(job, description=f"task {cfg.task}")
-                results.append(render_task(cfg, frames, fps, size, window, lambda n: bar.advance(job, n), solution))
+                results.append(render_task(cfg, frames, fps, size, window, lambda n: bar.advance(job, n), student))
     else:
-        results = [render_task(cfg, frames, fps, size, window, solution=solution) for cfg in configs]
+        results = [render_task(cfg, frames, fps, size, window, student=student) for cfg in configs]
     return results

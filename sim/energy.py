@@ -9,6 +9,7 @@ import math
 from . import build
 from . import methods as registry
 from .scene import Scene
+from .scenes import Scenes
 
 SCENES = ("chain", "net")
 SECONDS = 60.0
@@ -41,17 +42,15 @@ def drift_rows(scenes=SCENES, methods=registry.NAMES, substeps=(1, 4), seconds=S
     for name in scenes:
         base = energy_scene(name)
         scale = motion_energy(base)
+        scenes = Scenes()  # one compiled scene per method: substeps are a run-time setting
         for method in methods:
-            sc = None
-            for n in substeps:  # one compiled scene per method: substeps are a run-time setting
-                cfg = dataclasses.replace(base, integrator=method, substeps=n, stretch_limit=math.inf)
-                sc = sc or Scene(cfg)
-                sc.retune(cfg)
+            for n in substeps:
+                sc = scenes.get(dataclasses.replace(base, integrator=method, substeps=n, stretch_limit=math.inf))
                 sc.reset()
                 rows += _run(sc, name, scale, seconds)
                 if progress:
                     progress()
-            sc.destroy()
+        scenes.clear()
     return sorted(rows, key=lambda r: (SCENES.index(r["scene"]), r["substeps"], registry.NAMES.index(r["method"])))
 
 

@@ -10,8 +10,8 @@ import numpy as np
 
 from . import build, reference, stability, topology
 from . import methods as registry
+from .scenes import Scenes
 from .stability import spectral_radius, system_eigenvalues, theory_limit  # noqa: F401  (the study's theory)
-from .study import scene_for
 
 
 def stability_scene(name, k=300.0, c=5.0, seed=3, net=None):
@@ -119,7 +119,7 @@ def stability_rows(
 ):
     """Rows: scene, method, k, c, measured largest stable dt, theory's, ratio. `net`: the net's size (task 8's by
     default; the quick chart's is smaller, the theory's dense eigenvalues cost the cube of its coordinates)."""
-    rows, cache = [], {}
+    rows, cache = [], Scenes()
     sweeps = [(k, 5.0, "k") for k in ks] + [(300.0, c, "c") for c in cs]
     for name in scenes:
         for k, c, swept in sweeps:
@@ -129,7 +129,7 @@ def stability_rows(
                 run_cfg = dataclasses.replace(cfg, integrator=method, substeps=1, stretch_limit=1.5)
                 guess = cheap_guess(run_cfg)  # from the cheap bound on ω_max: no knowledge of the theory's answer
                 theory = theory_limit(method, jx, jv, start=0.8 * guess)
-                sc = scene_for(cache, run_cfg)
+                sc = cache.get(run_cfg)
                 measured = measured_limit(sc, x_eq + push, kick, guess)
                 rows.append(
                     dict(

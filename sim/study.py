@@ -13,7 +13,7 @@ import taichi as ti
 from . import build
 from . import methods as registry
 from .run import Diverged, check
-from .scene import Scene
+from .scenes import Scenes
 
 T_END = 1.0  # simulated seconds at which errors are measured
 DT = 1.0 / 30.0  # a frame of the studies: its substeps make the dt ladder, from 1/30 s (where methods fail) down
@@ -49,15 +49,6 @@ def exact_spring_velocity(t, x0=20.0, k=300.0, c=5.0, m=1.0):
 
 
 # ---- work against precision ---------------------------------------------------------------------------------
-
-
-def scene_for(cache, cfg):
-    key = cfg.structure()
-    if key not in cache:
-        cache[key] = Scene(cfg)
-    sc = cache[key]
-    sc.retune(cfg)
-    return sc
 
 
 def run_to(sc, frames):
@@ -107,7 +98,7 @@ def cost(sc, frames, repeats=5):
 def work_precision(scenes, methods=registry.NAMES, ladder=(1, 2, 4, 8, 16, 32, 64, 128), repeats=5, progress=None):
     """Rows: scene, method, substeps, dt, error, wall_s_per_sim_s, force_evals_per_sim_s, status, reference_error."""
     frames = round(T_END / DT)
-    cache, rows = {}, []
+    cache, rows = Scenes(), []
     for name in scenes:
         base = work_scene(name)
         omega = math.sqrt(base.k / base.m)
@@ -115,13 +106,13 @@ def work_precision(scenes, methods=registry.NAMES, ladder=(1, 2, 4, 8, 16, 32, 6
             truth, ref_err = None, 0.0
         else:  # fine-step RK4, checked against itself at half the step (Richardson: its own error)
             fine = 16 * max(ladder)
-            ref = run_to(scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=fine)), frames)
-            ref2 = run_to(scene_for(cache, dataclasses.replace(base, integrator="rk4", substeps=2 * fine)), frames)
+            ref = run_to(cache.get(dataclasses.replace(base, integrator="rk4", substeps=fine)), frames)
+            ref2 = run_to(cache.get(dataclasses.replace(base, integrator="rk4", substeps=2 * fine)), frames)
             truth, ref_err = ref2, phase_error(*ref, *ref2, omega) * 16 / 15
         for method in methods:
             for n in ladder:
                 cfg = dataclasses.replace(base, integrator=method, substeps=n)
-                sc = scene_for(cache, cfg)
+                sc = cache.get(cfg)
                 got = run_to(sc, frames)
                 if got is None or not np.all(np.isfinite(got[0])):
                     err, status = math.nan, "diverged"

@@ -7,7 +7,7 @@ import pytest
 from conftest import ROOT, biyon, scene, tier
 
 from app.controls import Controller
-from exercises.student import StudentScene, configure, load
+from app.student import Student, StudentScene, configure, load
 from sim import ConfigError, build
 
 SOL = os.path.join(ROOT, "exercises", "solutions")
@@ -26,7 +26,7 @@ def test_reference_solution_runs_like_the_scene(task):
 @pytest.mark.slow
 def test_controller_runs_a_solution_and_duels_the_answer_key():
     module = load(os.path.join(SOL, "task6.py"))
-    ctl = Controller("6", settings={"precision": "f64", "arch": "cpu"}, solution=module)
+    ctl = Controller("6", settings={"precision": "f64", "arch": "cpu"}, student=Student(module))
     ctl.key("Right")
     assert ctl.task == "6"  # a student's file stays on its task
     ctl.key("c")
@@ -39,7 +39,7 @@ def test_controller_runs_a_solution_and_duels_the_answer_key():
 def test_a_raising_update_pauses_with_a_banner(tmp_path):
     path = tmp_path / "bad.py"
     path.write_text("def update(position, velocity, fixed):\n    raise ValueError('oops')\n")
-    ctl = Controller("4", settings={"precision": "f64", "arch": "cpu"}, solution=load(str(path)))
+    ctl = Controller("4", settings={"precision": "f64", "arch": "cpu"}, student=Student(load(str(path))))
     ctl.step()
     assert ctl.paused and "oops" in ctl.banner
 

@@ -1,5 +1,6 @@
-"""A student's file running live: the app owns the fields, the window and the mouse; the file owns only the
-physics of its task, through update(position, velocity, fixed) called once per frame."""
+"""A student's file in the app, the one place where app/ meets it (demo --solution, render --solution): the app
+owns the fields, the window and the mouse; the file owns only the physics of its task, through
+update(position, velocity, fixed) called once per frame. (`biyon check` runs files apart, in exercises/checker/.)"""
 
 import importlib.util
 import os
@@ -9,6 +10,27 @@ import numpy as np
 from sim import plan as plans
 from sim.scene import Scene
 from sim.settings import ConfigError
+
+
+class Student:
+    """A loaded file: its task's config, and scenes whose frames are its update()."""
+
+    def __init__(self, module, path=None):
+        self.module, self.path = module, path
+
+    @classmethod
+    def open(cls, path, arch="auto", precision="f32"):
+        """Start Taichi for the file (its fields need it), then load it; one-line ConfigError if it cannot."""
+        from sim import runtime
+
+        runtime.init(arch, precision)
+        return cls(load(path), path)
+
+    def configure(self, cfg):
+        return configure(cfg, self.module)
+
+    def scene(self, cfg):
+        return StudentScene(cfg, self.module)
 
 
 def load(path):
