@@ -19,6 +19,10 @@ from .settings import ConfigError
 
 _state = {"arch": None, "precision": None}
 OFFLINE_CACHE_BYTES = 1 << 30
+# BIYON_FAST_COMPILE=1: Taichi's own optimiser off. Cold compiles take a fraction of the time (rk4's kernels most),
+# the per-knot steps run as fast, and a large net's flow slower (docs/testing.md): the test suite's setting, whose
+# scenes are small and many, and whose kernels change with the code. The product's default keeps it on.
+FAST_COMPILE = "BIYON_FAST_COMPILE"
 
 
 def cuda_present() -> bool:
@@ -60,6 +64,7 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
             offline_cache=True,
             offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES,
             fast_math=False,
+            advanced_optimization=os.environ.get(FAST_COMPILE) != "1",
         )
     import atexit
 

@@ -22,6 +22,9 @@ os.environ["BIYON_CHECK_GROUP"] = CHECK_GROUP
 from sim import build, runtime  # noqa: E402
 from sim.methods import REGISTRY  # noqa: E402
 
+# the suite compiles many small scenes, cold after every change to a kernel: Taichi's optimiser off (sim/runtime.py),
+# here and in every command the tests start (they inherit it), except the newcomer's (tests/test_newcomer.py)
+os.environ[runtime.FAST_COMPILE] = "1"
 runtime.init("cpu", "f64")
 
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry

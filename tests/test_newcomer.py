@@ -49,7 +49,9 @@ def quick_starts():
 
 
 def no_display_env(**extra):
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "VIRTUAL_ENV")}
+    # a newcomer's environment: no display, no venv active, and the product's compile settings (not the suite's)
+    gone = ("DISPLAY", "WAYLAND_DISPLAY", "VIRTUAL_ENV", "BIYON_FAST_COMPILE")
+    env = {k: v for k, v in os.environ.items() if k not in gone}
     env.update(ENABLE_TAICHI_HEADER_PRINT="0", **extra)
     return env
 
