@@ -2,8 +2,6 @@
 (Config.structure(): what the kernels depend on) was built before gets that scene back, retuned, with no recompile.
 Beyond `keep` scenes, the least recently used one that is not in use is freed (its fields; Taichi keeps kernels)."""
 
-from .scene import Scene
-
 
 class Scenes:
     def __init__(self, keep=None):
@@ -16,6 +14,8 @@ class Scenes:
         key = cfg.structure()
         sc = self._kept.get(key)
         if sc is None or any(sc is b for b in busy):
+            from .scene import Scene  # Taichi on first use: the CLI's parser imports this module without it
+
             sc = Scene(cfg)
             if key not in self._kept:
                 self._kept[key] = sc

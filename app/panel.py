@@ -1,0 +1,95 @@
+"""The window's panel: the task, the integrator, the read-outs (time, fps, energy, the meter), the sliders and
+switches, and the dialogs (a divergence's banner, the help). It draws what the controller holds and calls it back;
+it holds no state of its own."""
+
+from sim import TASK_TITLES
+
+from .controls import CONTROLS
+
+PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
+FOLDED = (0.0, 0.0, 0.12, 0.08)  # the folded panel: a button that unfolds it
+OK, WARN, FAIL = (0.2, 0.8, 0.3), (1.0, 0.75, 0.1), (1.0, 0.25, 0.2)
+
+
+class Panel:
+    def __init__(self, window, ctl):
+        self.window, self.ctl = window, ctl
+
+    def covers(self, px, size):
+        """Whether a click at px falls on the panel (or, folded, on its small unfold button)."""
+        if not self.ctl.panel:
+            x0, y0, w, h = FOLDED
+            return px[0] <= (x0 + w) * size[0] and px[1] >= (1 - y0 - h) * size[1]
+        x0, _, w, _ = PANEL
+        return px[0] <= (x0 + w) * size[0]
+
+    def draw(self, fps):
+        """The panel (or its unfold button), the banner and the help, for this frame."""
+        ctl, gui = self.ctl, self.window.get_gui()
+        p = ctl.params
+        if not ctl.panel:
+            with gui.sub_window("biyon", *FOLDED) as w:
+                if w.button("panel (p)"):
+                    ctl.key("p")
+            self._dialogs(gui)
+            return
+        with gui.sub_window("biyon", *PANEL) as w:
+            if w.button("fold the panel (p)"):
+                ctl.key("p")
+            w.text(f"task {ctl.task}: {TASK_TITLES.get(ctl.task, ctl.task)}")
+            if w.button("previous task"):
+                ctl.key("Left")
+            if w.button("next task"):
+                ctl.key("Right")
+            if ctl.student:
+                w.text("update(): your file")
+            else:
+                w.text(f"integrator: {ctl.integrator}")
+                if w.button("next integrator"):
+                    ctl.key("Tab")
+            sc = ctl.scenes[0]
+            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps")
+            w.text(f"energy {ctl.energy():.5g}")
+            h, est = ctl.meter()
+            stable = est.stable_dt
+            colour = OK if h <= 0.8 * stable else WARN if h <= stable else FAIL
+            w.text(f"w_max {est.omega_max:.4g} rad/s ({'at the state' if est.source == 'lanczos' else 'bound'})")
+            lim_text = "never stable undamped" if stable == 0 else f"limit {stable:.3g}"
+            w.text(f"h {h:.3g} s / {lim_text}", color=colour)
+            base = ctl.base  # the ranges reach twice the task's preset (the drape's k is 3.84e6)
+            ctl.set("k", w.slider_float("k", p["k"], 0.0, max(3000.0, 2 * base.k)))
+            ctl.set("c", w.slider_float("c", p["c"], 0.0, max(50.0, 2 * base.c)))
+            ctl.set("m", max(1e-3, w.slider_float("m", p["m"], 0.01, max(10.0, 2 * base.m))))
+            gmax = 3000.0 if sc.cfg.dim == 2 else 30.0
+            ctl.set("gmag", w.slider_float("|g|", p["gmag"], 0.0, gmax))
+            ctl.set("dt", max(1e-4, w.slider_float("dt", p["dt"], 0.001, 0.05)))
+            auto = w.checkbox("auto substeps", p["substeps"] == "auto")
+            if auto:
+                ctl.set("substeps", "auto")
+                w.text(f"substeps {sc.substeps} (auto)")
+            else:
+                n = p["substeps"] if p["substeps"] != "auto" else sc.substeps
+                ctl.set("substeps", w.slider_int("substeps", n, 1, 64))
+            ctl.set("gravity", w.checkbox("gravity (g)", p["gravity"]))
+            ctl.set("damper", w.checkbox("damper (d)", p["damper"]))
+            duel = w.checkbox("duel (c)", ctl.compare is not None)
+            if duel != (ctl.compare is not None):
+                ctl.key("c")
+            if ctl.compare:
+                w.text(f"black {'your update()' if ctl.student else ctl.integrator}", color=(0.8, 0.8, 0.8))
+                w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
+                w.text(f"max distance {ctl.distance():.4g}")
+            ctl.paused = w.checkbox("paused (space)", ctl.paused)
+            w.text("h: help")
+        self._dialogs(gui)
+
+    def _dialogs(self, gui):
+        ctl = self.ctl
+        if ctl.banner:
+            with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
+                b.text(ctl.banner[:110], color=FAIL)
+                b.text(ctl.banner[110:220], color=FAIL)
+        if ctl.help:
+            with gui.sub_window("controls", 0.3, 0.2, 0.5, 0.6) as h:
+                for k, v in CONTROLS:
+                    h.text(f"{k:<16} {v}")
