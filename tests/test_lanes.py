@@ -73,8 +73,9 @@ EXPLICIT = [name for name, m in methods.METHODS.items() if m.kind != methods.IMP
 
 @pytest.mark.parametrize("method", tier(EXPLICIT, {"rk4"}))
 def test_every_explicit_method_on_the_lanes(method):
-    """Each explicit method's stages on the lanes (issue 14), serial and parallel, against its per-knot stages,
-    on the drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot)."""
+    """Each explicit method's stages on the lanes (issue 14), as the flow, against its per-knot stages, on the
+    drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot). The serial sweep
+    is the flow's numbers bit for bit, shown on each kind of pass below (one stage, RK stages, verlet's two)."""
     task, settings = CASES["drape-contact"]
     cfg = build(task, settings=dict(settings, integrator=method, precision="f64", arch="cpu"))
     knots = on(cfg, plans.KNOTS, plans.PARALLEL)
@@ -82,7 +83,7 @@ def test_every_explicit_method_on_the_lanes(method):
     x, v = knots.state()
     x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
     v = rng.normal(0.0, 0.5 * cfg.spacing, v.shape)
-    runs = [knots] + [on(cfg, plans.LANES, plans.SERIAL if serial else plans.FLOW) for serial in (False, True)]
+    runs = [knots, on(cfg, plans.LANES, plans.FLOW)]
     for sc in runs:
         sc.set_state(x, v)
         sc.set_pin(5, 1)

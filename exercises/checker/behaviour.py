@@ -158,11 +158,14 @@ def judge(ctx, dampers=None):
     # shown is where the file parts from the method it follows, not a situation of a method it never followed
     best = None  # ((situations missed, worst error), the worst case, method)
     accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
+    models = {}  # (case, damper) -> its answer-key model: the same for every method
     for method in [m.name for m in REGISTRY if m.name in accepted]:  # the registry's order: a stable answer
         for damper in dampers:
             worst, missed = None, 0
-            for variant, p, k, st, (x, v) in cases:
-                model = _model(k, st, damper)
+            for n, (variant, p, k, st, (x, v)) in enumerate(cases):
+                if (n, damper) not in models:
+                    models[n, damper] = _model(k, st, damper)
+                model = models[n, damper]
                 err = _compare(model, method, p, x, v, k.dt, [1] if key.task == 3 else None)
                 missed += err[0] > TOL
                 if worst is None or err[0] > worst[0][0]:
