@@ -11,7 +11,6 @@ with `f64`): best of 5 frames after a warm-up, in knot-substeps per second.
 
 import os
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
@@ -28,6 +27,9 @@ from sim import forces  # noqa: E402
 from sim import plan as plans  # noqa: E402
 from sim import scene as scene_module  # noqa: E402
 from sim.lanes import HALO, Lanes  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lanes_speed import rate  # noqa: E402  (best of 5 frames after a warm-up, as the lanes' figures are timed)
 
 
 @ti.data_oriented
@@ -94,18 +96,6 @@ def scene(cfg, layout, schedule, once=False):
         return scene_module.Scene(cfg, plans.forced(cfg, layout, schedule))
     finally:
         scene_module.Lanes = product
-
-
-def rate(sc, frames=5):
-    sc.advance(1)
-    ti.sync()
-    best = float("inf")
-    for _ in range(frames):
-        start = time.perf_counter()
-        sc.advance(1)
-        ti.sync()
-        best = min(best, time.perf_counter() - start)
-    return sc.substeps * sc.n / best
 
 
 def agree():
