@@ -111,8 +111,8 @@ def test_pack_then_unpack_is_exact():
 
 
 def test_which_scenes_take_the_lanes():
-    def chosen(task, **settings):
-        return Scene(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes is not None
+    def chosen(task, **settings):  # the plan a Scene of it runs (test_the_drape_shares_... builds one)
+        return plans.plan(build(task, settings=dict(settings, precision="f64", arch="cpu"))).lanes
 
     assert chosen("drape")  # 16384 knots, 62 substeps a frame (auto), explicit, on the CPU
     assert chosen("8", substeps=100)  # the 10×10 net with work to do (10000 knot-substeps a frame)

@@ -21,12 +21,15 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
     plan = variants(task)
     first = [v for v in plan if not v.name.startswith(ALONE)]
 
+    judged = {}  # the first variants' verdict: the final one when no other variant runs
+
     def go_on(partial):  # the constants changed one at a time matter only to a file that passes everything else
         ctx = Ctx(task, partial, first, lang)
         try:
             CHECKS[task](ctx)
         except Exception:
             return False
+        judged["ctx"] = ctx
         return all(c.status == "pass" for c in ctx.out)
 
     run = sandbox.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on)
@@ -48,11 +51,15 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
         return _error(problem or say("error.silent", lang), run, lang, extra)
     if task > 1 and not run.module.get("has_update"):
         return _error(say("error.no_update", lang), run, lang, extra)
-    ctx = Ctx(task, run, plan, lang)
-    try:
-        CHECKS[task](ctx)
-    except Exception as exc:  # a check that cannot read the numbers is an error, not a crash
-        ctx.add("item.reading", "error", "error.judge", error=f"{type(exc).__name__}: {exc}")
+    ctx = judged.get("ctx") if [v.name for v in plan] == [v.name for v in first] else None
+    if ctx is not None:  # the child stopped at its pause: the same numbers, judged once already
+        ctx.run = run
+    else:
+        ctx = Ctx(task, run, plan, lang)
+        try:
+            CHECKS[task](ctx)
+        except Exception as exc:  # a check that cannot read the numbers is an error, not a crash
+            ctx.add("item.reading", "error", "error.judge", error=f"{type(exc).__name__}: {exc}")
     if problem:
         ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
     tests = [
