@@ -15,8 +15,8 @@ from sim.settings import ConfigError
 class Student:
     """A loaded file: its task's config, and scenes whose frames are its update()."""
 
-    def __init__(self, module, path=None):
-        self.module, self.path = module, path
+    def __init__(self, module):
+        self.module = module
 
     @classmethod
     def open(cls, path, arch="auto", precision="f32"):
@@ -24,7 +24,7 @@ class Student:
         from sim import runtime
 
         runtime.init(arch, precision)
-        return cls(load(path), path)
+        return cls(load(path))
 
     def configure(self, cfg):
         return configure(cfg, self.module)

@@ -57,7 +57,7 @@ class Plan:
     layout: str
     schedule: str
     small: bool
-    reason: str = "given"
+    reason: str  # why, in a few words (line() prints it)
 
     @property
     def lanes(self):
