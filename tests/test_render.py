@@ -88,21 +88,26 @@ def test_net_corners_land_where_the_camera_projects(window):
 
 
 @pytest.mark.slow
-def test_drape_rests_in_front_of_its_sphere(window, tmp_path):
-    """Cloth between the camera and the sphere is drawn, not hidden by it (GGUI's particle sphere hid it)."""
+def test_drape_rests_in_front_of_its_sphere(tmp_path):
+    """Cloth between the camera and the sphere is drawn, not hidden by it (GGUI's particle sphere hid it).
+
+    Drawn by `biyon render` in its own process, as a user meets it. Drawn in the suite's own process, after the
+    other windows and scenes of its worker, the cloth was missing in about one fresh-clone run of six (98 % of
+    these knots in the ball's colour, in the second frame too), and never when this file or this test ran alone;
+    the cause is not known (docs/testing.md)."""
     import imageio.v3 as iio
 
     from app.view import view_for
 
+    out = tmp_path / "r"
+    # one image a simulated second: image 1 is after 60 frames, fallen 0.3 and resting on the sphere
+    run = biyon("render", "--task", "drape", "--frames", "60", "--fps", "1", "--format", "png",
+                "--precision", "f64", "--arch", "cpu", "--out", str(out))  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    img = iio.imread(out / "taskdrape" / "frame_0001.png")[..., :3]
     sc = scene("drape")
-    sc.advance(60)  # one second: fallen 0.3 and resting on the sphere
+    sc.advance(60)  # the same f64 run on the CPU: the state that image shows
     view = view_for(sc.cfg)
-    # the second frame drawn: in one fresh clone's whole suite the first frame came out without the cloth (98 % of
-    # these knots in the ball's colour), and neither this file alone nor that clone again reproduced it; the cause
-    # is not known (a first upload of the cloth's buffers is the suspect), and the window draws every frame anew
-    draw(window, sc, view)
-    img = draw(window, sc, view)
-    iio.imwrite(tmp_path / "drape.png", img)  # kept by pytest for a look when this fails
     x = sc.state()[0]
     eye, centre, radius = np.array(view.eye), np.array(sc.cfg.sphere[:3]), 0.98 * sc.cfg.sphere[3]  # as drawn
     d = x - eye  # rays from the eye to each knot: the sphere is hit first at t1 (t = 1 at the knot)
@@ -114,7 +119,7 @@ def test_drape_rests_in_front_of_its_sphere(window, tmp_path):
     px = np.round(view.project(x[in_front])).astype(int)
     rgb = img[img.shape[0] - 1 - px[:, 1], px[:, 0]].astype(int)
     ball = rgb[:, 2] > np.maximum(rgb[:, 0], rgb[:, 1]) + 20  # the ball's blue-violet, not cloth green or pink
-    assert ball.mean() < 0.02, (ball.mean(), str(tmp_path / "drape.png"))
+    assert ball.mean() < 0.02, (ball.mean(), str(out))  # pytest keeps the frames for a look
 
 
 def _turned(view, dx, dy):
