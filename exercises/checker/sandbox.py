@@ -169,8 +169,8 @@ def kill_tagged(token):
             continue
 
 
-def _stop(proc, token):
-    """Nothing the submission started outlives its check."""
+def stop(proc, token):
+    """Nothing the submission started outlives its check (or its live run)."""
     if not POSIX:
         if proc.poll() is None:
             proc.kill()
@@ -202,6 +202,37 @@ def _write_job(work, variants, pause_after=None):
         json.dump(job, fh)
 
 
+def child_env(work, token):
+    """The child's whole environment: a clean one, its home and temporary folder the work folder."""
+    env = {
+        "PATH": "/usr/bin:/bin" if POSIX else os.environ.get("PATH", ""),
+        "HOME": work,
+        "TMPDIR": work,
+        "LANG": "C.UTF-8",
+        "ENABLE_TAICHI_HEADER_PRINT": "0",
+        "TI_OFFLINE_CACHE_FILE_PATH": os.path.join(work, "ticache"),
+        "BIYON_CHECK_RUN": token,
+    }
+    if not POSIX:  # Python on Windows needs these to start
+        env.update({k: os.environ[k] for k in ("SYSTEMROOT", "SYSTEMDRIVE", "WINDIR") if k in os.environ})
+    return env
+
+
+def spawn(work, token, script_args, memory_mb, **popen):
+    """`python -I SCRIPT ARGS` in the work folder: under bubblewrap where it runs (sandbox_kind), else a plain
+    child; its own session, limits and clean environment either way. End it with stop(proc, token)."""
+    env = child_env(work, token)
+    argv = [sys.executable, "-I", *script_args]
+    if sandbox_kind() == "bwrap":
+        argv = _bwrap_argv(work, env) + argv
+    return subprocess.Popen(argv, cwd=work, env=env, **popen, **_child_options(memory_mb))
+
+
+def new_token():
+    """A child's tag (a caller's group tag, then its own): every process carrying it dies with stop()."""
+    return os.environ.get("BIYON_CHECK_GROUP", "") + uuid.uuid4().hex
+
+
 def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=None):
     """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults.
 
@@ -210,38 +241,19 @@ def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=No
     work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
     out = Run(sandbox=sandbox_kind())
     start = time.perf_counter()
-    token = os.environ.get("BIYON_CHECK_GROUP", "") + uuid.uuid4().hex  # a caller's tag, then this run's own
+    token = new_token()
     try:
         shutil.copy(path, os.path.join(work, "submission.py"))
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
         shutil.copy(FRONTEND, os.path.join(work, "frontend.py"))  # the runner's front-end speed-up
         pause = pause_after if go_on is not None and pause_after is not None and pause_after < len(variants) else None
         _write_job(work, variants, pause)
-        env = {
-            "PATH": "/usr/bin:/bin" if POSIX else os.environ.get("PATH", ""),
-            "HOME": work,
-            "TMPDIR": work,
-            "LANG": "C.UTF-8",
-            "ENABLE_TAICHI_HEADER_PRINT": "0",
-            "TI_OFFLINE_CACHE_FILE_PATH": os.path.join(work, "ticache"),
-            "BIYON_CHECK_RUN": token,
-        }
-        if not POSIX:  # Python on Windows needs these to start
-            env.update({k: os.environ[k] for k in ("SYSTEMROOT", "SYSTEMDRIVE", "WINDIR") if k in os.environ})
-        argv = [sys.executable, "-I", "runner.py", "job.json"]
-        if out.sandbox == "bwrap":
-            argv = _bwrap_argv(work, env) + argv
         log_path = os.path.join(work, "output.txt")
         with open(log_path, "wb") as log:
-            proc = subprocess.Popen(
-                argv,
-                cwd=work,
-                env=env,
-                stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE,
-                stdout=log,
-                stderr=subprocess.STDOUT,
-                **_child_options(memory_mb),
-            )
+            proc = spawn(
+                work, token, ["runner.py", "job.json"], memory_mb,
+                stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
+            )  # fmt: skip
             ran = variants
             try:
                 if pause is not None:
@@ -251,7 +263,7 @@ def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=No
                 code = None
                 out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
             finally:  # also on Ctrl-C or SIGTERM in the parent
-                _stop(proc, token)
+                stop(proc, token)
         out.variants = list(ran)
         _collect(out, work, ran, code, log_path)
     finally:
