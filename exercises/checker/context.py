@@ -19,6 +19,7 @@ class Check:
     task_id: int
     note: bool = False  # a pass that says something worth reading (an accepted alternative)
     cause: str = ""  # the message's key: what a class report groups the same mistake by
+    params: dict = field(default_factory=dict)  # the message's values: the same check said in another language
 
 
 NOTES = {f"method.{m.name}" for m in REGISTRY if m.note} | {"damper.axial_ok"}
@@ -42,9 +43,9 @@ class Ctx:
     def add(self, name, status, message, params=None, /, **more):
         params = {**(params or {}), **more}
         text = say(message, self.lang, **params)
-        self.out.append(
-            Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES, cause=message)
-        )
+        said = Check(name, say(name, self.lang, **params), status, text, self.task, note=message in NOTES)
+        said.cause, said.params = message, params
+        self.out.append(said)
         return status == "pass"
 
     def traj(self, name, variant="written"):

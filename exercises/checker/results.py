@@ -15,9 +15,10 @@ CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
 
-def check(task, path, timeout=15.0, lang="en", motion=None):
+def check(task, path, timeout=15.0, lang="en", motion=None, english=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
-    dict, is filled with the submission's motion beside the answer key's (motion.py) for a report."""
+    dict, is filled with the submission's motion beside the answer key's (motion.py) for a report; `english`, a
+    list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is)."""
     plan = variants(task)
     first = [v for v in plan if not v.name.startswith(ALONE)]
 
@@ -43,14 +44,20 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
             motion.update(error=f"no motion to draw ({type(exc).__name__}: {exc})"[:200])
     problem = say(run.problem[0], lang, **run.problem[1]) if run.problem else None
     extra = {"lang": lang, "sandbox": run.sandbox}
+
+    def error(key, **params):
+        if english is not None:
+            english.append(dict(id="error", status="error", name="the file runs", message=say(key, "en", **params)))
+        return _error(say(key, lang, **params), run, lang, extra)
+
     if run.module.get("error"):
-        return _error(say("error.load", lang, path=path, error=run.module["error"]), run, lang, extra)
+        return error("error.load", path=path, error=run.module["error"])
     if problem and not run.results:
-        return _error(problem, run, lang, extra)
+        return error(run.problem[0], **run.problem[1])
     if not run.module:
-        return _error(problem or say("error.silent", lang), run, lang, extra)
+        return error(run.problem[0], **run.problem[1]) if run.problem else error("error.silent")
     if task > 1 and not run.module.get("has_update"):
-        return _error(say("error.no_update", lang), run, lang, extra)
+        return error("error.no_update")
     ctx = judged.get("ctx") if [v.name for v in plan] == [v.name for v in first] else None
     if ctx is not None:  # the child stopped at its pause: the same numbers, judged once already
         ctx.run = run
@@ -61,7 +68,7 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
         except Exception as exc:  # a check that cannot read the numbers is an error, not a crash
             ctx.add("item.reading", "error", "error.judge", error=f"{type(exc).__name__}: {exc}")
     if problem:
-        ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task))
+        ctx.out.append(_plain("item.whole_run", say("item.whole_run", lang), "error", problem, task, *run.problem))
     tests = [
         dict(
             name=c.name,
@@ -75,6 +82,13 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
         )  # fmt: skip
         for c in ctx.out
     ]
+    if english is not None:
+        for c in ctx.out:
+            said = lang == "en" or not c.cause
+            name = c.name if said else say(c.id, "en", **c.params)
+            english.append(
+                dict(id=c.id, status=c.status, name=name, message=c.message if said else say(c.cause, "en", **c.params))
+            )
     if tests and run.output:
         tests[0]["output"] = run.output
     statuses = {t["status"] for t in tests}
@@ -86,10 +100,10 @@ def check(task, path, timeout=15.0, lang="en", motion=None):
     return result
 
 
-def _plain(id_, name, status, message, task):
+def _plain(id_, name, status, message, task, cause="", params=None):
     from .context import Check
 
-    return Check(id_, name, status, message, task)
+    return Check(id_, name, status, message, task, cause=cause, params=params or {})
 
 
 def _error(message, run, lang, extra):
