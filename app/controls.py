@@ -34,6 +34,7 @@ CONTROLS = (
     ("g", "gravity on/off"),
     ("d", "damper on/off"),
     ("p", "fold / unfold the panel (the view re-centres)"),
+    ("v", "with --solution: run the checker on the file again"),
     ("h", "this help"),
     ("Esc / q", "quit"),
 )
@@ -59,6 +60,7 @@ class Controller:
         self.task_index = self.tasks.index(str(task)) if str(task) in self.tasks else 0
         self.integrator, self.compare = integrator, compare
         self.paused, self.help, self.banner = False, False, None
+        self.banner_from_file = False  # the banner is the student's file's: a good save clears it
         self.grabber = Grabber()
         self._scenes = Scenes(keep=CACHE_SCENES)  # compiled scenes by structure (sim/scenes.py)
         self._student_scene = None  # the student's scene (its update() is the module's)
@@ -173,6 +175,8 @@ class Controller:
             self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
             self.set_compare(None if self.compare else self.integrator if self.student else self.next_integrator(1))
+        elif name == "v" and self.student:
+            self.student.start_verdict()
         return True
 
     @property
@@ -220,22 +224,29 @@ class Controller:
         self.grabber.release(self.scenes)
         for sc in self.scenes:
             sc.reset()
-        self.banner, self.paused = None, False
+        self.banner, self.paused, self.banner_from_file = None, False, False
 
     # ---- time ----------------------------------------------------------------------------------------
     def step(self, force=False):
         """One frame, unless paused (force: the `s` key). A divergence pauses with a banner, never NaN."""
+        if self.student and self.student.poll() and self.banner_from_file:
+            self.banner, self.paused, self.banner_from_file = None, False, False  # a good save takes over
         if (self.paused and not force) or self.banner:
             return
         if self.grabber.active:  # a held knot follows the cursor even when the mouse stays still
             self.grabber.move(self.scenes, self.view, self._cursor)
         for sc in self.scenes:
             sc.save()
+        for sc in self.scenes:  # the student's scene first: while its answer is late, the duel's other waits
+            before = sc.frame
             try:
                 sc.advance(1)
-            except Exception as exc:  # a student's update() that raises pauses the view, it does not crash it
-                self.paused = True
-                self.banner = f"update() raised {type(exc).__name__}: {exc} — fix it and restart; r resets"
+            except Exception as exc:  # a student's file that raises or stops pauses the view, it does not crash it
+                self.paused, self.banner_from_file = True, True
+                what = f"{exc} — fix the file and save; r resets" if self.student else f"{type(exc).__name__}: {exc}"
+                self.banner = what
+                return
+            if sc.frame == before:
                 return
         for sc in self.scenes:
             try:

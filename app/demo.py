@@ -32,6 +32,9 @@ def add_parser(sub):
     p.add_argument(
         "--solution", metavar="FILE.py", type=input_path, help="run a student's exercise file (its update()) live"
     )
+    p.add_argument(
+        "--lang", choices=("en", "ja"), help="with --solution: the terminal's messages (default: from the locale)"
+    )
     p.add_argument("--paused", action="store_true", help="start paused (space runs)")
     p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
     p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
@@ -93,15 +96,24 @@ def run(args):
         raise UsageError(str(exc)) from None
     student = None
     if args.solution:
+        from exercises.checker.texts import default_lang
+
         from .student import Student
 
-        student = Student.open(args.solution, settings.get("arch", "auto"), settings.get("precision", "f32"))
-    panel_px = PANEL[2] * size[0]
-    ctl = Controller(task, integrator, args.config, settings, compare, size, student=student, panel_px=panel_px)
-    ctl.paused = args.paused
-    from .window import Window
+        arch, precision = settings.get("arch", "auto"), settings.get("precision", "f32")
+        student = Student.open(args.solution, task, arch, precision, args.lang or default_lang())
+    try:
+        panel_px = PANEL[2] * size[0]
+        ctl = Controller(task, integrator, args.config, settings, compare, size, student=student, panel_px=panel_px)
+        ctl.paused = args.paused
+        if student:
+            student.start_verdict()
+        from .window import Window
 
-    return Window(window, ctl, size, args.knots).loop(args.frames, stats, shot)
+        return Window(window, ctl, size, args.knots).loop(args.frames, stats, shot)
+    finally:
+        if student:
+            student.close()
 
 
 def headless_fallback(args, first):

@@ -148,7 +148,7 @@ def check_sandbox():
     from exercises.checker.sandbox import sandbox_kind
 
     if sandbox_kind() == "bwrap":
-        return "ok", "sandbox", "bubblewrap runs: the checker sandboxes every file", ""
+        return "ok", "sandbox", "bubblewrap runs: the checker and the live window sandbox every file", ""
     if sys.platform == "linux" and shutil.which("bwrap"):
         why = "bwrap is installed but cannot start (user namespaces are off?)"
     else:

@@ -42,7 +42,7 @@ class Panel:
             if w.button("next task"):
                 ctl.key("Right")
             if ctl.student:
-                w.text("update(): your file")
+                self._student(w, ctl.student)
             else:
                 w.text(f"integrator: {ctl.integrator}")
                 if w.button("next integrator"):
@@ -83,13 +83,63 @@ class Panel:
             w.text("h: help")
         self._dialogs(gui)
 
+    def _student(self, w, st):
+        w.text(f"update(): {st.name[:28]}")
+        if not st.sandboxed:
+            w.text("NOT sandboxed (no bubblewrap)", color=WARN)
+        colour = FAIL if st.line.startswith("kept") else OK if st.line.startswith(("loaded", "reloaded")) else WARN
+        for part in _lines(st.line, 2):
+            w.text(part, color=colour)
+        w.text("k c m |g| dt gravity damper: reload it")
+
+    def _verdict(self, gui, st):
+        """The checker's items on the file, at the window's right: pass or fail, the first failure's message."""
+        v = st.verdict
+        with gui.sub_window("checker", 0.73, 0.0, 0.27, 0.5) as w:
+            head = {"running": "checking ...", "not run": "not checked"}.get(v.status, f"{v.status}: {v.summary}")
+            w.text(f"{head}  (v: again)", color=OK if v.status == "pass" else WARN if v.status == "running" else FAIL)
+            first = None
+            for item in v.items:
+                ok = item["status"] == "pass"
+                w.text(f"{'ok  ' if ok else 'FAIL'} {ascii_short(item['name'], 30)}", color=OK if ok else FAIL)
+                first = first or (None if ok else item)
+            if first:
+                for part in _lines(first["message"], 4):
+                    w.text(part, color=WARN)
+
     def _dialogs(self, gui):
         ctl = self.ctl
+        if ctl.student:
+            self._verdict(gui, ctl.student)
         if ctl.banner:
             with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
-                b.text(ctl.banner[:110], color=FAIL)
-                b.text(ctl.banner[110:220], color=FAIL)
+                text = ascii_short(ctl.banner, 10**6)  # GGUI's font draws only ASCII
+                b.text(text[:110], color=FAIL)
+                b.text(text[110:220], color=FAIL)
         if ctl.help:
             with gui.sub_window("controls", 0.3, 0.2, 0.5, 0.6) as h:
                 for k, v in CONTROLS:
                     h.text(f"{k:<16} {v}")
+
+
+ASCII = {"−": "-", "·": "*", "…": "...", "—": "-", "–": "-", "√": "sqrt", "×": "x", "²": "^2", "½": "1/2", "≈": "~"}
+
+
+def ascii_short(text, width):
+    """`text` in the characters GGUI's font has, at most `width` of them (the part before a colon first)."""
+    text = "".join(ASCII.get(ch, ch if ch.isascii() else "?") for ch in str(text))
+    head = text.split(": ")[0] if len(text) > width else text
+    return head if len(head) <= width else head[: width - 3] + "..."
+
+
+def _lines(text, most, width=38):
+    """`text` in lines of the panel's width, at most `most` of them."""
+    words, lines = ascii_short(text, 10**6).split(), [""]
+    for word in words:
+        if len(lines[-1]) + len(word) + 1 > width and lines[-1]:
+            lines.append("")
+        lines[-1] = f"{lines[-1]} {word}".strip()
+    if len(lines) > most:
+        lines = lines[:most]
+        lines[-1] = lines[-1][: width - 3] + "..."
+    return lines

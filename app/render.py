@@ -78,6 +78,7 @@ def render_task(cfg, frames, fps, size, window, progress=None, student=None, kno
     if student:  # app/student.py
         cfg = student.configure(cfg)
         scene = student.scene(cfg)
+        scene.blocking = True  # every frame is the file's: wait for each
     else:
         scene = Scene(cfg)
     drawing = Drawing(scene, view_for(cfg, size), knot_style=knots)
@@ -205,8 +206,12 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
     if solution_path:
         from .student import Student
 
-        student = Student.open(solution_path, configs[0].arch, configs[0].precision)
-    results = _render_all(configs, frames, fps, size, window, student)
+        student = Student.open(solution_path, configs[0].task, configs[0].arch, configs[0].precision)
+    try:
+        results = _render_all(configs, frames, fps, size, window, student)
+    finally:
+        if student:
+            student.close()
     write_all(out, configs, results, formats)
     count = sum(len(images) for images, _ in results)
     names = ", ".join(f"task{c.task}.{ext}" for c in configs for ext in formats if ext != "png")

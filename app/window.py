@@ -136,6 +136,9 @@ class Window:
             dt, self._last = now - self._last, now
             self.fps = 1 / dt if not self.fps else 0.9 * self.fps + 0.1 / max(dt, 1e-6)
             durations.setdefault(self.ctl.task, []).append(dt)
+            if self.ctl.student:  # frames while the checker runs in the background, and the others
+                busy = self.ctl.student.verdict.status == "running"
+                durations.setdefault("checking" if busy else "idle", []).append(dt)
             frames += 1
             if max_frames and frames >= max_frames:
                 break
@@ -148,7 +151,12 @@ class Window:
             self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
         # median frame time per task: compile and switch hiccups do not count
-        self.stats["fps_by_task"] = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
+        fps = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
+        self.stats["fps_by_task"] = {t: f for t, f in fps.items() if t not in ("checking", "idle")}
+        if self.ctl.student:  # the file's child: the exchange's cost, the reloads, the verdict
+            self.stats["live"] = self.ctl.student.stats()
+            self.stats["live"].update(fps_checking=fps.get("checking"), fps_idle=fps.get("idle"))
+            self.stats["banner"] = self.ctl.banner
         self.stats["frame_ms_by_task"] = {  # median ms of each phase of a frame (see PHASES)
             t: {p: 1000 * sorted(d)[len(d) // 2] for p, d in split.items()}
             for t, split in phases.items()

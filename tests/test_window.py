@@ -170,3 +170,58 @@ def test_task8_in_the_window_is_framed_right_of_the_panel(display, tmp_path):
         fixed = i in data["fixed_at_exit"]
         w, h = square_size(img, px[i], "blue" if fixed else "red")
         assert 6 <= w <= 8 and 6 <= h <= 8, (i, w, h)
+
+
+FLAT = """
+import taichi as ti
+
+
+@ti.kernel
+def update(position: ti.template(), velocity: ti.template(), fixed: ti.template()):
+    for i in position:
+        position[i].y = 7.0  # every knot on one height: a behaviour no solution has
+        velocity[i] = velocity[i] * 0
+"""
+STUCK_AFTER = """
+calls = 0
+
+
+def update(position, velocity, fixed):
+    global calls
+    calls += 1
+    while calls > 12:  # never returns, after a few good frames
+        pass
+"""
+
+
+def test_a_students_file_is_live_in_the_window(display, tmp_path):
+    """demo --solution: a save shows its new behaviour, a broken save keeps the last good file and says why, a
+    stuck update() leaves the window running and says so; the verdict and the exchange's cost are in --stats."""
+    mine = tmp_path / "mine8.py"
+    mine.write_text(open(os.path.join(ROOT, "exercises", "solutions", "task8.py")).read())
+    proc, env, wid, stats = start_demo(display, tmp_path, "--task", "8", "--solution", str(mine), "--lang", "en")
+
+    def save(text, wait):
+        mine.write_text(text)
+        later = time.time_ns() + 10**9
+        os.utime(mine, ns=(later, later))
+        time.sleep(wait)
+
+    time.sleep(2.0)
+    save(FLAT, 4.0)
+    save("def update(:\n", 3.0)
+    xdo(env, "key", "--window", wid, "r")  # the last good file (FLAT) from the start
+    time.sleep(1.0)
+    save(STUCK_AFTER, 8.0)
+    xdo(env, "key", "--window", wid, "p")  # the window still answers keys
+    time.sleep(1.0)
+    out, err = close_with(proc, env, wid, "q")
+    data = json.loads(stats.read_text())
+    live = data["live"]
+    oks = [r["ok"] for r in live["reloads"]]
+    assert oks == [True, False, True], live["reloads"]
+    assert "does not load: SyntaxError" in err and "the last good version keeps running" in err, err
+    assert "did not return within 3 s" in data["banner"], data["banner"]
+    assert data["free_area_px"][0] == 0  # p folded the panel while the file was stuck
+    assert all(abs(x[1] - 7.0) < 1e-6 for x in data["x_at_exit"])  # FLAT's frames, kept when STUCK stopped
+    assert live["sandbox"] in ("bwrap", "none") and live["exchange_ms"] < 50

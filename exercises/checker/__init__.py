@@ -4,6 +4,8 @@ Running a submission:
 - results.py    `biyon check` for one file: run it, judge it, its results (exercism v3); CHECKS, TASKS, EXIT
 - sandbox.py    the child process that runs the file (bubblewrap where there is one), its timeout
 - runner.py     inside that child: imports the file, runs update() from the given states, writes the numbers
+- serve.py      the live window's child (app/live.py): loads the file once, runs one update() a frame on the
+                window's state, reloaded in a new child on each save
 
 What it is judged against:
 - answer_key.py the handout's constants (from sim/presets.py) and springs, the "changed" variant's constants
