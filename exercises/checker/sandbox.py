@@ -154,10 +154,12 @@ def _child_options(memory_mb):
 
 
 def kill_tagged(token):
-    """SIGKILL every process whose environment carries the run's token (the unsandboxed fallback's sweep)."""
+    """SIGKILL every process whose environment carries the run's token (the unsandboxed fallback's sweep, and
+    what a sandbox's own processes are while they die); how many there were."""
     mark = f"BIYON_CHECK_RUN={token}".encode()
     if not os.path.isdir("/proc"):  # macOS, Windows: the process group is all there is to kill
-        return
+        return 0
+    found = 0
     for pid in os.listdir("/proc"):
         if not pid.isdigit() or int(pid) == os.getpid():
             continue
@@ -165,8 +167,10 @@ def kill_tagged(token):
             with open(f"/proc/{pid}/environ", "rb") as fh:
                 if mark in fh.read().split(b"\0"):
                     os.kill(int(pid), signal.SIGKILL)
+                    found += 1
         except OSError:
             continue
+    return found
 
 
 def stop(proc, token):
@@ -186,7 +190,9 @@ def stop(proc, token):
         os.killpg(proc.pid, signal.SIGKILL)  # what stayed in its group after the leader ended
     except OSError:
         pass
-    kill_tagged(token)
+    end = time.perf_counter() + 2.0
+    while kill_tagged(token) and time.perf_counter() < end:  # until the killed are gone (a zombie has no environ)
+        time.sleep(0.005)
 
 
 def _write_job(work, variants, pause_after=None):
