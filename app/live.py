@@ -1,6 +1,7 @@
-"""The window's end of a student's file running live: one sandboxed child (exercises/checker/serve.py, under the
-checker's sandbox) that loads the file and runs one update() per frame, and the checker run in the background.
-app/student.py decides when to start, load, swap and stop them; this file only talks to them."""
+"""The window's end of a student's file running live: Child, one sandboxed process (exercises/checker/serve.py,
+under the checker's sandbox) that loads the file and runs one update() per frame, and Link, the frame exchange
+with the active one. app/student.py decides when to start, load, swap and stop children; app/live_scene.py is the
+scene whose frames they make."""
 
 import json
 import os
@@ -9,7 +10,6 @@ import select
 import shutil
 import struct
 import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -17,11 +17,15 @@ import time
 import numpy as np
 
 from exercises.checker import sandbox
+from sim.settings import ConfigError
 
 HEAD = struct.Struct("<cI")  # serve.py's framing: a type byte, a payload length
 CHECKER = os.path.dirname(os.path.abspath(sandbox.__file__))
 SCRIPTS = (os.path.join(CHECKER, "serve.py"), os.path.join(CHECKER, "runner.py"), sandbox.FRONTEND)
 DIED = b"X"  # the reader's mark: the child's end of the pipe closed
+FRAME_S = 3.0  # a frame's update() that has not answered by then is stuck: its child is killed
+LOAD_S = 60.0  # a load: Taichi's start, the import, the first frame's compile (a cold cache)
+WAIT_S = 0.02  # how long a window's frame waits for its answer before it draws the last state
 
 
 class Child:
@@ -155,57 +159,88 @@ def result_of(body, n, dim):
     return took, x, v
 
 
-class Verdict:
-    """`biyon check` on the file, in a background process of low priority (app/verdict.py): the checker's own
-    sandbox runs the file; the window reads the English items when it is done, the terminal gets the full text."""
+class FileProblem(ConfigError):
+    """The student's file stopped the scene: the message is the banner's (and render's) whole line."""
 
-    def __init__(self, task, path, lang):
-        self.task, self.path, self.lang = task, path, lang
-        self.proc, self.out, self.items, self.status, self.summary = None, None, [], "not run", None
 
-    def start(self):
-        self.stop()
-        fd, self.out = tempfile.mkstemp(prefix="biyon-verdict-", suffix=".json")
-        os.close(fd)
-        os.unlink(self.out)  # verdict.py writes it whole, at the end
-        argv = [sys.executable, "-m", "app.verdict", str(self.task), self.path, self.out, self.lang]
-        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-        env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
-        env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
-        nice = {"preexec_fn": lambda: os.nice(10)} if os.name == "posix" else {}
-        self.proc = subprocess.Popen(
-            argv, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, **nice
-        )
-        self.status, self.started = "running", time.perf_counter()
+class Link:
+    """The frame exchange with the active child: a question (the whole state, or "one frame more" of the state
+    it holds) and its answer, at most one in flight; a child that does not answer in time is stopped."""
 
-    def poll(self):
-        """The terminal's text once the run has ended (None before, and after)."""
-        if self.proc is None or self.proc.poll() is None:
-            return None
-        err = self.proc.stderr.read().decode("utf-8", "replace").strip()
-        self.proc.stderr.close()
-        self.proc = None
-        try:
-            with open(self.out, encoding="utf-8") as fh:
-                data = json.load(fh)
-            os.unlink(self.out)
-        except (OSError, ValueError):
-            self.status, self.items = "error", [dict(status="error", name="the checker", message=err[-200:] or "?")]
-            return f"the checker did not finish: {err[-300:]}"
-        self.items, self.status, self.summary = data["english"], data["status"], data["summary"]
-        self.seconds = time.perf_counter() - self.started
-        return "\n".join(data["lines"])
+    def __init__(self, child, stopped):
+        self.child, self.stopped = child, stopped  # stopped(child, why): the owner's clean-up and message
+        self.times = {"exchange": [], "round_trip": [], "update": []}  # s, a frame each
+        self.take(child, warm=False)
 
-    def stop(self):
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.terminate()  # verdict.py ends its check's sandboxed child, then itself
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-        if self.proc is not None:
-            self.proc.stderr.close()
-        self.proc = None
-        if self.out and os.path.exists(self.out):
-            os.unlink(self.out)
+    def take(self, child, warm=True):
+        """Exchange with this child from now on (a new one holds no state; the old one's answers are gone)."""
+        self.child, self.warm = child, warm  # warm: its kernels are compiled (it has run a frame)
+        self.pending, self.waited, self.stale, self.holds = None, False, 0, False
+
+    def in_flight(self):
+        return self.pending is not None
+
+    def _running(self):
+        if self.child is None:
+            raise FileProblem(f"your file is not running: {self.why or 'it stopped'}")
+
+    why = None  # why the last child stopped
+
+    def send(self, x, v, fixed):
+        """Ask for one update() of this state."""
+        self._running()
+        self.child.frame(x, v, fixed)
+        self.pending, self.waited, self.shape, self.holds = time.perf_counter(), False, x.shape, True
+
+    def send_next(self):
+        """Ask for one update() more of the state the child holds (its last answer), if the scene is still that
+        (no reset, carry, restore, mouse or new child since). False when it must be sent whole."""
+        if self.child is None or not self.holds:
+            return False
+        self.child.next_frame()
+        self.pending, self.waited = time.perf_counter(), False
+        return True
+
+    def forget(self):
+        """The scene's state was replaced (reset, a carry): the answer to a frame in flight is not for it."""
+        self.holds = False
+        if self.pending is not None:
+            self.stale, self.pending = self.stale + 1, None
+
+    def answer(self, block):
+        """x and v after the update() asked for, or None while it has not come (block: wait for it, up to the
+        timeout). Raises FileProblem when the file raised, stopped or did not answer in time."""
+        self._running()
+        limit = FRAME_S if self.warm else LOAD_S
+        while True:
+            left = self.pending + limit - time.perf_counter()
+            msg = self.child.get(left if block else 0.0 if self.waited else min(WAIT_S, left))
+            if msg is not None and self.stale and msg[0] in (b"K", b"E"):
+                self.stale -= 1  # the answer to a state that is gone
+                continue
+            break
+        self.waited = True
+        if msg is None:
+            if time.perf_counter() - self.pending < limit:
+                return None
+            why = self._stop(f"update() did not return within {limit:g} s")
+            raise FileProblem(f"{why}: its process was stopped")
+        kind, body = msg
+        sent, self.pending = self.pending, None
+        if kind == b"K":
+            took, x1, v1 = result_of(body, *self.shape)
+            self.times["round_trip"].append(time.perf_counter() - sent)
+            self.times["update"].append(took)
+            self.warm = True
+            return x1, v1
+        self.holds = False  # after a raise, the child's fields hold a half-done frame
+        if kind == b"E":
+            raise FileProblem(f"update() raised {json.loads(body)['error']}")
+        out = self.child.output()
+        why = self._stop("its process ended" + (f": {out}" if out else ""))
+        raise FileProblem(f"your file's {why}")
+
+    def _stop(self, why):
+        child, self.child, self.pending, self.why = self.child, None, None, why
+        self.stopped(child, why)
+        return why

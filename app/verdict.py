@@ -1,10 +1,69 @@
-"""The live window's background checker (app/live.py, Verdict): `python -m app.verdict TASK FILE OUT.json LANG`
-checks the file as `biyon check` does and writes, at the end and whole, its items in English (the panel) and its
-summary in LANG (the terminal)."""
+"""The live window's background checker: Verdict starts `python -m app.verdict TASK FILE OUT.json LANG`, which
+checks the file as `biyon check` does (the checker's own sandbox runs it) and writes, at the end and whole, its
+items in English (the panel) and its summary in LANG (the terminal)."""
 
 import json
 import os
+import subprocess
 import sys
+import tempfile
+import time
+
+
+class Verdict:
+    """`biyon check` on the file, in a background process of low priority (app/verdict.py): the checker's own
+    sandbox runs the file; the window reads the English items when it is done, the terminal gets the full text."""
+
+    def __init__(self, task, path, lang):
+        self.task, self.path, self.lang = task, path, lang
+        self.proc, self.out, self.items, self.status, self.summary = None, None, [], "not run", None
+
+    def start(self):
+        self.stop()
+        fd, self.out = tempfile.mkstemp(prefix="biyon-verdict-", suffix=".json")
+        os.close(fd)
+        os.unlink(self.out)  # verdict.py writes it whole, at the end
+        argv = [sys.executable, "-m", "app.verdict", str(self.task), self.path, self.out, self.lang]
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # the app, however it was installed
+        env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
+        env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+        nice = {"preexec_fn": lambda: os.nice(10)} if os.name == "posix" else {}
+        self.proc = subprocess.Popen(
+            argv, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, **nice
+        )
+        self.status, self.started = "running", time.perf_counter()
+
+    def poll(self):
+        """The terminal's text once the run has ended (None before, and after)."""
+        if self.proc is None or self.proc.poll() is None:
+            return None
+        err = self.proc.stderr.read().decode("utf-8", "replace").strip()
+        self.proc.stderr.close()
+        self.proc = None
+        try:
+            with open(self.out, encoding="utf-8") as fh:
+                data = json.load(fh)
+            os.unlink(self.out)
+        except (OSError, ValueError):
+            self.status, self.items = "error", [dict(status="error", name="the checker", message=err[-200:] or "?")]
+            return f"the checker did not finish: {err[-300:]}"
+        self.items, self.status, self.summary = data["english"], data["status"], data["summary"]
+        self.seconds = time.perf_counter() - self.started
+        return "\n".join(data["lines"])
+
+    def stop(self):
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()  # verdict.py ends its check's sandboxed child, then itself
+            try:
+                self.proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        if self.proc is not None:
+            self.proc.stderr.close()
+        self.proc = None
+        if self.out and os.path.exists(self.out):
+            os.unlink(self.out)
 
 
 def main(task, path, out, lang):

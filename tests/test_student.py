@@ -11,7 +11,9 @@ import pytest
 from conftest import ROOT, biyon, leftover_checks, scene, tier
 
 from app.controls import Controller
-from app.student import FRAME_S, LiveScene, Student
+from app.live import FRAME_S
+from app.live_scene import LiveScene
+from app.student import Student
 from exercises.checker import sandbox
 from sim import ConfigError, build
 
@@ -179,7 +181,7 @@ def test_a_stuck_update_never_blocks_a_frame_and_a_save_recovers(tmp_path):
         longest = until(ctl, lambda: ctl.banner, seconds=FRAME_S + 30)
         assert longest < 0.5, longest  # each frame went on while the child worked
         assert f"update() did not return within {FRAME_S:g} s" in ctl.banner and ctl.paused
-        assert student.active is None
+        assert student.link.child is None
         save(path, solution(4))
         until(ctl, lambda: ctl.banner is None and not ctl.paused)  # the fixed file takes over
         start = ctl.scenes[0].frame
@@ -262,7 +264,7 @@ if os.fork() == 0:
     ctl, student = controller(path, 4)
     try:
         until(ctl, lambda: ctl.scenes[0].frame >= 5)
-        log = open(student.active.log).read()
+        log = open(student.link.child.log).read()
         assert "blocked net" in log and "blocked key" in log and "ESCAPED" not in log, log
     finally:
         student.close()
