@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import scene, tier
+from conftest import ROOT, scene, tier
 
 from sim import INTEGRATORS, ConfigError, build
 
@@ -95,25 +95,43 @@ def test_auto_substeps_stay_inside_the_limit():
         assert cfg.dt / n <= stability.AUTO_SAFETY * stable and (n == 1 or cfg.dt / (n - 1) > 0.9 * stable)
 
 
-@pytest.mark.slow
+LIMIT = """
+import sys
+sys.path.insert(0, {root!r})
+from sim import runtime
+runtime.init("cpu", "f64")
+kept = []
+for _ in range(540):  # kept, never destroyed
+    fs = runtime.FieldSet()
+    kept.append(fs.vector(3, runtime.real(), 10))
+    fs.finalize()
+kept[-1].fill(1.0)  # a kernel on the 540th tree
+print("survived")
+"""
+
+
 def test_field_sets_are_freed():
-    """Taichi allows about 512 SNode trees per process; a scene's fields share one, and destroy() frees it, so a
-    lesson of many switches (or a study of many scenes) never runs out. Without destroy(), the process dies at the
-    511th tree that a kernel has used (each fill below compiles one kernel: the test's cost)."""
-    import taichi as ti
+    """Taichi allows 512 SNode trees per process: a kernel on the 540th kills it (the child below shows it). A
+    scene's fields share one tree, and destroy() frees it for the next, so a lesson of many switches (or a study
+    of many scenes) never runs out: 600 trees made and destroyed, every 50th used by a kernel (compiling is the
+    cost), and a kernel on the 601st runs."""
+    import subprocess
+    import sys
 
     from sim import runtime
 
-    for _ in range(540):
+    for n in range(601):
         fs = runtime.FieldSet()
         f = fs.vector(3, runtime.real(), 10)
         fs.finalize()
-        f.fill(1.0)
+        if n % 50 == 0:
+            f.fill(1.0)
         fs.destroy()
     sc = scene(6)
     sc.advance(1)
     sc.destroy()
-    assert ti.lang.impl.get_runtime() is not None
+    child = subprocess.run([sys.executable, "-c", LIMIT.format(root=ROOT)], capture_output=True, text=True, timeout=300)
+    assert child.returncode != 0 and "survived" not in child.stdout, (child.returncode, child.stderr[-500:])
 
 
 def test_the_compiled_structure_follows_the_registry():
