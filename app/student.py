@@ -46,20 +46,21 @@ class Student:
         self.failed_at, self.reloads = None, []
         self.line, self.error = "", None  # the panel's load line, and the last failed load's message
         self.link = Link(None, self._stopped)  # the active child's frame exchange (app/live.py)
-        self.verdict = Verdict(self.task, self.path, lang)
+        self.verdict, self.verdicts = Verdict(self.task, self.path, lang), True
         self._lock, self._jobs, self.closed = threading.Lock(), queue.Queue(), False
         self._worker = threading.Thread(target=self._serve, daemon=True)
         self._worker.start()
 
     # ---- opening -------------------------------------------------------------------------------------
     @classmethod
-    def open(cls, path, task, arch="auto", precision="f32", lang="en"):
+    def open(cls, path, task, arch="auto", precision="f32", lang="en", verdicts=True):
         """Start Taichi here (the scene's fields), the file's child, and load it (blocking); one-line ConfigError
-        if it cannot."""
+        if it cannot. verdicts: each good save starts the checker in the background (the window's panel)."""
         if not os.path.isfile(path):
             raise ConfigError(f"--solution: {path!r} does not exist")
         runtime.init(arch, precision)
         student = cls(path, task, lang)
+        student.verdicts = verdicts
         if not student.sandboxed:
             student.say("no sandbox here (bubblewrap does not run): the file runs as a plain child process")
         began = time.perf_counter()
@@ -263,7 +264,7 @@ class Student:
         self.line = f"{'reloaded' if reason == 'save' else 'constants set in'} {self.name} ({took:.1f} s)"
         self.say(self.line)
         self._start_spare()
-        if reason == "save":
+        if reason == "save" and self.verdicts:
             self.verdict.start()
         return True
 

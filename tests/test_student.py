@@ -27,7 +27,8 @@ def solution(task):
 
 
 def controller(path, task):
-    student = Student.open(str(path), str(task), "cpu", "f64")
+    """The window's controller on a student's file; no background checker after a save (its own test has it)."""
+    student = Student.open(str(path), str(task), "cpu", "f64", verdicts=False)
     return Controller(str(task), settings=F64, student=student), student
 
 

@@ -225,3 +225,4 @@ def test_a_students_file_is_live_in_the_window(display, tmp_path):
     assert data["free_area_px"][0] == 0  # p folded the panel while the file was stuck
     assert all(abs(x[1] - 7.0) < 1e-6 for x in data["x_at_exit"])  # FLAT's frames, kept when STUCK stopped
     assert live["sandbox"] in ("bwrap", "none") and live["exchange_ms"] < 50
+    assert live["verdict"] != "not run"  # the checker started after the good loads

@@ -99,15 +99,13 @@ def _memoise_front_end():
         module.memoise_source_positions()
 
 
-def main(job_path):
-    with open(job_path) as fh:
-        job = json.load(fh)
-    import numpy as np
+def start_taichi():
+    """Taichi as a submission's child runs it (the checker's and the live window's); then biyon's packages are
+    blocked. One thread: a racy update is then at least deterministic, and reads as the serial code it is. Each
+    load compiles its kernels afresh and runs them a few frames on a few hundred knots: compiling is the cost, so
+    Taichi's optimiser is off, and there is no offline cache to read or write (the folder goes with the child)."""
     import taichi as ti
 
-    # one thread: a racy update is then at least deterministic, and reads as the serial code it is. Each variant
-    # compiles its kernels afresh and runs them a few frames on a few hundred knots: compiling is the cost, so
-    # Taichi's optimiser is off, and there is no offline cache to read or write (the folder goes with the check).
     ti.init(
         arch=ti.cpu,
         default_fp=ti.f64,
@@ -118,6 +116,15 @@ def main(job_path):
     )
     _memoise_front_end()
     sys.meta_path.insert(0, _Block())
+    return ti
+
+
+def main(job_path):
+    with open(job_path) as fh:
+        job = json.load(fh)
+    import numpy as np
+
+    ti = start_taichi()
     with open("submission.py", encoding="utf-8", errors="replace") as fh:
         source = fh.read()
     report = {"variants": {}}

@@ -62,23 +62,8 @@ def main():
 
     runner = _module("runner")
     import numpy as np
-    import taichi as ti
 
-    # one thread, as in the checker: the window's process has its own; compiling is the reload's cost, so
-    # Taichi's optimiser is off (a task's frame is microseconds either way)
-    # (and nothing to cache: the folder goes with the child)
-    ti.init(
-        arch=ti.cpu,
-        default_fp=ti.f64,
-        cpu_max_num_threads=1,
-        log_level=ti.ERROR,
-        advanced_optimization=False,
-        offline_cache=False,
-    )
-    front = os.path.join(HERE, "frontend.py")
-    if os.path.exists(front):
-        _module("frontend").memoise_source_positions()
-    sys.meta_path.insert(0, runner._Block())
+    ti = runner.start_taichi()
 
     @ti.kernel
     def put(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
