@@ -95,43 +95,45 @@ def test_auto_substeps_stay_inside_the_limit():
         assert cfg.dt / n <= stability.AUTO_SAFETY * stable and (n == 1 or cfg.dt / (n - 1) > 0.9 * stable)
 
 
-LIMIT = """
+FREED = """
 import sys
 sys.path.insert(0, {root!r})
 from sim import runtime
+from sim.presets import build
+from sim.scene import Scene
 runtime.init("cpu", "f64")
-kept = []
-for _ in range(540):  # kept, never destroyed
+for n in range(601):
     fs = runtime.FieldSet()
-    kept.append(fs.vector(3, runtime.real(), 10))
+    f = fs.vector(3, runtime.real(), 10)
     fs.finalize()
-kept[-1].fill(1.0)  # a kernel on the 540th tree
+    if n % 50 == 0:
+        f.fill(1.0)  # used by a kernel, as a scene's fields are (compiling is the cost: every 50th)
+    if {destroy}:
+        fs.destroy()
+fs = runtime.FieldSet()
+f = fs.vector(3, runtime.real(), 10)
+fs.finalize()
+f.fill(2.0)  # a kernel on the 602nd tree
+sc = Scene(build("6", settings={{"precision": "f64", "arch": "cpu"}}))
+sc.advance(1)
 print("survived")
 """
 
 
 def test_field_sets_are_freed():
-    """Taichi allows 512 SNode trees per process: a kernel on the 540th kills it (the child below shows it). A
-    scene's fields share one tree, and destroy() frees it for the next, so a lesson of many switches (or a study
-    of many scenes) never runs out: 600 trees made and destroyed, every 50th used by a kernel (compiling is the
-    cost), and a kernel on the 601st runs."""
+    """Taichi allows 512 SNode trees per process: a kernel on a tree past them kills it. A scene's fields share
+    one tree, and destroy() frees it for the next, so a lesson of many switches (or a study of many scenes)
+    never runs out: with destroy(), 602 trees and a scene after them run; without, the process dies. Each in a
+    child process of its own: a worker that had destroyed hundreds of trees beside its other tests' fields once
+    crashed in a later test's field access (Taichi's SNode bookkeeping), which the app never does."""
     import subprocess
     import sys
 
-    from sim import runtime
-
-    for n in range(601):
-        fs = runtime.FieldSet()
-        f = fs.vector(3, runtime.real(), 10)
-        fs.finalize()
-        if n % 50 == 0:
-            f.fill(1.0)
-        fs.destroy()
-    sc = scene(6)
-    sc.advance(1)
-    sc.destroy()
-    child = subprocess.run([sys.executable, "-c", LIMIT.format(root=ROOT)], capture_output=True, text=True, timeout=300)
-    assert child.returncode != 0 and "survived" not in child.stdout, (child.returncode, child.stderr[-500:])
+    for destroy in (True, False):
+        code = FREED.format(root=ROOT, destroy=destroy)
+        child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+        survived = child.returncode == 0 and "survived" in child.stdout
+        assert survived == destroy, (destroy, child.returncode, child.stderr[-800:])
 
 
 def test_the_compiled_structure_follows_the_registry():
