@@ -81,6 +81,7 @@ def test_controller_runs_a_solution_and_duels_the_answer_key(tmp_path):
         student.close()
 
 
+@pytest.mark.slow  # the everyday tier keeps the reload, the stuck file and the sandbox
 def test_a_held_knot_stays_still_with_the_file(tmp_path):
     """fixed = 2 from the mouse: the knot stays where the cursor holds it while the file's update() runs."""
     ctl, student = controller(os.path.join(SOL, "task8.py"), 8)
@@ -192,6 +193,7 @@ def test_a_stuck_update_never_blocks_a_frame_and_a_save_recovers(tmp_path):
     assert leftover_checks() == []
 
 
+@pytest.mark.slow  # the everyday tier keeps the reload, the stuck file and the sandbox
 def test_the_sliders_replace_the_files_constants(tmp_path):
     """k from the panel becomes the file's k (a recompile in a new child): the motion follows the reference's."""
     ctl, student = controller(os.path.join(SOL, "task4.py"), 4)
@@ -209,6 +211,7 @@ def test_the_sliders_replace_the_files_constants(tmp_path):
         student.close()
 
 
+@pytest.mark.slow  # the everyday tier keeps the reload, the stuck file and the sandbox
 def test_the_verdict_is_in_english_for_the_panel_and_in_lang_for_the_terminal(tmp_path, capsys):
     """The untouched template: the background checker's items (English, the panel's font has no Japanese) and
     its summary in Japanese on the terminal."""

@@ -76,9 +76,11 @@ def start_demo(display, tmp_path, *args):
     return proc, env, wid, stats
 
 
-def press_keys(display, tmp_path, task, keys, pause, settle):
-    """Start the demo on `task`, send `keys` `pause` s apart, wait `settle` s, quit with q; its --stats."""
+def press_keys(display, tmp_path, task, keys, pause, settle, first=0.0):
+    """Start the demo on `task`, wait `first` s, send `keys` `pause` s apart, wait `settle` s, quit with q; its
+    --stats."""
     proc, env, wid, stats = start_demo(display, tmp_path, "--task", task)
+    time.sleep(first)
     for key in keys:
         xdo(env, "key", "--window", wid, key)
         time.sleep(pause)
@@ -89,13 +91,14 @@ def press_keys(display, tmp_path, task, keys, pause, settle):
 
 def test_keys_visit_every_task_and_switch_integrators(display, tmp_path):
     keys = ["Right"] * 7 + ["Tab", "Tab", "shift+Tab", "c", "space", "s", "g", "d", "h", "r"]
-    data = press_keys(display, tmp_path, "1", keys, 0.4, 2.0)
+    data = press_keys(display, tmp_path, "1", keys, 0.4, 2.0, first=3.0)  # task 1 runs frames before the keys
     visited = [s["to"] for s in data["switch_s"]]
     assert [v.split()[1] for v in visited[:7]] == ["2", "3", "4", "5", "6", "7", "8"], visited
     assert visited[7:10] == ["task 8 heun-seed", "task 8 heun", "task 8 heun-seed"], visited
     assert data["task_at_exit"] == "8" and data["integrator_at_exit"] == "heun-seed"
-    # task 1 ran frames ("fps_by_task" needs three). No frame count beyond that: on a cold Taichi cache the burst
-    # of keys queues behind ten compiles, and q can arrive a frame after the last switch (a fresh clone's CI: 18).
+    # task 1 ran frames ("fps_by_task" needs three: 3 s before the first key; a fresh clone's run at acbc147 had
+    # 3 frames in all when the keys came 1 s after the window). No frame count beyond that: on a cold Taichi cache
+    # the burst of keys queues behind ten compiles, and q can arrive a frame after the last switch.
     assert "1" in data["fps_by_task"] and data["frames"] >= 3, data
     split = data["frame_ms_by_task"]["1"]  # the frame's split, median ms per phase (README: the drape's table)
     assert set(split) == {"physics", "buffers", "panel", "show"} and all(v >= 0 for v in split.values())
