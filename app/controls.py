@@ -242,9 +242,9 @@ class Controller:
             try:
                 sc.advance(1)
             except Exception as exc:  # a student's file that raises or stops pauses the view, it does not crash it
-                self.paused, self.banner_from_file = True, True
-                what = f"{exc} — fix the file and save; r resets" if self.student else f"{type(exc).__name__}: {exc}"
-                self.banner = what
+                self.paused, self.banner_from_file = True, self.student is not None
+                hint = "fix the file and save; r resets"
+                self.banner = f"{exc} — {hint}" if self.student else f"{type(exc).__name__}: {exc}"
                 return
             if sc.frame == before:
                 return

@@ -41,7 +41,6 @@ class Child:
         with open(self.log, "ab") as log:  # bwrap's own complaints land here too
             pipes = {"stdin": subprocess.PIPE, "stdout": subprocess.PIPE, "stderr": log}
             self.proc = sandbox.spawn(self.work, self.token, ["serve.py"], memory_mb, **pipes)
-        self.started = time.perf_counter()
         self.messages = queue.Queue()
         self._buffer, self._ended = b"", False
         if sandbox.POSIX:  # the pipe read where the answer is awaited: no thread to wake in between

@@ -47,14 +47,21 @@ class LiveScene(Scene):
         super().set_pin(i, value)
         self._touched.add(i)
 
-    def _ask(self):
-        if not self._touched and self.student.link.send_next():
-            return  # the child goes on from its own copy: nothing to send
+    def state_out(self):
+        """x, v (f64) and fixed as the window holds them now, in one launch."""
         n, dim = self.n, self.cfg.dim
         x, v, pin = np.empty((n, dim)), np.empty((n, dim)), np.empty(n, np.int32)
         self._export(x, v, pin)
+        return x, v, pin
+
+    def _ask(self, state=None):
+        """Ask for the next frame: "one frame more" when the child holds this state, else the state whole
+        (`state`, when the caller has it already)."""
+        if not self._touched and self.student.link.send_next():
+            return  # the child goes on from its own copy: nothing to send
+        state = state or self.state_out()
         self._touched.clear()
-        self.student.link.send(x, v, pin)
+        self.student.link.send(*state)
 
     def advance(self, frames=1):
         start = time.perf_counter()
@@ -65,16 +72,18 @@ class LiveScene(Scene):
             if out is None:
                 break  # the answer is late: the window draws the last state
             x, v = out
+            merged = None
             if self._touched:  # the mouse's knots as they are now
                 keep = sorted(self._touched)
+                now_x, now_v, pin = self.state_out()
                 x, v = x.copy(), v.copy()
-                x[keep] = self.x.to_numpy()[keep]
-                v[keep] = self.v.to_numpy()[keep]
+                x[keep], v[keep] = now_x[keep], now_v[keep]
+                merged = x, v, pin
             self._import(x, v)
             self.frame += 1
             self.time += self.dt
             if not self.blocking:
-                self._ask()  # the next frame, worked out while the window draws this one
+                self._ask(merged)  # the next frame, worked out while the window draws this one
         self.student.link.times["exchange"].append(time.perf_counter() - start)
 
     # the state out and in, in one launch each (to_numpy and from_numpy cost one per field)

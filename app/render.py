@@ -77,8 +77,7 @@ def render_task(cfg, frames, fps, size, window, progress=None, student=None, kno
 
     if student:  # app/student.py
         cfg = student.configure(cfg)
-        scene = student.scene(cfg)
-        scene.blocking = True  # every frame is the file's: wait for each
+        scene = student.scene(cfg, blocking=True)  # every frame is the file's: wait for each
     else:
         scene = Scene(cfg)
     drawing = Drawing(scene, view_for(cfg, size), knot_style=knots)

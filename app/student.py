@@ -13,6 +13,7 @@ import queue
 import sys
 import threading
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -27,6 +28,18 @@ WATCH_S = 0.25  # how often the file's modification time is read
 SLIDERS = ("k", "c", "m", "g", "dt")  # the constants the panel's sliders and switches replace in the file
 
 
+@dataclass
+class Load:
+    """A child loading the file: what it loads (time stamp, constants), since when, why; then its answers."""
+
+    child: object
+    want: tuple
+    began: float
+    reason: str  # open, save or constants
+    info: dict = None  # its J answer
+    shape: tuple = None  # of its smoke frame's state
+
+
 class Student:
     """A file being run live: its child, the next one loading, a spare one starting, and the checker's verdict."""
 
@@ -38,7 +51,7 @@ class Student:
 
         self.sandboxed = sandbox_kind() == "bwrap"
         self.info = {}
-        self.candidate = None  # (child, stage, what it loads, when it began)
+        self.candidate = None  # the Load under way
         self.spare = None  # a child with Taichi starting, for the next load
         self.overrides, self.first_cfg, self.scene_ref = {}, None, None
         self.seen, self._watched = self._mtime(), 0.0
@@ -81,9 +94,9 @@ class Student:
     def configure(self, cfg):
         return configure(cfg, self.info.get("position"))
 
-    def scene(self, cfg):
+    def scene(self, cfg, blocking=False):
         self.first_cfg = self.first_cfg or cfg
-        sc = LiveScene(cfg, self)
+        sc = LiveScene(cfg, self, blocking)
         self.scene_ref = sc
         return sc
 
@@ -94,7 +107,7 @@ class Student:
         self._jobs.put(None)
         self._worker.join()  # the starts and stops asked for so far are done
         self.verdict.stop()
-        for child in (self.link.child, self.spare, self.candidate and self.candidate[0]):
+        for child in (self.link.child, self.spare, self.candidate and self.candidate.child):
             if child is not None:
                 child.close()
         self.link.child = self.spare = self.candidate = None
@@ -196,75 +209,74 @@ class Student:
             self.failed_at, self.line = want, f"cannot read {self.name}: {exc.strerror}"
             return
         reason = "open" if self.loaded is None else "constants" if want[0] == self.loaded[0] else "save"
-        self.candidate = [child, "loading", want, time.perf_counter(), reason]
+        self.candidate = Load(child, want, time.perf_counter(), reason)
         self.line = f"loading {self.name} ..."
 
     def _advance(self, wait=0.0):
+        """Move the load on by the messages that came: loaded, then its smoke frame of the current state."""
         import json
 
-        child, stage, want, began, reason = self.candidate
+        load = self.candidate
         while True:
-            msg = child.get(wait)
+            msg = load.child.get(wait)
             if msg is None:
-                limit = LOAD_S
-                if time.perf_counter() - began > limit:
-                    return self._fail(f"did not load within {limit:g} s")
+                if time.perf_counter() - load.began > LOAD_S:
+                    return self._fail(f"did not load within {LOAD_S:g} s")
                 return False
             kind, body = msg
             if kind == b"R":
                 continue
             if kind == DIED:
-                return self._fail(f"its process ended: {child.output()}")
+                return self._fail(f"its process ended: {load.child.output()}")
             if kind == b"E":
                 return self._fail(f"update() raised {json.loads(body)['error']}")
             if kind == b"J":
-                info = json.loads(body)
-                if not info["ok"]:
-                    return self._fail(f"does not load: {info['error']}")
-                self.candidate[1], self.candidate_info = "smoke", info
-                sc = self.scene_ref
-                if sc is None:
+                load.info = json.loads(body)
+                if not load.info["ok"]:
+                    return self._fail(f"does not load: {load.info['error']}")
+                if self.scene_ref is None:
                     return self._swap()
-                self._smoke = sc.x.to_numpy().astype(np.float64), sc.v.to_numpy().astype(np.float64)
-                child.frame(*self._smoke, sc.pin.to_numpy())
+                x, v, pin = self.scene_ref.state_out()
+                load.shape = x.shape
+                load.child.frame(x, v, pin)
             elif kind == b"K":
-                _, x1, v1 = result_of(body, *self._smoke[0].shape)
+                _, x1, v1 = result_of(body, *load.shape)
                 if not (np.isfinite(x1).all() and np.isfinite(v1).all()):
                     return self._fail("update() gives NaN or inf from the current state")
                 return self._swap()
 
     def _fail(self, why):
-        child, _, want, began, reason = self.candidate
-        self._retire(child)
-        self.candidate, self.failed_at = None, want
+        load, self.candidate = self.candidate, None
+        self._retire(load.child)
+        self.failed_at = load.want
         self.error = f"{self.name} {why}"
         self.line = f"kept the last good file: {self.error}"
-        self.reloads.append({"reason": reason, "ok": False, "s": time.perf_counter() - began, "error": why[:200]})
-        if reason != "open":  # a first load that fails is open()'s one line
+        s = time.perf_counter() - load.began
+        self.reloads.append({"reason": load.reason, "ok": False, "s": s, "error": why[:200]})
+        if load.reason != "open":  # a first load that fails is open()'s one line
             self.say(f"{self.error} — the last good version keeps running")
             self._start_spare()
         return False
 
     def _swap(self):
-        child, _, want, began, reason = self.candidate
-        old, self.info = self.link.child, self.candidate_info
-        self.link.take(child)  # warm (its smoke frame compiled), with no state yet
-        self.candidate, self.loaded, self.error = None, want, None
+        load, self.candidate = self.candidate, None
+        old, self.info = self.link.child, load.info
+        self.link.take(load.child)  # warm (its smoke frame compiled), with no state yet
+        self.loaded, self.error = load.want, None
         if old is not None:
             self._retire(old)
-        wall = time.time()
-        took = time.perf_counter() - began
-        record = {"reason": reason, "ok": True, "s": took}
-        if reason == "save" and want[0] is not None:
-            record["from_save_s"] = wall - want[0] / 1e9  # the save's time stamp to the new file running
-        if reason == "open":  # open() starts the spare; the verdict is the caller's choice (the window, not render)
+        if load.reason == "open":  # open() starts the spare; the verdict is the caller's (the window, not render)
             self.line = f"loaded {self.name}"
             return True
+        took = time.perf_counter() - load.began
+        record = {"reason": load.reason, "ok": True, "s": took}
+        if load.reason == "save":
+            record["from_save_s"] = time.time() - load.want[0] / 1e9  # the save's time stamp to the new file running
         self.reloads.append(record)
-        self.line = f"{'reloaded' if reason == 'save' else 'constants set in'} {self.name} ({took:.1f} s)"
+        self.line = f"{'reloaded' if load.reason == 'save' else 'constants set in'} {self.name} ({took:.1f} s)"
         self.say(self.line)
         self._start_spare()
-        if reason == "save" and self.verdicts:
+        if load.reason == "save" and self.verdicts:
             self.verdict.start()
         return True
 

@@ -7,7 +7,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 
 
 class Verdict:
@@ -31,7 +30,7 @@ class Verdict:
         self.proc = subprocess.Popen(
             argv, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, **nice
         )
-        self.status, self.started = "running", time.perf_counter()
+        self.status = "running"
 
     def poll(self):
         """The terminal's text once the run has ended (None before, and after)."""
@@ -48,7 +47,6 @@ class Verdict:
             self.status, self.items = "error", [dict(status="error", name="the checker", message=err[-200:] or "?")]
             return f"the checker did not finish: {err[-300:]}"
         self.items, self.status, self.summary = data["english"], data["status"], data["summary"]
-        self.seconds = time.perf_counter() - self.started
         return "\n".join(data["lines"])
 
     def stop(self):

@@ -110,6 +110,7 @@ class Window:
         from .draw import draw_all, frame_rgb
 
         frames, durations, phases, image = 0, {}, {}, None
+        checker = {}  # with a student's file: frame times while its checker runs, and after
         while self.window.running:
             marks = [time.perf_counter()]
             if not self.events():
@@ -138,7 +139,7 @@ class Window:
             durations.setdefault(self.ctl.task, []).append(dt)
             if self.ctl.student:  # frames while the checker runs in the background, and the others
                 busy = self.ctl.student.verdict.status == "running"
-                durations.setdefault("checking" if busy else "idle", []).append(dt)
+                checker.setdefault("checking" if busy else "idle", []).append(dt)
             frames += 1
             if max_frames and frames >= max_frames:
                 break
@@ -150,11 +151,15 @@ class Window:
             self.stats["x_at_exit"] = x.tolist()
             self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
+
         # median frame time per task: compile and switch hiccups do not count
-        fps = {t: 1 / sorted(d)[len(d) // 2] for t, d in durations.items() if len(d) > 2}
-        self.stats["fps_by_task"] = {t: f for t, f in fps.items() if t not in ("checking", "idle")}
+        def median_fps(by):
+            return {k: 1 / sorted(d)[len(d) // 2] for k, d in by.items() if len(d) > 2}
+
+        self.stats["fps_by_task"] = median_fps(durations)
         if self.ctl.student:  # the file's child: the exchange's cost, the reloads, the verdict
             self.stats["live"] = self.ctl.student.stats()
+            fps = median_fps(checker)
             self.stats["live"].update(fps_checking=fps.get("checking"), fps_idle=fps.get("idle"))
             self.stats["banner"] = self.ctl.banner
         self.stats["frame_ms_by_task"] = {  # median ms of each phase of a frame (see PHASES)

@@ -56,8 +56,7 @@ def test_reference_solution_runs_like_the_scene(task):
     student = Student.open(os.path.join(SOL, f"task{task}.py"), str(task), "cpu", "f64")
     try:
         cfg = student.configure(build(str(task), settings=F64))
-        live, ref = student.scene(cfg), scene(task)
-        live.blocking = True
+        live, ref = student.scene(cfg, blocking=True), scene(task)
         live.advance(60)
         ref.advance(60)
         np.testing.assert_allclose(live.state()[0], ref.state()[0], atol=1e-9)
