@@ -25,6 +25,20 @@ from sim.methods import REGISTRY  # noqa: E402
 # the suite compiles many small scenes, cold after every change to a kernel: Taichi's optimiser off (sim/runtime.py),
 # here and in every command the tests start (they inherit it), except the newcomer's (tests/test_newcomer.py)
 os.environ[runtime.FAST_COMPILE] = "1"
+
+
+def _threads_a_worker():
+    """Taichi's CPU threads for each of pytest-xdist's workers: the CPUs shared out among them, at least one. The
+    lanes' flow (sim/lanes.py) has threads spin-waiting on each other; with more threads than CPUs across the
+    workers, a spinning thread waits on a neighbour that is not running, and a drape took several times as long
+    as on one thread (docs/testing.md). Tests of the flow's sharing start a child with threads of its own."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, cpus // workers)
+
+
+if os.environ.get("PYTEST_XDIST_WORKER"):  # here and in every command the tests start (they inherit it)
+    os.environ["TI_CPU_MAX_NUM_THREADS"] = str(_threads_a_worker())
 runtime.init("cpu", "f64")
 
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry

@@ -1,5 +1,7 @@
 """The large-net path (sim/lanes.py: L knots per iteration, SIMD) is the per-knot path's physics, to rounding."""
 
+import os
+
 import numpy as np
 import pytest
 from conftest import tier
@@ -172,14 +174,18 @@ def test_the_plan_reads_the_machine_and_says_why():
         plans.forced(build("8"), plans.KNOTS, plans.FLOW)
 
 
-@pytest.mark.parametrize("method", tier(["semi-implicit-euler", "heun", "verlet"], {"heun"}))
-def test_the_flow_gives_the_serial_sweep_bit_for_bit(method):
-    """The flow's bands (pass g of a band after its neighbours' pass g - 1) change who computes a block, never
-    what: the serial sweep's numbers exactly, over frames of many passes (heun: 2 a substep, verlet: drift, kick)."""
-    task, settings = CASES["drape-contact"]
-    cfg = build(task, settings=dict(settings, integrator=method, substeps=9, precision="f64", arch="cpu"))
-    flow, serial = on(cfg, plans.LANES, plans.FLOW), on(cfg, plans.LANES, plans.SERIAL)
-    assert flow.lanes.bands >= 3, "bands with neighbours on both sides"
+FLOW_CHILD = """
+import sys
+import numpy as np
+from sim import build, runtime
+from sim import plan as plans
+from sim.scene import Scene
+runtime.init("cpu", "f64")
+print("threads", runtime.threads())
+settings = dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=9, height=0.29)
+for method in sys.argv[1:]:
+    cfg = build("drape", settings=dict(settings, integrator=method, precision="f64", arch="cpu"))
+    flow, serial = (Scene(cfg, plans.forced(cfg, plans.LANES, s)) for s in (plans.FLOW, plans.SERIAL))
     rng = np.random.default_rng(11)
     x, v = flow.state()
     x = x + rng.normal(0.0, 0.05 * cfg.spacing, x.shape)
@@ -188,8 +194,33 @@ def test_the_flow_gives_the_serial_sweep_bit_for_bit(method):
         sc.set_state(x, v)
         sc.advance(4)
     (xf, vf), (xs, vs) = flow.state(), serial.state()
-    assert np.abs(xf - x).max() > 1e-3 * cfg.spacing
-    assert np.array_equal(xf, xs) and np.array_equal(vf, vs)
+    same = np.array_equal(xf, xs) and np.array_equal(vf, vs)
+    print(method, flow.lanes.bands, float(np.abs(xf - x).max() / cfg.spacing), same)
+"""
+
+
+@pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the flow's sharing needs two CPUs to share")
+@pytest.mark.parametrize("methods", tier([("heun",), ("semi-implicit-euler", "verlet")], {("heun",)}), ids=str)
+def test_the_flow_gives_the_serial_sweep_bit_for_bit(methods):
+    """The flow's bands (pass g of a band after its neighbours' pass g - 1) change who computes a block, never
+    what: the serial sweep's numbers exactly, over frames of many passes (heun: 2 a substep, verlet: drift, kick).
+    Two threads, in a child: the suite's workers run one each (conftest.py), and one thread shares nothing."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    env = dict(os.environ, TI_CPU_MAX_NUM_THREADS="2")
+    run = subprocess.run([sys.executable, "-c", FLOW_CHILD, *methods], cwd=ROOT, env=env, capture_output=True,
+                         text=True, timeout=600)  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    lines = [line.split() for line in run.stdout.splitlines() if line.split()]
+    assert ["threads", "2"] in lines
+    rows = [r for r in lines if r[0] in methods]
+    assert len(rows) == len(methods), run.stdout
+    for method, bands, moved, same in rows:
+        assert int(bands) >= 3, "bands with neighbours on both sides"
+        assert float(moved) > 1e-3 and same == "True", (method, moved, same)
 
 
 F32_CHILD = """
