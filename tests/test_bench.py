@@ -102,7 +102,14 @@ def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
     from sim.scene import Scene
 
     cfg = build("8", settings=dict(size="16,16", substeps=32, precision="f64", arch="cpu"))  # 8192 knot-substeps
-    assert Scene(cfg).lanes is not None and not Scene(cfg).serial  # 256 knots > 100: parallel launches
+    import dataclasses
+
+    from sim import plan as plans
+
+    two = dataclasses.replace(plans.Machine.here(), threads=2)  # the suite's workers run one thread each
+    assert two.lanes_serial_max_knots == 100 and two.measured
+    assert (plans.plan(cfg, two).layout, plans.plan(cfg, two).schedule) == ("lanes", "flow")  # 256 knots > 100
+    assert Scene(cfg).plan == plans.plan(cfg)  # and the scene takes this process's plan
     saved = json.loads(open(machine.path()).read())
     saved["key"] = "another machine"
     open(machine.path(), "w").write(json.dumps(saved))

@@ -113,8 +113,11 @@ def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_p
     notices = data["compiling"]
     assert notices[0] == f"task 8 {data['integrator_at_exit']}", notices
     assert len(notices) == 2 and notices[1].startswith("task 8 ") and notices[1] != notices[0], notices
+    from sim import runtime
+
+    threads = "one thread" if runtime.threads() == 1 else "at most 4096: serial"  # the window's are this process's
     assert data["plans"][notices[0]] == [
-        "plan: knots, serial (100 knots, 100 knot-substeps a frame, under 8192 for the lanes; at most 4096: serial)"
+        f"plan: knots, serial (100 knots, 100 knot-substeps a frame, under 8192 for the lanes; {threads})"
     ], data["plans"]
 
 
