@@ -1,4 +1,4 @@
-"""`biyon chart work-precision | stability | energy`: the studies of sim/study.py and sim/energy.py drawn as PNG,
+"""`biyon chart work-precision | stability | energy`: the studies of studies/ drawn as PNG,
 with the numbers as CSV.
 
 Both run in f64 on the CPU (the charts say so) with a progress bar; --quick is the coarse version CI runs.
@@ -60,18 +60,18 @@ def run(args):
         if os.path.lexists(os.path.join(out, stem + ext)):
             check_file(os.path.join(out, stem + ext), "--out", (ext,))
     runtime.init("cpu", "f64")
-    from sim import limits, study
+    from studies import stability_chart, work_precision
 
     scenes = tuple(args.scene or SCENES)
     opts = (QUICK if args.quick else FULL)[args.kind]
     start = time.perf_counter()
     if args.kind == "work-precision":
         total = len(scenes) * len(MARKERS) * len(opts["ladder"])
-        rows = _with_progress(total, lambda tick: study.work_precision(scenes, progress=tick, **opts))
+        rows = _with_progress(total, lambda tick: work_precision.work_precision(scenes, progress=tick, **opts))
         stem = "work_precision"
-        fig = _draw_work_precision(rows, scenes, study, opts["repeats"])
+        fig = _draw_work_precision(rows, scenes, work_precision, opts["repeats"])
     elif args.kind == "energy":
-        from sim import energy
+        from studies import energy_drift as energy
 
         if args.scene is None:
             scenes = energy.SCENES
@@ -83,7 +83,7 @@ def run(args):
         fig = _draw_energy(rows, scenes, opts["seconds"])
     else:
         total = len(scenes) * len(MARKERS) * (len(opts["ks"]) + len(opts["cs"]))
-        rows = _with_progress(total, lambda tick: limits.stability_rows(scenes, progress=tick, **opts))
+        rows = _with_progress(total, lambda tick: stability_chart.stability_rows(scenes, progress=tick, **opts))
         stem = "stability"
         fig = _draw_stability(rows, scenes)
     with Staged(out) as stage:  # the PNG and its CSV together
@@ -220,7 +220,7 @@ def _draw_stability(rows, scenes):
 
 
 def _draw_energy(rows, scenes, seconds):
-    from sim.energy import SAMPLE
+    from studies.energy_drift import SAMPLE
 
     substeps = sorted({r["substeps"] for r in rows})
     fig, axes = _figure(

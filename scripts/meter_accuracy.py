@@ -1,7 +1,7 @@
 """The stability meter against the scenes (README figures): for every explicit method on the chain (task 6), the
 net (task 8) and the drape, the meter's largest stable step at the start state against the largest step at which
 the scene, started at rest, does not gain energy over a long run (a scan up from 0.9 of the meter's step to the
-first that gains, then bisection: limits.energy_limit). f64 on the CPU.
+first that gains, then bisection: energy_gain.energy_limit). f64 on the CPU.
 
     .venv/bin/python scripts/meter_accuracy.py [chain] [net] [drape] [frames=N] [METHOD ...]
 
@@ -20,8 +20,8 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 from sim import build, methods, runtime  # noqa: E402
 
 runtime.init("cpu", "f64")
-from sim.limits import energy_limit  # noqa: E402
 from sim.scene import Scene  # noqa: E402
+from studies.energy_gain import energy_limit  # noqa: E402
 
 SCENES = {"chain": ("6", 20000), "net": ("8", 20000), "drape": ("drape", 120)}
 # the drape's 16384 knots make each trial slow: forward Euler there needs thousands of substeps a frame (a

@@ -133,9 +133,34 @@ def system_eigenvalues(jx, jv):
     return np.linalg.eigvals(np.block([[np.zeros((n, n)), np.eye(n)], [jx, jv]]))
 
 
+def largest_stable(stable, start, cap=math.inf, grow=1.25, down=None, least=0.0, rel=5e-3, resolved=None):
+    """The largest step that `stable` accepts below the first one it refuses: the one search of the theory, the
+    stability chart's runs and the meter's checks (studies/). From `start`, down by factors of `down` while it is
+    refused (none without `down`: 0.0 at once; 0.0 too below `least`); then up by factors of `grow` to the first
+    refused step (`cap` if the scan reaches it and cap is accepted); then a bisection between the two, to `rel` of
+    the step or until resolved(lo, hi) says the bracket is as fine as it can be (whole substeps). A scan up, not a
+    bisection over a bracket: where the accepted steps do not form an interval it finds the first boundary."""
+    lo = start
+    while not stable(lo):
+        if down is None:
+            return 0.0
+        lo /= down
+        if lo < least:
+            return 0.0
+    hi = min(lo * grow, cap)
+    while stable(hi):
+        if hi >= cap:
+            return cap
+        lo, hi = hi, min(hi * grow, cap)
+    while hi - lo > rel * lo and not (resolved is not None and resolved(lo, hi)):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+    return lo
+
+
 def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3, blocks=False, floor=False):
-    """Largest h with spectral radius ≤ 1, scanning up from `start` (a step known to be stable), then bisecting;
-    inf past `hi`. blocks: see spectral_radius. floor: a start that is not stable means never stable (0)."""
+    """Largest h with spectral radius ≤ 1 (largest_stable from `start`); inf if every h up to `hi` is. blocks: see
+    spectral_radius. floor: a start that is not stable means never stable (0), else the search steps down."""
     if not registry.get(method).explicit:
         return math.inf
     eig = system_eigenvalues(jx, jv) if registry.get(method).polynomial() is not None else None
@@ -144,17 +169,8 @@ def theory_limit(method, jx, jv, start=1e-5, hi=1.0, rel=1e-3, blocks=False, flo
     def stable(h):
         return spectral_radius(method, jx, jv, h, eig, blocks) <= 1 + tol
 
-    if floor and not stable(start):
-        return NEVER
-    lo, h = 0.0, start
-    while h < hi and stable(h):
-        lo, h = h, h * 1.25
-    if h >= hi:
-        return math.inf
-    while h - lo > rel * h:
-        mid = 0.5 * (lo + h)
-        lo, h = (mid, h) if stable(mid) else (lo, mid)
-    return lo
+    got = largest_stable(stable, start, cap=hi, down=None if floor else 2.0, rel=rel)
+    return math.inf if got >= hi else got
 
 
 @functools.lru_cache(maxsize=64)

@@ -6,10 +6,10 @@ net. A symplectic method's error stays bounded (it conserves a nearby energy exa
 import dataclasses
 import math
 
-from . import build
-from . import methods as registry
-from .scene import Scene
-from .scenes import Scenes
+from sim import build
+from sim import methods as registry
+from sim.scene import Scene
+from sim.scenes import Scenes
 
 SCENES = ("chain", "net")
 SECONDS = 60.0

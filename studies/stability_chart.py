@@ -1,6 +1,6 @@
-"""The stability study behind `biyon chart stability`: the largest stable step of each method, measured on the Taichi
-scenes by bisection and predicted by linear theory (the spectral radius of the method's one-step map on the
-linearised system). f64 on the CPU.
+"""The stability study behind `biyon chart stability`: the largest stable step of each method, measured on the
+Taichi scenes (a scan up, then bisection) and predicted by linear theory (the spectral radius of the method's
+one-step map on the linearised system). f64 on the CPU.
 """
 
 import dataclasses
@@ -8,10 +8,10 @@ import math
 
 import numpy as np
 
-from . import build, reference, stability, topology
-from . import methods as registry
-from .scenes import Scenes
-from .stability import spectral_radius, system_eigenvalues, theory_limit  # noqa: F401  (the study's theory)
+from sim import build, reference, stability, topology
+from sim import methods as registry
+from sim.scenes import Scenes
+from sim.stability import largest_stable, theory_limit
 
 
 def stability_scene(name, k=300.0, c=5.0, seed=3, net=None):
@@ -93,25 +93,14 @@ def measured_stable(sc, x0, v0, h, steps=STEPS, window=WINDOW, chunk=CHUNK):
 
 
 def measured_limit(sc, x0, v0, guess, hi=1.0, rel=5e-3):
-    """Largest stable h: scan up from `guess` by 25 % steps to the first unstable one, then bisect."""
+    """Largest stable h (largest_stable): scan up from `guess` by 25 % steps to the first unstable one, then bisect;
+    inf if every h up to `hi` is stable."""
 
     def stable(h):
         return measured_stable(sc, x0, v0, h)
 
-    lo = min(guess, hi)
-    while not stable(lo):
-        lo /= 2
-        if lo < 1e-6:
-            return 0.0
-    up = lo * 1.25
-    while stable(up):
-        if up >= hi:
-            return math.inf
-        lo, up = up, min(up * 1.25, hi)
-    while up - lo > rel * lo:
-        mid = 0.5 * (lo + up)
-        lo, up = (mid, up) if stable(mid) else (lo, mid)
-    return lo
+    got = largest_stable(stable, min(guess, hi), cap=hi, down=2.0, least=1e-6, rel=rel)
+    return math.inf if got >= hi else got
 
 
 def stability_rows(
@@ -147,59 +136,3 @@ def stability_rows(
                 if progress:
                     progress()
     return rows
-
-
-# ---- the meter against the scene: the step where a damped scene from rest starts to gain energy --------------
-
-
-def gains_energy(sc, frames, tol=1e-9):
-    """Run `frames` frames from the start. True when a coordinate stops being finite, or the energy of the second
-    half of the run rises past the start's, or the last twentieth's rises past the twentieth before the half
-    (a late growth). A damped scene from rest never does either once its first steps are past; forward Euler's
-    first step alone gains h²|a|²/2 (it moves v, not x), which is why the first half is not judged."""
-    sc.reset()
-    start = sc.energy()
-    finite, later, _ = sc.energies(frames)
-    if not finite:
-        return True
-    e = np.concatenate([[start], later])
-    scale = tol * max(np.abs(e).max(), 1.0)
-    half, part = len(e) // 2, max(1, len(e) // 20)
-    return bool(e[half:].max() > e[0] + scale or e[-part:].max() > e[half - part : half].max() + scale)
-
-
-def energy_limit(sc, cfg, start, cap, frames, rel=5e-3, by_substeps=False, scan=0.01):
-    """The smallest step at which `cfg`'s scene (from its start, at rest) gains energy over `frames` frames, or
-    rather the largest stable step below it: a scan up from `start` in steps of `scan` (down first, while `start`
-    itself gains) to the first step that gains, then a bisection to `rel` between it and the last stable one.
-    A scan, not a bisection over a bracket: on the chain the steps that gain do not form an interval (stable
-    pockets lie past the first gain, where the swing settles differently), and a bisection lands on whichever
-    boundary its bracket straddles. Over dt with one substep, or (by_substeps) over whole substeps of cfg.dt
-    (h = dt/n), whose resolution is then 1/n. `cap` if no step up to it gains."""
-
-    def n_of(h):
-        return math.ceil(cfg.dt / h - 1e-9)
-
-    def stable(h):
-        if by_substeps:
-            sc.retune(dataclasses.replace(cfg, substeps=n_of(h)))
-        else:
-            sc.retune(dataclasses.replace(cfg, dt=h, substeps=1))
-        return not gains_energy(sc, frames)
-
-    lo = start
-    while not stable(lo):
-        lo /= 1 + scan
-        if lo < 1e-3 * start:
-            return 0.0
-    hi = lo * (1 + scan)
-    while stable(hi):
-        if hi >= cap:
-            return cap
-        lo, hi = hi, min(cap, hi * (1 + scan))
-    while hi - lo > rel * lo:
-        mid = 0.5 * (lo + hi)
-        if by_substeps and n_of(mid) in (n_of(lo), n_of(hi)):
-            break
-        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
-    return cfg.dt / n_of(lo) if by_substeps else lo

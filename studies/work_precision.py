@@ -1,6 +1,6 @@
 """The work-precision study behind `biyon chart work-precision`: error against cost on the Taichi scenes (the
-stability study is in limits.py, the energy study in energy.py). Everything here runs in f64; app/chart.py only
-draws.
+stability study is in stability_chart.py, the energy study in energy_drift.py). Everything here runs in f64;
+app/chart.py only draws.
 """
 
 import dataclasses
@@ -10,10 +10,10 @@ import time
 import numpy as np
 import taichi as ti
 
-from . import build
-from . import methods as registry
-from .run import Diverged, check
-from .scenes import Scenes
+from sim import build
+from sim import methods as registry
+from sim.run import Diverged, check
+from sim.scenes import Scenes
 
 T_END = 1.0  # simulated seconds at which errors are measured
 DT = 1.0 / 30.0  # a frame of the studies: its substeps make the dt ladder, from 1/30 s (where methods fail) down

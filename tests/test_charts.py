@@ -40,7 +40,7 @@ def stab(tmp_path_factory):
 
 @pytest.mark.parametrize("scene", ["spring", "chain", "net"])
 def test_observed_orders(work, scene):
-    from sim.study import fitted_order
+    from studies.work_precision import fitted_order
 
     mine = [dict(r, dt=float(r["dt"]), error=float(r["error"])) for r in work if r["scene"] == scene]
     for method, order in EXPECTED_ORDER.items():

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 from conftest import scene, tier
 
-from sim import limits, reference, stability
 from sim import methods as registry
+from sim import reference, stability
+from studies import energy_gain
 
 
 def _dense(sc):
@@ -100,8 +101,8 @@ def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, meth
     """From rest, over LONG[task] frames: no gain at 1/1.05 of the meter's step, and a first gain (scanning up by 1 %)
     by 1/0.95 of it; the scan stops at 1/0.94, a failure. The README's table has every method (from
     scripts/meter_accuracy.py). A scan, not a bisection: on the chain the steps that gain do not form an interval
-    (limits.energy_limit)."""
+    (energy_gain.energy_limit)."""
     sc = scene(task, integrator=method)
     est = sc.estimate()
-    got = limits.energy_limit(sc, sc.cfg, est.stable_dt / 1.05, est.stable_dt / 0.94, LONG[task], rel=1e-2)
+    got = energy_gain.energy_limit(sc, sc.cfg, est.stable_dt / 1.05, est.stable_dt / 0.94, LONG[task], rel=1e-2)
     assert est.stable_dt == pytest.approx(got, rel=0.05), (est.stable_dt, got)
