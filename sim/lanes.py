@@ -17,9 +17,8 @@ included) has one writer, so no iteration reads what another writes. The scene's
 record: pack() copies it in before a frame's substeps, unpack() out after.
 
 A frame's substeps run in one launch: serially on one thread for small nets, or as the flow for large ones
-(_flow): every thread of Taichi's pool claims bands of rows in order and runs one pass of a band once its two
-neighbour bands have done the pass before. A parallel launch a substep would pay a thread start each time; the
-flow pays it once a frame (docs/performance.md). Which of the two a scene takes: its Plan (plan.py).
+(flow.py: every thread of Taichi's pool claims bands of rows in order). Which of the two a scene takes: its Plan
+(plan.py).
 
 Springs are evaluated from both ends. Evaluating each spring once, by the knot that owns it, into a buffer that a
 second pass gathers with both signs, halves the spring arithmetic but measured slower (the buffer's stores and
@@ -29,14 +28,10 @@ loads cost more than the arithmetic saved): that variant lives in scripts/spring
 import taichi as ti
 
 from . import forces, methods, runtime
+from .flow import Flow
 from .integrators import one_stage, stored_slopes
 
 AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512, measured slower)
-FLOW_BANDS = 2  # bands of rows a thread, in the flow (the best of 1-4 measured: docs/performance.md)
-# parallel tasks of a flow launch a thread: Taichi's CPU loops hand out 512 iterations at a time (ti.loop_config's
-# block_dim does not change it), so fewer tasks would all go to one thread
-FLOW_TASKS = 512
-FLOW_SPIN = 1 << 30  # a wait gives up (and flags stuck) after this many polls
 HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
 
 
@@ -92,12 +87,7 @@ class Lanes:
         self.slot = tuple(kept.index(j) if j in kept else -1 for j in range(self.stages))  # stage -> its fields
         self.KX = [coords() for _ in kept]  # stored stage slopes of x
         self.KV = [coords() for _ in kept]  # ... and of v
-        # the flow (_flow): bands of rows, how many passes each has done, the next (pass, band) to claim
-        self.band_rows = max(HALO, -(-self.ni // (FLOW_BANDS * runtime.threads())))
-        self.bands = -(-self.ni // self.band_rows)
-        self.done = fs.scalar(ti.i32, self.bands + 2)  # band c at done[c + 1]; the two ends stay at "all done"
-        self.claim = fs.scalar(ti.i32)
-        self.stuck = fs.scalar(ti.i32)
+        self.flow = Flow(self.ni, HALO, fs)  # bands of rows, each at least the stencil's reach
 
     @ti.func
     def _store(self, F: ti.template(), R, b, values: ti.template(), wrap: ti.template()):
@@ -158,7 +148,7 @@ class Lanes:
 
     def substeps(self, count, h, serial=False, prime=False):
         """count substeps of h from the scene's state back into it, in one launch: serial (one thread), or the
-        flow (_flow: every thread of Taichi's pool, bands of rows claimed in order).
+        flow (flow.py: every thread of Taichi's pool, bands of rows claimed in order).
         prime (verlet): first take the acceleration its next step reuses, at the state as it now is."""
         self.pack()
         if prime and self.kind == methods.VERLET:
@@ -166,10 +156,7 @@ class Lanes:
         if serial:
             self._frame(count, h)
         else:
-            self._flow_start(count * self.passes)
-            self._flow(count * self.passes, h)
-            if self.stuck[None]:
-                raise RuntimeError("the lanes' flow: a band waited 2^30 polls for its neighbours (a bug in lanes.py)")
+            self.flow.run(self, count * self.passes, h)
         self.unpack(count % 2)
 
     @ti.kernel
@@ -191,45 +178,17 @@ class Lanes:
             else:
                 self._sweep(1, h)
 
-    @ti.kernel
-    def _flow_start(self, total: ti.i32):
-        ti.loop_config(serialize=True)
-        for c in range(self.bands + 2):
-            self.done[c] = total if c == 0 or c == self.bands + 1 else 0  # the ends: bands that are never waited on
-        self.claim[None] = 0
-        self.stuck[None] = 0
-
-    @ti.kernel
-    def _flow(self, total: ti.i32, h: float):
-        """total passes (substeps × passes) of every band of rows, claimed in order (pass g of band c is claim
-        g·bands + c) by whichever thread is free. Pass g of band c waits until bands c - 1, c and c + 1 have done
-        pass g - 1: they hold every row it reads (a band has at least HALO rows), and then none of them still
-        reads what it overwrites (each pass reads what the pass before wrote, and writes what the pass before
-        read). A thread waits only for claims before its own, which running threads hold, so the flow cannot
-        deadlock, with one thread or many; its results are the serial sweep's, bit for bit. A parallel launch's
-        start is paid once a frame, not once a substep."""
-        for _ in range(FLOW_TASKS * ti.static(runtime.threads())):
-            while True:
-                q = ti.atomic_add(self.claim[None], 1)
-                if q >= total * self.bands:
-                    break
-                g, c = q // self.bands, q % self.bands
-                for d in ti.static(range(3)):  # bands c - 1, c, c + 1: done[c], done[c + 1], done[c + 2]
-                    polls = 0  # an atomic read: a plain load could be hoisted out of the loop
-                    while ti.atomic_add(self.done[c + d], 0) < g and polls < FLOW_SPIN:
-                        polls += 1
-                    if polls >= FLOW_SPIN:
-                        self.stuck[None] = 1
-                n, p = g // self.passes, g % self.passes
-                for r in range(c * self.band_rows, ti.min((c + 1) * self.band_rows, self.ni)):
-                    for b in range(self.seg):
-                        for pp in ti.static(range(self.passes)):
-                            if p == pp:
-                                if n % 2 == 0:
-                                    self._pass(pp, 0, r, b, h)
-                                else:
-                                    self._pass(pp, 1, r, b, h)
-                ti.atomic_add(self.done[c + 1], 1)
+    @ti.func
+    def band_pass(self, g, r, h):
+        """Pass g of a frame (flow.py) over row r: pass g % passes of substep g // passes, from its copy."""
+        n, p = g // self.passes, g % self.passes
+        for b in range(self.seg):
+            for pp in ti.static(range(self.passes)):
+                if p == pp:
+                    if n % 2 == 0:
+                        self._pass(pp, 0, r, b, h)
+                    else:
+                        self._pass(pp, 1, r, b, h)
 
     @ti.func
     def _sweep(self, s: ti.template(), h):

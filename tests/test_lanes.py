@@ -195,7 +195,7 @@ for method in sys.argv[1:]:
         sc.advance(4)
     (xf, vf), (xs, vs) = flow.state(), serial.state()
     same = np.array_equal(xf, xs) and np.array_equal(vf, vs)
-    print(method, flow.lanes.bands, float(np.abs(xf - x).max() / cfg.spacing), same)
+    print(method, flow.lanes.flow.bands, float(np.abs(xf - x).max() / cfg.spacing), same)
 """
 
 
