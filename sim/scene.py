@@ -171,7 +171,7 @@ class Scene:
                 self.lanes.substeps(self.substeps, self.h, serial=self.serial, prime=prime)  # the lanes keep their a
                 prime = False
             elif motion == "physics" and self.serial:
-                self._frames_fused(1, self.substeps, self.h, 0)
+                self._frames_serial(1, self.substeps, self.h, 0)
             elif motion == "physics":
                 for q in range(self.substeps):
                     self._step(q % 2, self.h)
@@ -211,12 +211,12 @@ class Scene:
         out = np.empty(frames)
         self.bad[None] = 0
         self.peak[None] = 0.0
-        fused = self.serial and not self.lanes and not self.implicit and self.cfg.motion == "physics"
+        one_launch = self.serial and not self.lanes and not self.implicit and self.cfg.motion == "physics"
         for start in range(0, frames, RECORD):
             n = min(RECORD, frames - start)
-            if fused:  # the block's frames and their sums in one launch
+            if one_launch:  # the block's frames and their sums in one launch
                 self.advance(0)  # verlet's priming, as advance() does it
-                self._frames_fused(n, self.substeps, self.h, 1)
+                self._frames_serial(n, self.substeps, self.h, 1)
                 self.frame += n
                 self.time += n * self.dt
             else:
@@ -248,7 +248,7 @@ class Scene:
             self.a[i] = self.model.accel(self.x, self.v, i)
 
     @ti.kernel
-    def _frames_fused(self, frames: ti.i32, nsub: ti.i32, h: float, measure: ti.i32):
+    def _frames_serial(self, frames: ti.i32, nsub: ti.i32, h: float, measure: ti.i32):
         """Frames of substeps in one serial launch: each substep from states[0] into states[1] and back (one copy
         of the step's code: compile time, which a window's Tab switch waits for, grows with every copy). With
         `measure`, each frame's sums go into record[frame] (energies())."""
