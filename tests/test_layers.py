@@ -1,0 +1,82 @@
+"""The import layers (docs/architecture.md), read from the source: the runtime physics (sim/) knows nothing of the
+studies, the checker or the window; the studies sit on sim/; the checker sits on sim/ and knows no window; the
+files that run inside a student's sandbox, and the templates and solutions that students copy, import no biyon
+package at all (the child blocks them, and a student's laptop has only taichi and numpy to offer)."""
+
+import ast
+import os
+
+import pytest
+from conftest import ROOT
+
+OURS = ("sim", "studies", "app", "exercises")
+# what each package may import of ours (itself included)
+ALLOWED = {
+    "sim": {"sim"},
+    "studies": {"sim", "studies"},
+    "exercises": {"sim", "exercises"},
+    "app": {"sim", "studies", "exercises", "app"},
+}
+# run in the child, copied beside the student's file: stdlib, taichi and numpy only
+CHILD = ("exercises/checker/runner.py", "exercises/checker/serve.py", "sim/frontend.py")
+PLAIN = {"taichi", "numpy"}
+
+
+def modules(package):
+    for folder, _, files in os.walk(os.path.join(ROOT, package)):
+        for name in sorted(files):
+            if name.endswith(".py"):
+                path = os.path.join(folder, name)
+                yield os.path.relpath(path, ROOT).replace(os.sep, "/")
+
+
+def imported(rel):
+    """Top-level names of what `rel` imports (relative imports resolved against its package), with the line."""
+    with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
+        tree = ast.parse(fh.read(), rel)
+    package = rel.rsplit("/", 1)[0].split("/")
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name.split(".")[0], node.lineno
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package[: len(package) - node.level + 1]
+                yield (base[0] if base else (node.module or "").split(".")[0]), node.lineno
+            else:
+                yield node.module.split(".")[0], node.lineno
+
+
+def test_the_scanner_sees_relative_and_late_imports():
+    found = {name for name, _ in imported("app/chart.py")}
+    assert {"sim", "studies", "app"} <= found  # `from .args`, and the late `from studies import ...` in run()
+
+
+@pytest.mark.parametrize("package", list(ALLOWED))
+def test_each_package_imports_only_the_layers_below_it(package):
+    wrong = [
+        f"{rel}:{line} imports {name}"
+        for rel in modules(package)
+        for name, line in imported(rel)
+        if name in OURS and name not in ALLOWED[package]
+    ]
+    assert wrong == []
+
+
+def test_what_runs_in_the_sandbox_imports_no_biyon_package():
+    files = list(CHILD) + [
+        rel
+        for rel in modules("exercises")
+        if rel.count("/") == 1 or rel.startswith("exercises/solutions/")  # the templates and the answer key's files
+    ]
+    assert "exercises/task8.py" in files and "exercises/solutions/task8.py" in files
+    import sys
+
+    stdlib = set(sys.stdlib_module_names)
+    wrong = [
+        f"{rel}:{line} imports {name}"
+        for rel in files
+        for name, line in imported(rel)
+        if name not in stdlib | PLAIN and not (rel in CHILD and name == "__future__")
+    ]
+    assert wrong == []
