@@ -56,7 +56,7 @@ class LanesOnce(Lanes):
                 self._one_stage(s, r, b, h)
 
     @ti.func
-    def _pass(self, p: ti.template(), s: ti.template(), r, b, h):
+    def run_pass(self, p: ti.template(), s: ti.template(), r, b, h):
         if ti.static(p == 0):
             self._own(s, r, b)
         else:

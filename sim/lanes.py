@@ -8,12 +8,10 @@ iteration does the same arithmetic on L lanes, which LLVM's SLP vectoriser turns
 `biyon bench`). Two halo blocks at each end of a row hold the neighbouring segments' columns (copies, a lane
 over), and two pad rows above and below keep row neighbours inside the field; out-of-range neighbours are masked.
 
-The physics is the per-knot step's, component by component, from the same functions and the same registry
-records: forces.spring (spring and damper), Model.accel_of (gravity, drag), integrators.one_stage, the RK
-tableaux, verlet's kept acceleration and forces.sphere_contact; the tests hold the two to 1e-11 in f64. A substep
-is one pass over the net per stage (verlet: drift, then kick); every pass reads what its neighbours wrote in the
-pass before and writes elsewhere (stage states alternate between two copies), and each block (halo copies
-included) has one writer, so no iteration reads what another writes. The scene's state stays the state of
+The physics is the per-knot step's: the same passes (passes.py, from the same registry records) over blocks of
+lanes instead of knots, and the same terms (forces.spring, Model.accel_of, forces.sphere_contact); the tests hold
+the two to 1e-11 in f64. Each block (halo copies included) has one writer, so no iteration reads what another
+writes. The scene's state stays the state of
 record: pack() copies it in before a frame's substeps, unpack() out after.
 
 A frame's substeps run in one launch: serially on one thread for small nets, or as the flow for large ones
@@ -29,7 +27,7 @@ import taichi as ti
 
 from . import forces, methods, runtime
 from .flow import Flow
-from .integrators import one_stage, stored_slopes
+from .passes import Passes
 
 AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512, measured slower)
 HALO = 2  # the stencil reaches two knots away (bending springs), along rows and columns
@@ -47,15 +45,12 @@ def fits(ni, nj, lanes=None):
 
 
 @ti.data_oriented
-class Lanes:
+class Lanes(Passes):
+    """The passes of a method (passes.py) on the lanes: a field handle is a list of three fields of L-lane
+    vectors, one a coordinate, over the rows and blocks with their halos."""
+
     def __init__(self, method, model, state, fs, small=False):
-        self.method, self.md, self.st = method, model, state
-        rec = methods.get(method)
-        self.kind, self.stages = rec.kind, rec.stages
-        self.rows = tuple(rec.a) + (tuple(rec.b),)  # RK: stage t's row of a, then the weights b
-        assert self.kind != methods.IMPLICIT
-        # passes a substep makes over the net: each reads what its neighbours wrote in the pass before
-        self.passes = {methods.ONE_STAGE: 1, methods.VERLET: 2}.get(self.kind, self.stages)
+        self.md, self.st = model, state
         real = state.x.dtype
         # small (the Plan's): pack and unpack run serially, since a parallel loop's start costs more than the copy
         self.small = small
@@ -69,24 +64,13 @@ class Lanes:
         def coords():
             return [fs.vector(self.L, real, shape) for _ in range(3)]
 
-        # copy s: X[s][c][r + HALO, b + HALO][l] is coordinate c of knot (r, l·S + b), b in -HALO .. S + HALO - 1
-        self.X = (coords(), coords())
-        self.V = (coords(), coords())
+        # copy s: X[s][c][r + HALO, b + HALO][l] is coordinate c of knot (r, l·S + b), b in -HALO .. S + HALO - 1;
+        # and the stage states, verlet's kept a, the stored RK slopes alike (passes.py)
+        self.fields(method, coords)
         self.P = fs.vector(self.L, ti.i32, shape)  # pin; 1 for lanes past the row's end (they never move)
         # 1 where a lane holds a knot (0 in pad rows, past the row's end and beyond the net's sides): a
         # neighbour's mask is a load, like its position, so LLVM cannot fold it differently lane by lane
         self.E = fs.vector(self.L, ti.i32, shape)
-        if self.kind in (methods.RK, methods.VERLET):  # stage states, two that alternate (verlet: one)
-            count = 2 if self.kind == methods.RK and self.stages > 2 else 1
-            self.XS = [coords() for _ in range(count)]
-            self.VS = [coords() for _ in range(count)]
-        if self.kind == methods.VERLET:
-            self.A = coords()  # a at the state, kept between steps
-            self.VA = coords()  # v + ½h·a: the half kick the step completes
-        kept = stored_slopes(method)
-        self.slot = tuple(kept.index(j) if j in kept else -1 for j in range(self.stages))  # stage -> its fields
-        self.KX = [coords() for _ in kept]  # stored stage slopes of x
-        self.KV = [coords() for _ in kept]  # ... and of v
         self.flow = Flow(self.ni, HALO, fs)  # bands of rows, each at least the stencil's reach
 
     @ti.func
@@ -163,10 +147,7 @@ class Lanes:
     def _prime(self):
         ti.loop_config(serialize=self.small)
         for r, b in ti.ndrange(self.ni, self.seg):
-            R, B = r + HALO, b + HALO
-            acc = self._accel(self.X[0], self.V[0], R, B)
-            for a in ti.static(range(3)):
-                self.A[a][R, B] = acc[a]
+            self.prime_at(r, b)
 
     @ti.kernel
     def _frame(self, count: ti.i32, h: float):
@@ -186,9 +167,9 @@ class Lanes:
             for pp in ti.static(range(self.passes)):
                 if p == pp:
                     if n % 2 == 0:
-                        self._pass(pp, 0, r, b, h)
+                        self.run_pass(pp, 0, r, b, h)
                     else:
-                        self._pass(pp, 1, r, b, h)
+                        self.run_pass(pp, 1, r, b, h)
 
     @ti.func
     def _sweep(self, s: ti.template(), h):
@@ -196,22 +177,26 @@ class Lanes:
         whole net."""
         for p in ti.static(range(self.passes)):
             for r, b in ti.ndrange(self.ni, self.seg):
-                self._pass(p, s, r, b, h)
+                self.run_pass(p, s, r, b, h)
+
+    # ---- the layout (passes.py): a block's components --------------------------------------------------
+    @ti.func
+    def comps(self, F: ti.template(), r, b):
+        return [F[a][r + HALO, b + HALO] for a in ti.static(range(3))]
 
     @ti.func
-    def _pass(self, p: ti.template(), s: ti.template(), r, b, h):
-        """Pass p of a substep from copy s, at block b of row r."""
-        if ti.static(self.kind == methods.ONE_STAGE):
-            self._one_stage(s, r, b, h)
-        elif ti.static(self.kind == methods.VERLET):
-            if ti.static(p == 0):
-                self._drift(s, r, b, h)
-            else:
-                self._kick(s, r, b, h)
-        else:
-            self._stage(p, s, r, b, h)
+    def put(self, F: ti.template(), r, b, values: ti.template()):
+        self._store(F, r + HALO, b, values, 1)
 
-    # ---- forces --------------------------------------------------------------------------------------
+    @ti.func
+    def keep(self, F: ti.template(), r, b, values: ti.template()):
+        for a in ti.static(range(3)):
+            F[a][r + HALO, b + HALO] = values[a]
+
+    @ti.func
+    def accel_at(self, X: ti.template(), V: ti.template(), r, b):
+        return self._accel(X, V, r + HALO, b + HALO)
+
     @ti.func
     def _accel(self, X: ti.template(), V: ti.template(), R, B):
         """The acceleration of block (R, B) at the state (X, V): the springs' sum, then Model.accel_of; zero for
@@ -239,91 +224,17 @@ class Lanes:
         return f
 
     @ti.func
-    def _finish(self, s: ti.template(), R, b, x0, xn, vn):
+    def finish(self, s: ti.template(), r, b, x0: ti.template(), xn: ti.template(), vn: ti.template()):
         """Model.settle on lanes: contact, then pinned knots stay at x0 with zero velocity; into copy 1 - s."""
         md = self.md
+        R = r + HALO
+        xs, vs = [xn[a] for a in ti.static(range(3))], [vn[a] for a in ti.static(range(3))]
         if ti.static(md.contact):
-            xc, vc = forces.sphere_contact(xn, vn, md.ball[0], md.friction)
+            xc, vc = forces.sphere_contact(xs, vs, md.ball[0], md.friction)
             for a in ti.static(range(3)):
-                xn[a], vn[a] = xc[a], vc[a]
+                xs[a], vs[a] = xc[a], vc[a]
         free = self.P[R, b + HALO] == 0
-        still = [ti.select(free, xn[a], x0[a]) for a in ti.static(range(3))]
+        still = [ti.select(free, xs[a], x0[a]) for a in ti.static(range(3))]
         self._store(
-            self.X[1 - s] + self.V[1 - s], R, b, still + [ti.select(free, vn[a], 0.0) for a in ti.static(range(3))], 1
+            self.X[1 - s] + self.V[1 - s], R, b, still + [ti.select(free, vs[a], 0.0) for a in ti.static(range(3))], 1
         )
-
-    # ---- the methods, from their registry records (as integrators.Explicit) --------------------------
-    @ti.func
-    def _one_stage(self, s: ti.template(), r, b, h):
-        R, B = r + HALO, b + HALO
-        x = [self.X[s][a][R, B] for a in ti.static(range(3))]
-        v = [self.V[s][a][R, B] for a in ti.static(range(3))]
-        acc = self._accel(self.X[s], self.V[s], R, B)
-        xn, vn = [x[0], x[1], x[2]], [v[0], v[1], v[2]]
-        for a in ti.static(range(3)):
-            xn[a], vn[a] = one_stage(self.method, x[a], v[a], acc[a], h)
-        self._finish(s, R, b, x, xn, vn)
-
-    @ti.func
-    def _drift(self, s: ti.template(), r, b, h):
-        """verlet, pass 0: x + h·v + ½h²·a into the stage state, the predicted velocity v + h·a, the half kick."""
-        R, B = r + HALO, b + HALO
-        x = [self.X[s][a][R, B] for a in ti.static(range(3))]
-        v = [self.V[s][a][R, B] for a in ti.static(range(3))]
-        acc = [self.A[a][R, B] for a in ti.static(range(3))]
-        for a in ti.static(range(3)):
-            self.VA[a][R, B] = v[a] + 0.5 * h * acc[a]
-        xs = [x[a] + h * v[a] + 0.5 * h * h * acc[a] for a in ti.static(range(3))]
-        self._store(self.XS[0] + self.VS[0], R, b, xs + [v[a] + h * acc[a] for a in ti.static(range(3))], 1)
-
-    @ti.func
-    def _kick(self, s: ti.template(), r, b, h):
-        """verlet, pass 1: a(t + h) at the new position and the predicted velocity, kept for the next step."""
-        R, B = r + HALO, b + HALO
-        acc = self._accel(self.XS[0], self.VS[0], R, B)
-        for a in ti.static(range(3)):
-            self.A[a][R, B] = acc[a]
-        x0 = [self.X[s][a][R, B] for a in ti.static(range(3))]
-        xn = [self.XS[0][a][R, B] for a in ti.static(range(3))]
-        vn = [self.VA[a][R, B] + 0.5 * h * acc[a] for a in ti.static(range(3))]
-        self._finish(s, R, b, x0, xn, vn)
-
-    @ti.func
-    def _stage(self, t: ti.template(), s: ti.template(), r, b, h):
-        """Stage t of an explicit RK step from copy s: its slopes (v and a at the stage state), then the next
-        stage state y + h·Σ a_tj·k_j or, at the last stage, y + h·Σ b_j·k_j. Stage states alternate between two
-        copies, so that no pass writes what its neighbours read."""
-        R, B = r + HALO, b + HALO
-        XT, VT = ti.static(self._stage_in(s, t))
-        kx = [VT[a][R, B] for a in ti.static(range(3))]
-        kv = self._accel(XT, VT, R, B)
-        if ti.static(self.slot[t] >= 0):
-            for a in ti.static(range(3)):
-                self.KX[self.slot[t]][a][R, B] = kx[a]
-                self.KV[self.slot[t]][a][R, B] = kv[a]
-        x0 = [self.X[s][a][R, B] for a in ti.static(range(3))]
-        v0 = [self.V[s][a][R, B] for a in ti.static(range(3))]
-        last = ti.static(t == self.stages - 1)
-        coefs = ti.static(self.rows[t])
-        xn = [x0[a] + h * self._sum(coefs, t, R, B, kx[a], self.KX, a) for a in ti.static(range(3))]
-        vn = [v0[a] + h * self._sum(coefs, t, R, B, kv[a], self.KV, a) for a in ti.static(range(3))]
-        if ti.static(last):
-            self._finish(s, R, b, x0, xn, vn)
-        else:
-            self._store(self.XS[t % 2] + self.VS[t % 2], R, b, xn + vn, 1)
-
-    def _stage_in(self, s, t):
-        """The state that stage t reads: copy s, or the stage state that stage t - 1 wrote."""
-        return (self.X[s], self.V[s]) if t == 0 else (self.XS[(t - 1) % 2], self.VS[(t - 1) % 2])
-
-    @ti.func
-    def _sum(self, coefs: ti.template(), t: ti.template(), R, B, now, stored: ti.template(), a: ti.template()):
-        """Σ_j coefs[j]·k_j of component a: k_t is the slope in hand (now); earlier ones are stored."""
-        total = now * 0
-        for j in ti.static(range(len(coefs))):
-            if ti.static(coefs[j] != 0.0):
-                if ti.static(j == t):
-                    total += ti.static(coefs[j]) * now
-                else:
-                    total += ti.static(coefs[j]) * stored[ti.static(self.slot[j])][a][R, B]
-        return total

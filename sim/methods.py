@@ -35,6 +35,14 @@ class Method:
         return len(self.b) if self.kind == RK else 1
 
     @property
+    def passes(self) -> tuple:
+        """The passes of one step over the knots (sim/passes.py), each reading what its neighbours wrote in the one
+        before: one for a one-stage method, drift and kick for verlet, one a stage for RK; none for the solver."""
+        if self.kind == RK:
+            return tuple(f"stage {t}" for t in range(len(self.b)))
+        return {ONE_STAGE: ("step",), VERLET: ("drift", "kick")}.get(self.kind, ())
+
+    @property
     def explicit(self) -> bool:
         return self.kind != IMPLICIT
 

@@ -52,7 +52,7 @@ class Scene:
 
             self.solver = self.stepper = Solver(model, fs)
         else:
-            self.stepper = Explicit(self.method, model, fs)  # the method's step
+            self.stepper = None if self.lanes else Explicit(self.method, model, self.states, fs)  # its passes
         self.meter = Meter(model, self.states[0], fs)  # the stability estimate at the state
         fs.finalize()
         self.primed = False  # verlet: the integrator's `a` holds the acceleration its next step reuses
@@ -239,7 +239,7 @@ class Scene:
     @ti.kernel
     def _prime(self):
         ti.loop_config(serialize=self.serial)  # small scenes: a parallel loop's thread wake-up costs more
-        self.stepper.prime(self.model, self.states[0])
+        self.stepper.prime()
 
     @ti.kernel
     def _accel_all(self):
@@ -255,7 +255,7 @@ class Scene:
         ti.loop_config(serialize=True)
         for q in range(frames):
             for _ in range(nsub):
-                self.stepper.step(self.model, self.states[0], self.states[1], h)
+                self.stepper.step(0, h)
                 for i in range(self.n):
                     self.x[i] = self.states[1].x[i]
                     self.v[i] = self.states[1].v[i]
@@ -264,8 +264,8 @@ class Scene:
 
     @ti.kernel
     def _step(self, s: ti.template(), h: float):
-        """One substep from states[s] into the other, each of the method's loops in parallel."""
-        self.stepper.step(self.model, self.states[s], self.states[1 - s], h)
+        """One substep from states[s] into the other, each of the method's passes a parallel loop."""
+        self.stepper.step(s, h)
 
     @ti.kernel
     def _rotate(self, nsub: ti.i32, cs: float, sn: float):
