@@ -1,4 +1,5 @@
-"""What the live window's controls do, separate from the window: keys, mouse, the panel's settings, the duel.
+"""What the live window's controls do, separate from the window: keys, the panel's settings, the duel (the mouse:
+app/mouse.py).
 
 The window (demo.py) turns GGUI events into these calls; tests call them directly.
 """
@@ -13,12 +14,11 @@ from sim import INTEGRATORS, PRESETS, build
 from sim.run import Diverged, check
 from sim.scenes import Scenes
 
-from .grab import Grabber, pick, toggle_fixed
+from .mouse import Mouse
 from .view import view_for
 
 TASKS = list(PRESETS)  # the handout's 1..8, then any scenes beyond it
 CACHE_SCENES = 24  # compiled scenes kept for instant switching
-CLICK_PX = 3.0  # a right press and release closer than this is a click (toggle), further a drag (turn)
 METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
 
 CONTROLS = (
@@ -61,10 +61,9 @@ class Controller:
         self.integrator, self.compare = integrator, compare
         self.paused, self.help, self.banner = False, False, None
         self.banner_from_file = False  # the banner is the student's file's: a good save clears it
-        self.grabber = Grabber()
+        self.mouse = Mouse()
         self._scenes = Scenes(keep=CACHE_SCENES)  # compiled scenes by structure (sim/scenes.py)
         self._student_scene = None  # the student's scene (its update() is the module's)
-        self._right = None  # (press pixel, knot under it or None, last pixel)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
@@ -132,7 +131,7 @@ class Controller:
         """Scenes for the current settings; with carry, the motion goes on from the current state."""
         methods = [self.integrator] + ([self.compare] if self.compare else [])
         old = [(sc.state(), sc.pin.to_numpy(), sc.time, sc.frame) for sc in self.scenes] if carry else []
-        self.grabber.release(self.scenes)
+        self.mouse.release(self.scenes)
         self.scenes = []
         for n, method in enumerate(methods):
             sc = self._scene(self.config(method), student=self.student is not None and n == 0)
@@ -221,7 +220,7 @@ class Controller:
             self.rebuild()
 
     def reset(self):
-        self.grabber.release(self.scenes)
+        self.mouse.release(self.scenes)
         for sc in self.scenes:
             sc.reset()
         self.banner, self.paused, self.banner_from_file = None, False, False
@@ -233,8 +232,7 @@ class Controller:
             self.banner, self.paused, self.banner_from_file = None, False, False  # a good save takes over
         if (self.paused and not force) or self.banner:
             return
-        if self.grabber.active:  # a held knot follows the cursor even when the mouse stays still
-            self.grabber.move(self.scenes, self.view, self._cursor)
+        self.mouse.hold(self.scenes, self.view)
         for sc in self.scenes:
             sc.save()
         for sc in self.scenes:  # the student's scene first: while its answer is late, the duel's other waits
@@ -258,39 +256,24 @@ class Controller:
                 self.banner = f"{sc.cfg.integrator} failed at dt={sc.dt:.4g} s — press r to reset. {exc}"
                 return
 
-    # ---- mouse (pixels, y up) ------------------------------------------------------------------------
-    _cursor = (0.0, 0.0)
-
+    # ---- mouse (app/mouse.py) ----------------------------------------------------------------------
     def left_press(self, px):
-        self._cursor = px
-        self.grabber.press(self.scenes, self.view, px)
+        self.mouse.left_press(self.scenes, self.view, px)
 
     def left_move(self, px):
-        self._cursor = px
-        self.grabber.move(self.scenes, self.view, px)
+        self.mouse.left_move(self.scenes, self.view, px)
 
     def left_release(self):
-        self.grabber.release(self.scenes)
+        self.mouse.release(self.scenes)
 
     def right_press(self, px):
-        on_knot = pick(self.view, self.scenes[0].x.to_numpy(), px)
-        self._right = (px, on_knot, px)
+        self.mouse.right_press(self.scenes, self.view, px)
 
     def right_move(self, px):
-        if self._right is None:
-            return
-        start, on_knot, last = self._right
-        if on_knot is None and self.scenes[0].cfg.dim == 3 and hasattr(self.view, "turn"):
-            self.view.turn(px[0] - last[0], px[1] - last[1])
-        self._right = (start, on_knot, px)
+        self.mouse.right_move(self.scenes, self.view, px)
 
     def right_release(self, px):
-        if self._right is None:
-            return
-        start, on_knot, _ = self._right
-        self._right = None
-        if on_knot is not None and max(abs(px[0] - start[0]), abs(px[1] - start[1])) <= CLICK_PX:
-            toggle_fixed(self.scenes, self.view, start)
+        self.mouse.right_release(self.scenes, self.view, px)
 
     # ---- read-outs -----------------------------------------------------------------------------------
     def energy(self):

@@ -87,7 +87,7 @@ def test_a_held_knot_stays_still_with_the_file(tmp_path):
     try:
         sc = ctl.scenes[0]
         ctl.left_press(ctl.view.project(sc.state()[0][55:56])[0])
-        i = ctl.grabber.index  # the knot under the cursor nearest the eye
+        i = ctl.mouse.grabber.index  # the knot under the cursor nearest the eye
         assert i is not None and sc.pin.to_numpy()[i] == 2
         until(ctl, lambda: sc.frame >= 1)  # the knot is at the cursor (it may lie a little off the knot)
         held = sc.state()[0][i].copy()
