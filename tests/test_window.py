@@ -139,7 +139,9 @@ def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     proc, env, wid, stats = start_demo(display, tmp_path, "--task", "4", "--paused")
     xdo(env, "mousemove", "--window", wid, *pixel(-76.08, 24.72))  # star point 2
     xdo(env, "click", "--window", wid, "3")
-    time.sleep(0.3)
+    # GGUI's events carry no position: the window reads the cursor when it handles one, so a frame that comes late
+    # on a busy machine would take this click at the next point (it did, once in a fresh-clone run)
+    time.sleep(1.0)
     xdo(env, "mousemove", "--window", wid, *pixel(76.08, 24.72))  # star point 3
     xdo(env, "mousedown", "--window", wid, "1")
     time.sleep(0.3)
