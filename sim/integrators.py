@@ -8,7 +8,7 @@ import taichi as ti
 
 from . import runtime
 from .model import parts, vec
-from .passes import Passes, one_stage, stored_slopes  # noqa: F401  (one_stage, stored_slopes: the lanes' too)
+from .passes import Passes
 
 
 @ti.data_oriented

@@ -77,7 +77,7 @@ def steps(method, x, v, accel, h, count, pinned=None):
         if m.kind == methods.ONE_STAGE:
             a = accel(x, v)
             vn = v + h * a
-            if m.beta == 1.0:  # the same operations as the Taichi kernels (integrators.one_stage)
+            if m.beta == 1.0:  # the same operations as the Taichi kernels (passes.one_stage)
                 xn = x + h * vn
             elif m.beta == 0.0:
                 xn = x + h * v
