@@ -17,12 +17,13 @@ from .integrators import Explicit
 from .lanes import Lanes
 from .meter import Meter
 from .model import Model, State
+from .sums import Sums
 
 RECORD = 512  # energies(): frames whose energy one read-back brings home
 
 
 @ti.data_oriented
-class Scene:
+class Scene(Sums):
     def __init__(self, cfg, plan=None):
         runtime.init(cfg.arch, cfg.precision)
         self.cfg = cfg
@@ -189,20 +190,6 @@ class Scene:
         self.primed = False
         return self.a.to_numpy()
 
-    def energy(self):
-        """Kinetic + spring + gravity potential energy of the active knots."""
-        return self.measure()[2]
-
-    def health(self):
-        """(all coordinates finite, largest spring length / rest length)."""
-        return self.measure()[:2]
-
-    def measure(self):
-        """(all coordinates finite, largest stretch, energy) from one launch."""
-        s = self._measure()  # one launch that returns its sums: reading fields back costs a launch each
-        # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
-        return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
-
     def energies(self, frames):
         """Advance `frames` frames; (all coordinates stayed finite, the energy after each frame, the largest
         stretch of any frame), cut short after the block in which a coordinate stopped being finite (its energy is
@@ -276,53 +263,3 @@ class Scene:
                 if self.pin[i] == 0:
                     p = self.x[i]
                     self.x[i] = [cs * p[0] + sn * p[1], -sn * p[0] + cs * p[1]]
-
-    @ti.func
-    def _spring_energy(self, i, j, rest):
-        d = self.x[i] - self.x[j]
-        length = d.norm()
-        ti.atomic_add(self.sums[1], 0.5 * self.model.k[None] * (length - rest) ** 2)
-        ti.atomic_max(self.sums[3], length / rest)
-
-    @ti.kernel
-    def _measure(self) -> ti.types.vector(5, ti.f64):  # f64 whatever the fields: a sum read back whole
-        self.bad[None] = 0
-        self._sum()
-        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)
-
-    @ti.kernel
-    def _measure_into(self, q: ti.i32):
-        self._record(q)
-
-    @ti.func
-    def _record(self, q):
-        """energies(): the energy into record[q]; `bad` and `peak` keep what any frame of the run saw."""
-        self._sum()
-        self.record[q] = self.sums[0] + self.sums[1] + self.sums[2]
-        ti.atomic_max(self.peak[None], self.sums[3])
-
-    @ti.func
-    def _sum(self):
-        for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
-            self.sums[q] = 0.0
-        # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (measured
-        # on the 128² drape: docs/performance.md)
-        ti.loop_config(serialize=self.on_cpu)
-        for i in range(self.n):
-            for d in ti.static(range(self.cfg.dim)):
-                if not (ti.abs(self.x[i][d]) < ti.math.inf and ti.abs(self.v[i][d]) < ti.math.inf):
-                    self.bad[None] = 1
-            if i < self.active:
-                m = self.m[None]
-                ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
-                if ti.static(self.gravity):
-                    ti.atomic_add(self.sums[2], -m * self.model.g[0].dot(self.x[i]))
-                if ti.static(self.net):
-                    r, q = i // self.model.nj, i % self.model.nj
-                    for o in ti.static(self.model.half):
-                        rr, qq = r + o[0], q + o[1]
-                        if 0 <= rr < self.model.ni and 0 <= qq < self.model.nj:
-                            self._spring_energy(i, rr * self.model.nj + qq, o[2])
-                else:
-                    if i + 1 < self.active:
-                        self._spring_energy(i, i + 1, self.model.l0[None])
