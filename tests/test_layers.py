@@ -80,3 +80,15 @@ def test_what_runs_in_the_sandbox_imports_no_biyon_package():
         if name not in stdlib | PLAIN and not (rel in CHILD and name == "__future__")
     ]
     assert wrong == []
+
+
+def test_the_sandbox_blocks_and_hides_every_package_of_ours():
+    """A package added to pyproject.toml is one the child must not import and the sandbox must not show."""
+    import tomllib
+
+    from exercises.checker import runner, sandbox
+
+    with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
+        packages = tomllib.load(fh)["tool"]["setuptools"]["packages"]
+    top = {p.split(".")[0] for p in packages}
+    assert top == set(OURS) == set(runner.BLOCKED) == set(sandbox.OWN_PACKAGES)

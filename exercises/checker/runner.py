@@ -18,7 +18,7 @@ import sys
 import traceback
 import types
 
-BLOCKED = ("sim", "app", "exercises")
+BLOCKED = ("sim", "studies", "app", "exercises")
 CONSTANTS = ("dt", "l0", "k", "m", "g", "c", "h", "NI", "NJ")  # reported as written, when the file defines them
 
 

@@ -33,7 +33,7 @@ RUNNER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "runner.py")
 HERE = os.path.dirname(os.path.abspath(__file__))
 FRONTEND = os.path.join(os.path.dirname(os.path.dirname(HERE)), "sim", "frontend.py")  # sim/frontend.py
 OUTPUT_CHARS = 500
-OWN_PACKAGES = ("sim", "app", "exercises")
+OWN_PACKAGES = ("sim", "studies", "app", "exercises")
 
 
 @dataclass
