@@ -163,11 +163,11 @@ def _replace(node, new, what):
 
 
 def situations(task, seed=3):
-    """The judge's variants: the app's situations (exercises/checker/sandbox.py Variant and Probe)."""
+    """The judge's variants: the app's situations (exercises/checker/job.py Variant and Probe)."""
     sys.path.insert(0, ROOT)
     from exercises.checker.answer_key import RESIZED, key_for
+    from exercises.checker.job import Probe, Variant
     from exercises.checker.probes import held_probes
-    from exercises.checker.sandbox import Probe, Variant
     from sim import build
     from sim.settings import STAR
     from sim.topology import start_positions
@@ -209,9 +209,9 @@ def situations(task, seed=3):
 
 
 def trajectories(path, plan):
-    from exercises.checker import sandbox
+    from exercises.checker import job
 
-    run = sandbox.run(path, plan, timeout=60)
+    run = job.run(path, plan, timeout=60)
     return run
 
 

@@ -2,6 +2,7 @@
 
 Running a submission:
 - results.py    `biyon check` for one file: run it, judge it, its results (exercism v3); CHECKS, TASKS, EXIT
+- job.py        the variants and probes the child runs, and what comes back (trajectories, errors, its end)
 - sandbox.py    the child process that runs the file (bubblewrap where there is one), its timeout
 - runner.py     inside that child: imports the file, runs update() from the given states, writes the numbers
 - serve.py      the live window's child (app/live.py): loads the file once, runs one update() a frame on the

@@ -9,7 +9,7 @@ from sim.settings import STAR
 
 from .answer_key import CHAIN, DT0, NET, RESIZED, key_for
 from .fit import chain_stencil, net_stencil, rest_state
-from .sandbox import Probe, Variant
+from .job import Probe, Variant
 
 FIT_PROBES = {"chain": 12, "net": 32}
 AGAIN = "again"  # a measuring variant's probe: its first fit probe's state run again (memory shows)

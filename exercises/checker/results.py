@@ -3,7 +3,7 @@
 Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does not import, raises, hangs, exits).
 """
 
-from . import sandbox
+from . import job
 from .context import Ctx
 from .items_physics import check_physics
 from .items_star import check_task1, check_task2
@@ -33,7 +33,7 @@ def check(task, path, timeout=15.0, lang="en", motion=None, english=None):
         judged["ctx"] = ctx
         return all(c.status == "pass" for c in ctx.out)
 
-    run = sandbox.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on)
+    run = job.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on)
     plan = run.variants or plan
     if motion is not None:
         from .motion import motion as motion_of

@@ -1,0 +1,178 @@
+"""A check's job: the variants and probes that the child runs (runner.py, in the sandbox of sandbox.py), and
+what comes back: each probe's trajectory or error, the module's facts, and how the child ended."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .sandbox import FRONTEND, HERE, new_token, sandbox_kind, spawn, stop
+
+RUNNER = os.path.join(HERE, "runner.py")
+OUTPUT_CHARS = 500
+
+
+@dataclass
+class Probe:
+    """A state the parent chooses and how many frames of the submission's update() to run from it."""
+
+    name: str
+    x0: np.ndarray
+    v0: np.ndarray
+    fixed: np.ndarray
+    frames: int
+
+
+@dataclass
+class Variant:
+    """The file as written (no overrides) or with module constants replaced, and the probes run on it."""
+
+    name: str
+    overrides: dict
+    probes: list
+
+
+@dataclass
+class Run:
+    """What came back: the module's facts, each probe's trajectory or error, and how the child ended."""
+
+    module: dict = field(default_factory=dict)
+    results: dict = field(default_factory=dict)  # (variant, probe) -> (x (F+1,P,D), v) or None
+    errors: dict = field(default_factory=dict)  # (variant, probe) -> message
+    output: str = ""
+    problem: tuple | None = None  # (message key, params): timed out, killed, exited early
+    sandbox: str = "bwrap"  # or "none"
+    variants: list = field(default_factory=list)  # the variants that ran (all, or those before a pause)
+
+
+def _write_job(work, variants, pause_after=None):
+    arrays, job = {}, {"variants": [], "pause_after": pause_after}
+    for vi, var in enumerate(variants):
+        for n, p in enumerate(var.probes):
+            arrays.update({f"x{vi}_{n}": p.x0, f"v{vi}_{n}": p.v0, f"fixed{vi}_{n}": p.fixed})
+        job["variants"].append(
+            {"name": var.name, "overrides": var.overrides, "probes": [{"frames": p.frames} for p in var.probes]}
+        )
+    np.savez(os.path.join(work, "probes.npz"), **arrays)
+    with open(os.path.join(work, "job.json"), "w") as fh:
+        json.dump(job, fh)
+
+
+def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=None):
+    """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults.
+
+    With `pause_after` = k and `go_on`: the child stops after the first k variants; go_on(Run of those) says
+    whether it runs the rest (the same child: Taichi starts once). out.variants says which variants ran."""
+    work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
+    out = Run(sandbox=sandbox_kind())
+    start = time.perf_counter()
+    token = new_token()
+    try:
+        shutil.copy(path, os.path.join(work, "submission.py"))
+        shutil.copy(RUNNER, os.path.join(work, "runner.py"))
+        shutil.copy(FRONTEND, os.path.join(work, "frontend.py"))  # the runner's front-end speed-up
+        pause = pause_after if go_on is not None and pause_after is not None and pause_after < len(variants) else None
+        _write_job(work, variants, pause)
+        log_path = os.path.join(work, "output.txt")
+        with open(log_path, "wb") as log:
+            proc = spawn(
+                work, token, ["runner.py", "job.json"], memory_mb,
+                stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
+            )  # fmt: skip
+            ran = variants
+            try:
+                if pause is not None:
+                    ran = _pause(proc, work, variants, pause, go_on, log_path, start + timeout)
+                code = proc.wait(timeout=max(start + timeout - time.perf_counter(), 0.01))
+            except subprocess.TimeoutExpired:
+                code = None
+                out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
+            finally:  # also on Ctrl-C or SIGTERM in the parent
+                stop(proc, token)
+        out.variants = list(ran)
+        _collect(out, work, ran, code, log_path)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return out
+
+
+PAUSED = "paused.json"  # the child's mark that the first variants are done and it waits on stdin
+
+
+def _pause(proc, work, variants, k, go_on, log_path, deadline):
+    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; the
+    variants that run. Raises TimeoutExpired past the deadline."""
+    mark = os.path.join(work, PAUSED)
+    while not os.path.exists(mark):
+        if proc.poll() is not None:
+            return variants  # it ended before the pause (an error, an exit): _collect reads what there is
+        if time.perf_counter() > deadline:
+            raise subprocess.TimeoutExpired(proc.args, 0)
+        time.sleep(0.005)
+    first = Run(sandbox=sandbox_kind())
+    _collect(first, work, variants[:k], 0, log_path)
+    more = bool(go_on(first))
+    try:
+        proc.stdin.write(b"go\n" if more else b"stop\n")
+        proc.stdin.close()
+    except OSError:
+        pass  # it is gone already: its exit code says how
+    return variants if more else variants[:k]
+
+
+def _collect(out, work, variants, code, log_path):
+    with open(log_path, "rb") as fh:
+        text = fh.read(64 * 1024).decode("utf-8", "replace")
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("[Taichi]"))
+    out.output = text[:OUTPUT_CHARS] + ("…" if len(text) > OUTPUT_CHARS else "")
+    out.module = _read_json(os.path.join(work, "module.json")) or {}
+    expected = 0
+    for vi, var in enumerate(variants):
+        if "error" in out.module.get("variants", {}).get(var.name, {}):
+            continue  # that variant did not load (reported as such); its probes were never run
+        for n, p in enumerate(var.probes):
+            expected += 1
+            status = _read_json(os.path.join(work, f"status{vi}_{n}.json"))
+            if status is None:
+                continue
+            key = (var.name, p.name)
+            if not status.get("ok"):
+                out.errors[key] = f"{status.get('error', 'failed')} (frame {status.get('frame', '?')})"
+            out.results[key] = _read_arrays(os.path.join(work, f"result{vi}_{n}.npz"), p)
+    if out.problem is None and code != 0:
+        if code is not None and code < 0:
+            sig = signal.Signals(-code).name
+            out.problem = ("problem.killed", {"sig": sig})
+        else:
+            out.problem = ("problem.exit", {"code": code})
+    elif out.problem is None and len(out.results) < expected and "error" not in out.module:
+        if out.module.get("has_update"):
+            out.problem = ("problem.early", {})
+
+
+def _read_json(path):
+    try:
+        with open(path) as fh:
+            data = json.load(fh)
+        return data if isinstance(data, dict) else None
+    except (OSError, ValueError):
+        return None
+
+
+def _read_arrays(path, probe):
+    """The trajectory, only if it has the shape the probe asked for and is made of numbers."""
+    try:
+        with np.load(path, allow_pickle=False) as d:
+            x, v = np.asarray(d["x"], float), np.asarray(d["v"], float)
+    except Exception:
+        return None
+    want = probe.x0.shape
+    if x.ndim != 3 or x.shape[1:] != want or v.shape != x.shape:
+        return None
+    return x, v
