@@ -16,7 +16,8 @@ What it is judged against:
 Why it differs (each item judges its own term):
 - fit.py        the term fit: each knot's acceleration as a sum of candidate terms; the stencils and states
 - residual.py   what the fit leaves unexplained: memory, whole numbers, a partner without a spring
-- judge_forces.py  the springs of each class, gravity, the damper, the mass and the constants
+- judge_forces.py  the springs of each class, gravity, the damper
+- judge_constants.py  the mass and the constants: how the terms follow the constants changed
 - judge_update.py  the update rule of one frame and the order of its loops
 - items_star.py, items_physics.py  the items of tasks 1–2 and of tasks 3–8, in the handout's order
 - context.py    what one check carries (its run, variants, items said)

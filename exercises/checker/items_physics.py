@@ -4,7 +4,7 @@ as written. Each item judges its own term, so one mistake fails the items it bel
 
 import numpy as np
 
-from . import behaviour, judge_forces, residual
+from . import behaviour, judge_constants, judge_forces, residual
 from .answer_key import DT0, H, key_for
 from .behaviour import ACCEPTED
 from .fit import drift_tau, fit
@@ -54,7 +54,7 @@ def measure(ctx):
     m["update"] = update_numbers(ctx, m)
     m_w = ctx.constant("m", key.m)
     m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
-    scale = judge_forces.common_scale(m["fit0"], key, m["m_w"])
+    scale = judge_constants.common_scale(m["fit0"], key, m["m_w"])
     if scale is not None:  # every term off alike: the update's factor, not the forces'
         m["fit0"] = m["fit0"].scaled(1 / scale)
         m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
@@ -159,8 +159,8 @@ def _mass_and_constants(ctx, m):
         failed = changed.get("error") or next((e for (v, _), e in ctx.run.errors.items() if v == "changed"), "")
         ctx.add("item.constants", "fail", "constants.changed_failed", error=failed or "no usable numbers")
         return
-    ratios = judge_forces.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed())
-    ctx.add("item.mass", *judge_forces.mass_verdict(ratios))
+    ratios = judge_constants.follow_ratios(m["fit0"], m["fit1"], key, key.as_changed())
+    ctx.add("item.mass", *judge_constants.mass_verdict(ratios))
     problems = []
     applied = set(changed.get("applied", []))
     wants = {"dt": H, "k": key.k, "m": key.m, "l0": key.rest, "h": key.rest, "g": key.g, "c": key.c}
@@ -170,11 +170,11 @@ def _mass_and_constants(ctx, m):
             problems.append(("constants.missing", {"name": name}))
         elif not np.allclose(np.asarray(value, float), np.asarray(wants[name], float), rtol=1e-9, atol=1e-12):
             problems.append(("constants.value", {"name": name, "value": fmt(value), "want": fmt(wants[name])}))
-    for name, value in judge_forces.literal_verdicts(ratios, key):
+    for name, value in judge_constants.literal_verdicts(ratios, key):
         if name in applied:
             problems.append(("constants.literal", {"name": name, "value": fmt(value)}))
     name = "h" if key.net else "l0"
-    for cls, towards, got, want in judge_forces.rest_verdicts(m["fit0"], m["fit1"], key) if name in applied else ():
+    for cls, towards, got, want in judge_constants.rest_verdicts(m["fit0"], m["fit1"], key) if name in applied else ():
         towards = f"(di, dj) = {towards}" if key.net else {"prev": "i − 1", "next": "i + 1"}[towards]
         params = {"name": name, "value": fmt(key.as_changed().rest), "rest": fmt(got), "want": fmt(want)}
         problems.append((f"constants.rest_follows.{cls}", {**params, "towards": towards}))
