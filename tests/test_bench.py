@@ -52,7 +52,7 @@ def test_bad_input_gets_one_line_and_no_file(tmp_path):
 def test_taichi_example_worker_runs_its_substep():
     """The example is imported from the installed taichi (its ti.init redirected to the CPU, its net resized to
     48²) and timed."""
-    code = "from app.bench import worker; worker('taichi-example', 'drape', 48, 'cpu')"
+    code = "from app.bench_worker import worker; worker('taichi-example', 'drape', 48, 'cpu')"
     run = subprocess.run(
         [sys.executable, "-c", code], input="run\ndone\n", cwd=ROOT, capture_output=True, text=True, timeout=300
     )
