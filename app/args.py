@@ -57,25 +57,34 @@ def input_path(text):
     return os.path.abspath(text) if text else text
 
 
+FLAGS = ("dt", "substeps", "precision", "arch")  # the scene flags that are settings (--integrator: scene_config)
+
+
+def scene_settings(args):
+    """The scene settings that `args` gives: the key=value sets, then the flags (None: not given). The one way the
+    command line becomes settings; the window adds its task and its integrator (Tab changes it)."""
+    from sim.presets import parse_sets
+
+    settings = parse_sets(args.set)
+    settings.update({flag: getattr(args, flag) for flag in FLAGS if getattr(args, flag, None) is not None})
+    return settings
+
+
 def scene_config(args, default_task=None, task=None, integrator=None):
-    """The scene flags of `args` (never changed) as a Config; task and integrator, when given, stand for theirs."""
-    flags = {flag: getattr(args, flag, None) for flag in ("integrator", "dt", "substeps", "precision", "arch")}
+    """The scene flags of `args` (never changed) as a Config: the preset, then the config file, then
+    scene_settings; task and integrator, when given, stand for theirs."""
+    from sim.presets import build, read_toml
+
+    settings = scene_settings(args)
+    integrator = integrator if integrator is not None else getattr(args, "integrator", None)
     if integrator is not None:
-        flags["integrator"] = integrator
-    return make_config(task or args.task, args.config, args.set, flags, default_task)
-
-
-def make_config(task, config, sets, flags, default_task=None):
-    """Preset, then the config file, then the key=value sets, then the dedicated flags (None: not given)."""
-    from sim.presets import build, parse_sets, read_toml
-
-    settings = parse_sets(sets)
-    settings.update({k: v for k, v in flags.items() if v is not None})
-    given = task
-    if task is None and config:
-        task = read_toml(config).get("task")
+        settings["integrator"] = integrator
+    given = task or args.task
+    task = given
+    if task is None and args.config:
+        task = read_toml(args.config).get("task")
     if task is None:
         task = default_task
     if task is None:
         raise UsageError("--task is required (1..8) unless the --config file names one")
-    return build(str(task), file=config, settings=settings, task_wins=given is not None)
+    return build(str(task), file=args.config, settings=settings, task_wins=given is not None)

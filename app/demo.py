@@ -10,7 +10,7 @@ import sys
 
 from sim import INTEGRATORS
 
-from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config, scene_settings
 from .controls import CONTROLS, TASKS, Controller
 from .panel import PANEL
 
@@ -82,14 +82,9 @@ def run(args):
     first = scene_config(args, default_task=task, integrator=integrator)
     if not has_display():
         return headless_fallback(args, first)
-    from sim.presets import parse_sets
-
     from .draw import open_window
 
-    settings = parse_sets(args.set)
-    for flag in ("dt", "substeps", "precision", "arch"):
-        if getattr(args, flag) is not None:
-            settings[flag] = getattr(args, flag)
+    settings = scene_settings(args)
     try:
         window = open_window("Biyooooooooon!", size, show=True)
     except RuntimeError as exc:
