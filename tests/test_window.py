@@ -109,7 +109,9 @@ def test_a_scene_says_it_is_compiling_before_its_first_frame_only(display, tmp_p
     """The window cannot draw while Taichi compiles a scene (up to a minute cold): before a scene's first frame it
     shows a "compiling" notice, and a scene it has run before needs none. c, c, c: the comparison's scene is
     new, then gone, then back (compiled)."""
-    data = press_keys(display, tmp_path, "8", ["c", "c", "c"], 0.6, 1.0)
+    # 3 s before the first c: a c that comes while task 8 still compiles (a cold cache on a busy machine) makes one
+    # notice for both scenes (a fresh-clone run at 0.6 s)
+    data = press_keys(display, tmp_path, "8", ["c", "c", "c"], 0.6, 1.0, first=3.0)
     notices = data["compiling"]
     assert notices[0] == f"task 8 {data['integrator_at_exit']}", notices
     assert len(notices) == 2 and notices[1].startswith("task 8 ") and notices[1] != notices[0], notices
