@@ -2,7 +2,7 @@
 
 The original helpers' look: white background, black lines between structural neighbours, knots as 7-px
 squares, red free and blue fixed, in 2D and 3D alike (3D: projected by the view and drawn on the canvas over the
-GGUI scene, so they keep their size at any depth; `knots="spheres"` draws shaded world-size spheres instead).
+GGUI scene, so they keep their size at any depth; `knot_style="spheres"` draws shaded world-size spheres instead).
 2D draws on the canvas; 3D draws its lines in a GGUI scene with the view's camera.
 Vertex buffers are filled by kernels straight from the scene's fields (no NumPy round trip per frame).
 """

@@ -67,7 +67,7 @@ def stride_for(fps, dt):
     return max(1, math.ceil(1.0 / (min(fps, MAX_GIF_FPS) * dt) - 1e-9))
 
 
-def render_task(cfg, frames, fps, size, window, progress=None, student=None, knots="squares"):
+def render_task(cfg, frames, fps, size, window, progress=None, student=None, knot_style="squares"):
     """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
     from sim.run import check
     from sim.scene import Scene
@@ -80,7 +80,7 @@ def render_task(cfg, frames, fps, size, window, progress=None, student=None, kno
         scene = student.scene(cfg, blocking=True)  # every frame is the file's: wait for each
     else:
         scene = Scene(cfg)
-    drawing = Drawing(scene, view_for(cfg, size), knot_style=knots)
+    drawing = Drawing(scene, view_for(cfg, size), knot_style=knot_style)
     stride = stride_for(fps, cfg.dt)
     images = []
     for f in range(frames + 1):

@@ -14,10 +14,10 @@ PHASES = ("physics", "buffers", "panel", "show")
 class Window:
     """GGUI events in, controller calls out; draws the scene, the panel, the banner and the help."""
 
-    def __init__(self, window, ctl, size, knots="squares"):
+    def __init__(self, window, ctl, size, knot_style="squares"):
         import taichi as ti
 
-        self.ti, self.window, self.ctl, self.size, self.knot_style = ti, window, ctl, size, knots
+        self.ti, self.window, self.ctl, self.size, self.knot_style = ti, window, ctl, size, knot_style
         self.panel = Panel(window, ctl)
         self.fps, self._last = 0.0, time.perf_counter()
         self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": [], "plans": {}}
