@@ -63,5 +63,5 @@ class Explicit(Passes):
 
     @ti.func
     def finish(self, s: ti.template(), i, b, x0: ti.template(), xn: ti.template(), vn: ti.template()):
-        x, v = self.md.settle(i, vec(x0), vec(xn), vec(vn))
-        self.X[1 - s][i], self.V[1 - s][i] = x, v
+        x, v = self.md.settle_parts(self.md.pin[i] == 0, x0, xn, vn)
+        self.X[1 - s][i], self.V[1 - s][i] = vec(x), vec(v)

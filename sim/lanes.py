@@ -225,16 +225,6 @@ class Lanes(Passes):
 
     @ti.func
     def finish(self, s: ti.template(), r, b, x0: ti.template(), xn: ti.template(), vn: ti.template()):
-        """Model.settle on lanes: contact, then pinned knots stay at x0 with zero velocity; into copy 1 - s."""
-        md = self.md
-        R = r + HALO
-        xs, vs = [xn[a] for a in ti.static(range(3))], [vn[a] for a in ti.static(range(3))]
-        if ti.static(md.contact):
-            xc, vc = forces.sphere_contact(xs, vs, md.ball[0], md.friction)
-            for a in ti.static(range(3)):
-                xs[a], vs[a] = xc[a], vc[a]
-        free = self.P[R, b + HALO] == 0
-        still = [ti.select(free, xs[a], x0[a]) for a in ti.static(range(3))]
-        self._store(
-            self.X[1 - s] + self.V[1 - s], R, b, still + [ti.select(free, vs[a], 0.0) for a in ti.static(range(3))], 1
-        )
+        """Model.settle_parts on a block (its lanes' pins as the mask), into copy 1 - s."""
+        x, v = self.md.settle_parts(self.P[r + HALO, b + HALO] == 0, x0, xn, vn)
+        self._store(self.X[1 - s] + self.V[1 - s], r + HALO, b, x + v, 1)

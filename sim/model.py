@@ -114,15 +114,24 @@ class Model:
 
     @ti.func
     def settle(self, i, x0, xn, vn):
-        """After a step of knot i from x0 to (xn, vn): a pinned knot stays at x0 with zero velocity; a free one
-        inside the sphere goes back to its surface (and loses its inward velocity, with friction)."""
-        x, v = xn, vn
-        if self.pin[i] != 0:
-            x, v = x0, vn * 0
-        elif ti.static(self.contact):
-            xc, vc = forces.sphere_contact(parts(xn), parts(vn), self.ball[0], self.friction)
-            x, v = vec(xc), vec(vc)
-        return x, v
+        """After a step of knot i from x0 to (xn, vn): settle_parts on its vectors."""
+        x, v = self.settle_parts(self.pin[i] == 0, parts(x0), parts(xn), parts(vn))
+        return vec(x), vec(v)
+
+    @ti.func
+    def settle_parts(self, free, x0: ti.template(), xn: ti.template(), vn: ti.template()):
+        """The one settle of every step, over component lists (scalars, or lane vectors with a lane mask `free`):
+        a free knot inside the sphere goes back to its surface (and loses its inward velocity, with friction); a
+        knot that is not free stays at x0 with zero velocity."""
+        xs, vs = [xn[a] for a in ti.static(range(len(xn)))], [vn[a] for a in ti.static(range(len(vn)))]
+        if ti.static(self.contact):
+            xc, vc = forces.sphere_contact(xs, vs, self.ball[0], self.friction)
+            for a in ti.static(range(len(xs))):
+                xs[a], vs[a] = xc[a], vc[a]
+        return (
+            [ti.select(free, xs[a], x0[a]) for a in ti.static(range(len(xs)))],
+            [ti.select(free, vs[a], 0.0) for a in ti.static(range(len(vs)))],
+        )
 
 
 @ti.func
