@@ -8,8 +8,9 @@ then gets back its fixed/free state.
 
 import numpy as np
 
+from sim.model import FIXED, FREE, HELD
+
 PICK_PX = 7.0
-HELD = 2  # pin value of a knot held by the mouse (1 = fixed, 0 = free)
 
 
 def pick(view, positions, cursor, radius=PICK_PX):
@@ -68,7 +69,7 @@ def toggle_fixed(scenes, view, cursor):
     """Right click: flip the knot under the cursor between fixed and free; returns its index or None."""
     i = pick(view, scenes[0].x.to_numpy(), cursor)
     if i is not None:
-        new = 0 if int(scenes[0].pin[i]) else 1
+        new = FREE if int(scenes[0].pin[i]) else FIXED
         for sc in scenes:
             sc.set_pin(i, new)
     return i

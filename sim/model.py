@@ -11,6 +11,8 @@ import taichi as ti
 
 from . import forces, runtime, topology
 
+FREE, FIXED, HELD = 0, 1, 2  # a knot's pin: free, fixed (blue), held by the mouse; either of the last keeps it still
+
 
 @ti.data_oriented
 class State:
@@ -43,7 +45,7 @@ class Model:
         self.g = fs.vector(self.dim, real, 1)  # gravity (g[0])
         self.drag = fs.scalar(real)  # air drag rate
         self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
-        self.pin = fs.scalar(ti.i32, self.n)  # 1 fixed, 2 held by the mouse: either keeps the knot still
+        self.pin = fs.scalar(ti.i32, self.n)  # FREE, FIXED or HELD
 
     def set_params(self, cfg, k=None, c=None, m=None, g=None, l0=None):
         self.k[None] = cfg.k if k is None else k

@@ -16,7 +16,7 @@ from . import plan as plans
 from .integrators import Explicit
 from .lanes import Lanes
 from .meter import Meter
-from .model import Model, State
+from .model import FIXED, Model, State
 from .sums import Sums
 
 RECORD = 512  # energies(): frames whose energy one read-back brings home
@@ -102,7 +102,7 @@ class Scene(Sums):
     def reset(self):
         self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)))
         pin = np.zeros(self.n, np.int32)
-        pin[list(self.cfg.fixed_indices)] = 1
+        pin[list(self.cfg.fixed_indices)] = FIXED
         self.pin.from_numpy(pin)
         self.time, self.frame = 0.0, 0
         if self.cfg.substeps == "auto":
@@ -126,7 +126,7 @@ class Scene(Sums):
         return self.pin.to_numpy() != 0
 
     def set_pin(self, i, value):
-        """value: 0 free, 1 fixed, 2 held; a pinned knot's velocity is zeroed."""
+        """value: FREE, FIXED or HELD (model.py); a pinned knot's velocity is zeroed."""
         self.pin[i] = value
         if value:
             self.v[i] = [0.0] * self.cfg.dim
