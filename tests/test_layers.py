@@ -92,3 +92,56 @@ def test_the_sandbox_blocks_and_hides_every_package_of_ours():
         packages = tomllib.load(fh)["tool"]["setuptools"]["packages"]
     top = {p.split(".")[0] for p in packages}
     assert top == set(OURS) == set(runner.BLOCKED) == set(sandbox.OWN_PACKAGES)
+
+
+def module_graph():
+    """Module -> the modules of ours it imports at module level (a function's late import is left out: that is how
+    a module reaches one above it at run time without a circle at import time)."""
+    files = {}
+    for package in OURS:
+        for rel in modules(package):
+            name = rel[: -len(".py")].replace("/", ".")
+            files[name[: -len(".__init__")] if name.endswith(".__init__") else name] = rel
+    graph = {}
+    for name, rel in files.items():
+        with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
+            tree = ast.parse(fh.read(), rel)
+        package = name if rel.endswith("__init__.py") else name.rsplit(".", 1)[0]
+        deps = set()
+        for node in tree.body:
+            if isinstance(node, ast.Import):
+                deps |= {alias.name for alias in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    parts = package.split(".")[: len(package.split(".")) - node.level + 1]
+                    base = ".".join(parts + ([node.module] if node.module else []))
+                deps |= {f"{base}.{a.name}" if f"{base}.{a.name}" in files else base for a in node.names}
+        graph[name] = {d for d in deps if d in files and d != name}
+    return graph
+
+
+def circles_in(graph):
+    """Each circle that a depth-first walk of the graph closes, as the path round it."""
+    state, circles = {}, []
+
+    def visit(node, path):
+        state[node] = "open"
+        for dep in sorted(graph[node]):
+            if state.get(dep) == "open":
+                circles.append(path[path.index(dep) :] + [dep])
+            elif dep not in state:
+                visit(dep, path + [dep])
+        state[node] = "done"
+
+    for node in sorted(graph):
+        if node not in state:
+            visit(node, [node])
+    return circles
+
+
+def test_no_module_imports_itself_round_a_circle():
+    assert circles_in({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]  # the walk sees one
+    graph = module_graph()
+    assert "sim.passes" in graph["sim.integrators"] and "sim.flow" in graph["sim.lanes"]  # relative imports resolved
+    assert circles_in(graph) == []
