@@ -4,21 +4,18 @@ app/mouse.py).
 The window (demo.py) turns GGUI events into these calls; tests call them directly.
 """
 
-import dataclasses
 import math
 import time
 
 import numpy as np
 
-from sim import INTEGRATORS, PRESETS, build
+from sim import INTEGRATORS
 from sim.run import Diverged, check
-from sim.scenes import Scenes
 
 from .mouse import Mouse
+from .stage import Stage
 from .view import view_for
 
-TASKS = list(PRESETS)  # the handout's 1..8, then any scenes beyond it
-CACHE_SCENES = 24  # compiled scenes kept for instant switching
 METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
 
 CONTROLS = (
@@ -52,99 +49,39 @@ class Controller:
         student=None,
         panel_px=0.0,
     ):
-        self.file, self.settings, self.size = file, dict(settings or {}), size
+        self.size = size
         self.panel_px = panel_px  # how wide the panel is when shown (pixels); the view frames the rest
         self.panel = panel_px > 0  # shown
-        self.student = student  # a student's file (app/student.py): its update() drives the main scene, on its task
-        self.tasks = [str(task)] if student else TASKS
-        self.task_index = self.tasks.index(str(task)) if str(task) in self.tasks else 0
-        self.integrator, self.compare = integrator, compare
+        self.stage = Stage(task, integrator, file, settings, compare, student)
         self.paused, self.help, self.banner = False, False, None
         self.banner_from_file = False  # the banner is the student's file's: a good save clears it
         self.mouse = Mouse()
-        self._scenes = Scenes(keep=CACHE_SCENES)  # compiled scenes by structure (sim/scenes.py)
-        self._student_scene = None  # the student's scene (its update() is the module's)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
 
-    # ---- configs and scenes --------------------------------------------------------------------------
-    @property
-    def task(self):
-        return self.tasks[self.task_index]
-
-    def base_config(self):
-        settings = dict(self.settings)
-        if self.integrator:
-            settings["integrator"] = self.integrator
-        cfg = build(self.task, file=self.file, settings=settings, task_wins=True)
-        if self.student:
-            cfg = self.student.configure(cfg)
-        return cfg
-
-    def config(self, integrator=None):
-        cfg = self.base
-        p = self.params
-        g = tuple(p["gmag"] * d for d in self.gdir) if p["gravity"] else (0.0,) * cfg.dim
-        return dataclasses.replace(
-            cfg,
-            k=p["k"],
-            c=p["c"] if p["damper"] else 0.0,
-            m=p["m"],
-            g=g,
-            dt=p["dt"],
-            substeps=p["substeps"],
-            integrator=integrator or cfg.integrator,
-        )
+    # ---- what is on stage (app/stage.py) -------------------------------------------------------------
+    task = property(lambda self: self.stage.task)
+    tasks = property(lambda self: self.stage.tasks)
+    scenes = property(lambda self: self.stage.scenes)
+    params = property(lambda self: self.stage.params)
+    base = property(lambda self: self.stage.base)
+    integrator = property(lambda self: self.stage.integrator)
+    compare = property(lambda self: self.stage.compare)
+    student = property(lambda self: self.stage.student)
 
     def load_task(self):
-        """Fresh scenes of the current task with its preset's constants."""
-        self.base = self.base_config()
-        self.integrator = self.base.integrator
-        cfg = self.base
-        gmag = math.sqrt(sum(v * v for v in cfg.g))
-        down = (0.0, -1.0) if cfg.dim == 2 else (0.0, -1.0, 0.0)
-        self.gdir = tuple(v / gmag for v in cfg.g) if gmag else down
-        self.params = dict(
-            k=cfg.k,
-            c=cfg.c if cfg.c > 0 else 5.0,
-            m=cfg.m,
-            dt=cfg.dt,
-            substeps=cfg.substeps,
-            gmag=gmag if gmag else (980.0 if cfg.dim == 2 else 9.8),
-            gravity=gmag > 0,
-            damper=cfg.c > 0,
-        )
-        self.view = view_for(cfg, self.size, self.left)
-        self.scenes = []
-        self.rebuild(carry=False)
+        """Fresh scenes of the current task with its preset's constants, and a view that frames them."""
+        self.mouse.release(self.scenes)
+        self.stage.load()
+        self.view = view_for(self.base, self.size, self.left)
         self.banner = None
-
-    def _scene(self, cfg, student=False):
-        if student:
-            self._student_scene = self._student_scene or self.student.scene(cfg)
-            self._student_scene.retune(cfg)
-            return self._student_scene
-        return self._scenes.get(cfg, busy=self.scenes)
+        self._metered = time.monotonic()
 
     def rebuild(self, carry=True):
         """Scenes for the current settings; with carry, the motion goes on from the current state."""
-        methods = [self.integrator] + ([self.compare] if self.compare else [])
-        old = [(sc.state(), sc.pin.to_numpy(), sc.time, sc.frame) for sc in self.scenes] if carry else []
         self.mouse.release(self.scenes)
-        self.scenes = []
-        for n, method in enumerate(methods):
-            sc = self._scene(self.config(method), student=self.student is not None and n == 0)
-            self.scenes.append(sc)
-            if carry and old:
-                (x, v), pin, t, f = old[min(n, len(old) - 1)]
-                sc.set_state(x, v)
-                sc.pin.from_numpy(pin)
-                sc.time, sc.frame = t, f
-                if sc.cfg.substeps == "auto":
-                    sc.replan()  # the meter at the carried state (the panel's next refresh does it otherwise)
-            else:
-                sc.reset()
+        self.stage.rebuild(carry)
         self._metered = time.monotonic()
 
     # ---- keys ----------------------------------------------------------------------------------------
@@ -153,8 +90,7 @@ class Controller:
         if name in ("Escape", "q"):
             return False
         if name in ("Right", "Left"):
-            self.task_index = (self.task_index + (1 if name == "Right" else -1)) % len(self.tasks)
-            self.integrator = None
+            self.stage.step_task(1 if name == "Right" else -1)
             self.load_task()
         elif name == "Tab":
             self.cycle_integrator(-1 if shift else 1)
@@ -196,18 +132,17 @@ class Controller:
 
     def set_integrator(self, name):
         if name != self.integrator and not self.student:
-            self.integrator = name
+            self.stage.integrator = name
             if self.compare == name:
-                self.compare = self.next_integrator(1)
+                self.stage.compare = self.next_integrator(1)
             self.rebuild()
 
     def set_compare(self, name):
-        self.compare = name
+        self.stage.compare = name
         self.rebuild()
 
     def set_task(self, task):
-        self.task_index = self.tasks.index(str(task))
-        self.integrator = None
+        self.stage.set_task(task)
         self.load_task()
 
     def set(self, name, value):
@@ -216,7 +151,7 @@ class Controller:
         if isinstance(value, float) and isinstance(old, float) and abs(value - old) <= 1e-6 * max(1.0, abs(old)):
             return  # a slider hands back its own value rounded to f32: not a change
         if old != value:
-            self.params[name] = value
+            self.stage.params[name] = value
             self.rebuild()
 
     def reset(self):

@@ -11,8 +11,9 @@ import sys
 from sim import INTEGRATORS
 
 from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config, scene_settings
-from .controls import CONTROLS, TASKS, Controller
+from .controls import CONTROLS, Controller
 from .panel import PANEL
+from .stage import TASKS
 
 
 def add_parser(sub):

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 from conftest import scene
 
-from app.controls import TASKS, Controller
+from app.controls import Controller
 from app.grab import HELD, Grabber, pick, toggle_fixed
+from app.stage import TASKS
 from app.view import View2D, View3D
 
 
