@@ -8,7 +8,7 @@ then gets back its fixed/free state.
 
 import numpy as np
 
-from sim.model import FIXED, FREE, HELD
+from sim.topology import FIXED, FREE, HELD
 
 PICK_PX = 7.0
 

@@ -10,8 +10,7 @@ are applied there too.
 import taichi as ti
 
 from . import forces, runtime, topology
-
-FREE, FIXED, HELD = 0, 1, 2  # a knot's pin: free, fixed (blue), held by the mouse; either of the last keeps it still
+from .topology import FIXED, FREE, HELD  # noqa: F401  (the pin values, beside the model that reads them)
 
 
 @ti.data_oriented

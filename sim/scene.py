@@ -16,8 +16,9 @@ from . import plan as plans
 from .integrators import Explicit
 from .lanes import Lanes
 from .meter import Meter
-from .model import FIXED, Model, State
+from .model import Model, State
 from .sums import Sums
+from .topology import FIXED
 
 RECORD = 512  # energies(): frames whose energy one read-back brings home
 

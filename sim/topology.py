@@ -10,6 +10,10 @@ import math
 
 import numpy as np
 
+# a knot's pin (Model.pin): free, fixed (blue), held by the mouse; either of the last two keeps it still. Here, in
+# a module without Taichi, so that the mouse's code (app/grab.py) and `biyon doctor` import them where Taichi fails
+FREE, FIXED, HELD = 0, 1, 2
+
 # Net stencil: (di, dj) offsets along rows i and columns j, half of them (the other half is the negation).
 HALF_STENCIL = {
     "structural": ((0, 1), (1, 0)),
