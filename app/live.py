@@ -29,8 +29,9 @@ WAIT_S = 0.02  # how long a window's frame waits for its answer before it draws 
 
 
 class Child:
-    """serve.py in a temporary folder of its own, started at once (Taichi starts while nothing waits for it);
-    messages arrive on a queue that a reader thread fills, so the window never blocks on the pipe."""
+    """serve.py in a temporary folder of its own, started at once (Taichi starts while nothing waits for it).
+    Its messages are read where they are awaited (get): on POSIX from the non-blocking pipe with select, on
+    Windows from a queue that a reader thread fills; the window never blocks on the pipe longer than it asks."""
 
     def __init__(self, memory_mb=2048):
         self.work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-live-"))

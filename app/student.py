@@ -8,6 +8,7 @@ finite numbers replaces it. The sliders k, c, m, |g|, dt and the gravity and dam
 file's constants of those names the same way (a recompile in a new child); substeps do not apply to a file.
 After each load of the file the checker runs in the background, and the panel shows its items."""
 
+import json
 import os
 import queue
 import sys
@@ -214,8 +215,6 @@ class Student:
 
     def _advance(self, wait=0.0):
         """Move the load on by the messages that came: loaded, then its smoke frame of the current state."""
-        import json
-
         load = self.candidate
         while True:
             msg = load.child.get(wait)

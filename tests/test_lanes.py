@@ -174,6 +174,20 @@ def test_the_plan_reads_the_machine_and_says_why():
         plans.forced(build("8"), plans.KNOTS, plans.FLOW)
 
 
+def child_lines(code, *args, **env):
+    """Run `code` in a Python child (a process of its own: its own threads or precision) with these arguments and
+    environment variables; its stdout's lines, split into words. It must exit 0."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    run = subprocess.run([sys.executable, "-c", code, *args], cwd=ROOT, env=dict(os.environ, **env),
+                         capture_output=True, text=True, timeout=600)  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    return [line.split() for line in run.stdout.splitlines() if line.split()]
+
+
 FLOW_CHILD = """
 import sys
 import numpy as np
@@ -205,19 +219,10 @@ def test_the_flow_gives_the_serial_sweep_bit_for_bit(methods):
     """The flow's bands (pass g of a band after its neighbours' pass g - 1) change who computes a block, never
     what: the serial sweep's numbers exactly, over frames of many passes (heun: 2 a substep, verlet: drift, kick).
     Two threads, in a child: the suite's workers run one each (conftest.py), and one thread shares nothing."""
-    import subprocess
-    import sys
-
-    from conftest import ROOT
-
-    env = dict(os.environ, TI_CPU_MAX_NUM_THREADS="2")
-    run = subprocess.run([sys.executable, "-c", FLOW_CHILD, *methods], cwd=ROOT, env=env, capture_output=True,
-                         text=True, timeout=600)  # fmt: skip
-    assert run.returncode == 0, run.stderr[-2000:]
-    lines = [line.split() for line in run.stdout.splitlines() if line.split()]
+    lines = child_lines(FLOW_CHILD, *methods, TI_CPU_MAX_NUM_THREADS="2")
     assert ["threads", "2"] in lines
     rows = [r for r in lines if r[0] in methods]
-    assert len(rows) == len(methods), run.stdout
+    assert len(rows) == len(methods), lines
     for method, bands, moved, same in rows:
         assert int(bands) >= 3, "bands with neighbours on both sides"
         assert float(moved) > 1e-3 and same == "True", (method, moved, same)
@@ -254,14 +259,7 @@ def test_the_f32_lanes_match_too():
     process since a process has one precision. The layout on 8 lanes, through a one-stage method and verlet's kept
     fields, and on the 10×10 net (2 columns a lane, the last three lanes empty); not rk4, whose 8-lane kernels take
     84 s to compile cold (the f64 test above covers every method)."""
-    import subprocess
-    import sys
-
-    from conftest import ROOT
-
-    run = subprocess.run([sys.executable, "-c", F32_CHILD], cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, run.stderr[-2000:]
-    rows = [line.split() for line in run.stdout.splitlines() if line.split() and line.split()[0] in EXPLICIT]
+    rows = [r for r in child_lines(F32_CHILD) if r[0] in EXPLICIT]
     assert len(rows) == 3
     for _, dx, dv, moved in rows:
         assert float(moved) > 1e-4 and float(dx) <= 1e-6 and float(dv) <= 1e-4 * max(1.0, float(moved))

@@ -30,21 +30,29 @@ def modules(package):
                 yield os.path.relpath(path, ROOT).replace(os.sep, "/")
 
 
-def imported(rel):
-    """Top-level names of what `rel` imports (relative imports resolved against its package), with the line."""
+def imports(rel):
+    """(module, the names taken from it, line, at module level) for each import in `rel`, relative imports
+    resolved against its package."""
     with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
         tree = ast.parse(fh.read(), rel)
-    package = rel.rsplit("/", 1)[0].split("/")
+    package = rel.rsplit("/", 1)[0].replace("/", ".")
+    top = {id(node) for node in tree.body}
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for alias in node.names:
-                yield alias.name.split(".")[0], node.lineno
+                yield alias.name, (), node.lineno, id(node) in top
         elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
             if node.level:
-                base = package[: len(package) - node.level + 1]
-                yield (base[0] if base else (node.module or "").split(".")[0]), node.lineno
-            else:
-                yield node.module.split(".")[0], node.lineno
+                parts = package.split(".")
+                base = ".".join(parts[: len(parts) - node.level + 1] + ([node.module] if node.module else []))
+            yield base, tuple(a.name for a in node.names), node.lineno, id(node) in top
+
+
+def imported(rel):
+    """Top-level names of what `rel` imports, anywhere in it, with the line."""
+    for module, _, line, _ in imports(rel):
+        yield module.split(".")[0], line
 
 
 def test_the_scanner_sees_relative_and_late_imports():
@@ -104,19 +112,10 @@ def module_graph():
             files[name[: -len(".__init__")] if name.endswith(".__init__") else name] = rel
     graph = {}
     for name, rel in files.items():
-        with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
-            tree = ast.parse(fh.read(), rel)
-        package = name if rel.endswith("__init__.py") else name.rsplit(".", 1)[0]
         deps = set()
-        for node in tree.body:
-            if isinstance(node, ast.Import):
-                deps |= {alias.name for alias in node.names}
-            elif isinstance(node, ast.ImportFrom):
-                base = node.module or ""
-                if node.level:
-                    parts = package.split(".")[: len(package.split(".")) - node.level + 1]
-                    base = ".".join(parts + ([node.module] if node.module else []))
-                deps |= {f"{base}.{a.name}" if f"{base}.{a.name}" in files else base for a in node.names}
+        for module, names, _, module_level in imports(rel):
+            if module_level:
+                deps |= {f"{module}.{n}" if f"{module}.{n}" in files else module for n in names} or {module}
         graph[name] = {d for d in deps if d in files and d != name}
     return graph
 
