@@ -12,7 +12,7 @@ zero velocity. Stable at any step; its numerical damping is the price.
 
 import taichi as ti
 
-from . import forces, runtime
+from . import forces, runtime, terms
 
 MAX_ITERATIONS = 500
 TOLERANCE = {"f64": 1e-10, "f32": 1e-5}  # relative residual of the linear solve
@@ -78,8 +78,8 @@ class Solver:
         if md.pin[i] == 0:  # the filter: pinned rows stay zero
             h = self.h_now[None]
             out = md.m[None] * self.p[i] + md.spring_sum(i, s.x, s.v, self.p, forces.MATVEC, h)
-            if ti.static(md.air_drag):
-                out += h * md.m[None] * md.drag[None] * self.p[i]
+            for term in ti.static(terms.on(md, "damping")):
+                out += h * md.m[None] * term.damping(md, self.p[i])  # h·M·(-∂a/∂v)·p
         self.Ap[i] = out
 
     @ti.func

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import taichi as ti
 
-from . import forces, runtime, stability
+from . import forces, runtime, stability, terms
 from . import methods as registry
 from .stability import Estimate
 
@@ -45,8 +45,9 @@ class Meter:
             o = self.w[i] * 0
             if i < self.md.active and self.md.pin[i] == 0:
                 o = self.md.spring_sum(i, self.st.x, self.st.v, self.w, what) / self.md.m[None]
-                if ti.static(what == forces.DAMP and self.md.air_drag):
-                    o += self.md.drag[None] * self.w[i]
+                if ti.static(what == forces.DAMP):
+                    for term in ti.static(terms.on(self.md, "damping")):
+                        o += term.damping(self.md, self.w[i])
             self.out[i] = o
 
     def _product(self, what, vec):
@@ -98,7 +99,7 @@ class Meter:
         if not np.all(np.isfinite(theta)):
             return stability.estimate_bound(cfg)
         omega = np.sqrt(np.maximum(theta, 0.0))
-        damped = self.md.damped or self.md.air_drag
+        damped = self.md.damped or bool(terms.on(self.md, "damping"))
         zeta = np.zeros_like(omega)
         if damped:  # each Ritz mode's damping ratio from the dampers projected on the Krylov basis
             c_basis = np.array([self._product(forces.DAMP, q) for q in basis])

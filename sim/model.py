@@ -9,7 +9,7 @@ are applied there too.
 
 import taichi as ti
 
-from . import forces, runtime, topology
+from . import forces, runtime, terms, topology
 from .topology import FIXED, FREE, HELD  # noqa: F401  (the pin values, beside the model that reads them)
 
 
@@ -34,15 +34,16 @@ class Model:
         self.half = topology.half_stencil(cfg) if self.net else []  # each spring once (energy)
         # compile-time switches: a scene compiles only the terms it models
         self.damped, self.axial, self.gravity = cfg.damped, cfg.damper == "axial", cfg.gravity
-        self.air_drag, self.contact = cfg.drag > 0, bool(cfg.sphere)
+        self.knot_terms = tuple(t for t in terms.KNOT_TERMS if t.on(cfg))  # gravity, air drag (sim/terms.py)
+        self.contact = bool(cfg.sphere)
         self.friction = self.contact and cfg.friction > 0
         # run-time constants: 0-D fields, so that sliders need no recompile
         self.k = fs.scalar(real)  # stiffness
         self.c = fs.scalar(real)  # damper coefficient
         self.m = fs.scalar(real)  # knot mass
         self.l0 = fs.scalar(real)  # polyline rest length
-        self.g = fs.vector(self.dim, real, 1)  # gravity (g[0])
-        self.drag = fs.scalar(real)  # air drag rate
+        for term in terms.KNOT_TERMS:
+            term.fields(self, fs, real)  # the knot terms' constants (sim/terms.py): g, drag
         self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
         self.pin = fs.scalar(ti.i32, self.n)  # FREE, FIXED or HELD
 
@@ -51,8 +52,8 @@ class Model:
         self.c[None] = cfg.c if c is None else c
         self.m[None] = cfg.m if m is None else m
         self.l0[None] = cfg.l0 if l0 is None else l0
-        self.g[0] = list(cfg.g if g is None else g)
-        self.drag[None] = cfg.drag
+        for term in terms.KNOT_TERMS:
+            term.set(self, cfg, {} if g is None else {"g": g})
         self.ball[0] = (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction]
 
     # ---- the terms, per knot -----------------------------------------------------------------------------
@@ -96,13 +97,12 @@ class Model:
     @ti.func
     def accel_of(self, f: ti.template(), v: ti.template()):
         """The acceleration from the spring forces f and the velocity v (components: scalars or lane vectors):
-        f/m, gravity, air drag."""
+        f/m, then each knot term that the scene models (sim/terms.py: gravity, air drag)."""
         acc = [f[a] / self.m[None] for a in ti.static(range(len(f)))]
-        for a in ti.static(range(len(f))):
-            if ti.static(self.gravity):
-                acc[a] += self.g[0][a]
-            if ti.static(self.air_drag):
-                acc[a] -= self.drag[None] * v[a]
+        for term in ti.static(terms.on(self)):
+            part = term.accel(self, v)
+            for a in ti.static(range(len(f))):
+                acc[a] += part[a]
         return acc
 
     @ti.func

@@ -3,7 +3,7 @@ Taichi scene (the stencil of spring offsets as array slices, each spring compute
 
 import numpy as np
 
-from . import topology
+from . import terms, topology
 
 
 class NumpyNet:
@@ -16,7 +16,7 @@ class NumpyNet:
         pinned[list(cfg.fixed_indices)] = True
         self.free = (~pinned).reshape(self.ni, self.nj, 1).astype(dtype)
         self.half = topology.half_stencil(cfg)
-        self.g = np.asarray(cfg.g, dtype)
+        self.g, self.drag = np.asarray(cfg.g, dtype), cfg.drag  # the knot terms' constants (sim/terms.py)
         self.sphere = np.asarray(cfg.sphere, dtype) if cfg.sphere else None
 
     def _slices(self, di, dj):
@@ -40,9 +40,7 @@ class NumpyNet:
                 fb -= cfg.c * (np.einsum("ijk,ijk->ij", dv, e)[..., None] * e if cfg.damper == "axial" else dv)
             f[b] += fb
             f[a] -= fb
-        acc = f / cfg.m + self.g
-        if cfg.drag > 0:
-            acc -= cfg.drag * v
+        acc = terms.numpy_accel(self, f / cfg.m, v)
         v += h * acc * self.free
         x += h * v
         if self.sphere is not None:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import methods
+from . import methods, terms
 
 
 def _rk(x, v, accel, h, method):
@@ -118,22 +118,24 @@ def one_step_matrix(method, jx, jv, h):
 class SpringModel:
     """The scene's forces in NumPy from an explicit spring list: the checker's answer key and the NumPy baseline.
 
-    springs: (S, 3) rows (a, b, rest); damper: 'relative', 'axial', or None; g: gravity vector.
+    springs: (S, 3) rows (a, b, rest); damper: 'relative', 'axial', or None; g: gravity vector; drag: the air
+    drag rate. The knot terms (gravity, air drag) are sim/terms.py's NumPy halves.
     """
 
-    def __init__(self, springs, k, c, m, g, damper="relative"):
+    def __init__(self, springs, k, c, m, g, damper="relative", drag=0.0):
         self.a = springs[:, 0].astype(int)
         self.b = springs[:, 1].astype(int)
         self.rest = springs[:, 2].astype(float)
         self.k, self.c, self.m = k, c, m
         self.g = np.asarray(g, dtype=float)
         self.damper = damper if c > 0 else None
+        self.drag = drag  # air drag rate (sim/terms.py)
 
     @classmethod
     def of(cls, cfg):
         from . import topology
 
-        return cls(topology.springs(cfg), cfg.k, cfg.c, cfg.m, cfg.g, cfg.damper)
+        return cls(topology.springs(cfg), cfg.k, cfg.c, cfg.m, cfg.g, cfg.damper, cfg.drag)
 
     def spring_forces(self, x, v):
         """Force on knot b of each spring (knot a feels the opposite)."""
@@ -151,7 +153,7 @@ class SpringModel:
         total = np.zeros_like(x)
         np.add.at(total, self.b, f)
         np.add.at(total, self.a, -f)
-        a = total / self.m + self.g
+        a = terms.numpy_accel(self, total / self.m, v)
         if pinned is not None:
             a[pinned] = 0.0
         return a

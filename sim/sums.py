@@ -4,6 +4,8 @@ Sums; its fields sums, bad, record and peak are the scene's (scene.py)."""
 
 import taichi as ti
 
+from . import terms
+
 
 @ti.data_oriented
 class Sums:
@@ -59,8 +61,8 @@ class Sums:
             if i < self.active:
                 m = self.m[None]
                 ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
-                if ti.static(self.gravity):
-                    ti.atomic_add(self.sums[2], -m * self.model.g[0].dot(self.x[i]))
+                for term in ti.static(terms.on(self.model, "energy")):
+                    ti.atomic_add(self.sums[2], term.energy(self.model, self.x[i], m))
                 if ti.static(self.net):
                     r, q = i // self.model.nj, i % self.model.nj
                     for o in ti.static(self.model.half):
