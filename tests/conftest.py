@@ -57,7 +57,8 @@ def pytest_collection_modifyitems(config, items):
     items.sort(key=rank)  # stable: the order inside each module stays
 
 
-# BIYON_TIMELINE=FILE: each test's worker and end time appended there (where a suite's wall time goes: docs/testing.md)
+# BIYON_TIMELINE=FILE: each test's worker, end time and CPU seconds so far appended there (where a run's wall
+# time goes: docs/testing.md)
 TIMELINE = os.environ.get("BIYON_TIMELINE")
 
 
@@ -66,8 +67,9 @@ def pytest_runtest_logfinish(nodeid, location):
         import time
 
         worker = os.environ.get("PYTEST_XDIST_WORKER", "main")
+        cpu = os.times()  # the worker's CPU seconds, its own and its finished children's
         with open(TIMELINE, "a") as fh:
-            fh.write(f"{worker} {time.time():.3f} {nodeid}\n")
+            fh.write(f"{worker} {time.time():.3f} {nodeid} {cpu[0] + cpu[1]:.2f} {cpu[2] + cpu[3]:.2f}\n")
 
 
 def tier(values, fast, spread=False):
