@@ -150,6 +150,23 @@ def write_mp4(path, images, fps):
         writer.close()
 
 
+def write_gif(path, images, duration):
+    """A looping GIF whose frames share one palette, mapped without dithering: a median cut of a few frames side by
+    side, which is each colour exactly where the frames have at most 256 (the nets' flat colours), and steady
+    from frame to frame where they have more (the drape's shading). Per-frame palettes cost several times as
+    long to write (docs/performance.md)."""
+    import numpy as np
+    from PIL import Image
+
+    sample = np.concatenate([img[..., :3] for img in images[:: max(1, len(images) // 4)]], axis=0)
+    palette = Image.fromarray(np.ascontiguousarray(sample)).quantize(256, method=Image.Quantize.MEDIANCUT)
+    frames = [
+        Image.fromarray(np.ascontiguousarray(img[..., :3])).quantize(palette=palette, dither=Image.Dither.NONE)
+        for img in images
+    ]
+    frames[0].save(path, format="GIF", save_all=True, append_images=frames[1:], duration=duration, loop=0)
+
+
 def write_all(out, configs, results, formats=("gif",)):
     """Every file (and PNG folder) staged beside `out`, then moved in together: the old set or the new set."""
     import imageio.v3 as iio
@@ -157,7 +174,7 @@ def write_all(out, configs, results, formats=("gif",)):
     with Staged(out) as stage:
         for cfg, (images, duration) in zip(configs, results, strict=True):
             if "gif" in formats:
-                iio.imwrite(stage.path(f"task{cfg.task}.gif"), images, extension=".gif", duration=duration, loop=0)
+                write_gif(stage.path(f"task{cfg.task}.gif"), images, duration)
             if "mp4" in formats:
                 write_mp4(stage.path(f"task{cfg.task}.mp4"), images, 1000.0 / duration)
             if "png" in formats:

@@ -154,6 +154,8 @@ def test_render_all_tasks(tmp_path):
         assert gif.stat().st_size < 2_000_000
         pngs = sorted((tmp_path / f"task{task}").glob("frame_*.png"))
         assert len(pngs) == 16
+        # the nets' few flat colours come through the GIF's one palette exactly
+        assert np.array_equal(frames[-1][..., :3], iio.imread(pngs[-1])[..., :3]), task
         first = iio.imread(pngs[0])[..., :3].astype(int)
         last = iio.imread(pngs[-1])[..., :3].astype(int)
         assert (first.sum(axis=2) < 600).sum() > 50, task  # not blank: lines and knots drawn
