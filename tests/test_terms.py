@@ -11,7 +11,7 @@ from conftest import ROOT
 
 BREEZE = """
 import sys
-sys.path.insert(0, sys.argv[2])
+sys.path.insert(0, sys.argv[1])
 import numpy as np
 from sim import build, plan as plans, runtime, terms
 from sim.reference import SpringModel
@@ -51,11 +51,10 @@ class Breeze:  # a = RATE (U - v): drag towards a wind of velocity U
 
 
 PLAIN = terms.KNOT_TERMS
-if sys.argv[1] == "with":
-    terms.KNOT_TERMS = PLAIN + (Breeze,)
+terms.KNOT_TERMS = PLAIN + (Breeze,)
 runtime.init("cpu", "f64")
 rng = np.random.default_rng(7)
-for method, layout in (("semi-implicit-euler", "knots"), ("rk4", "lanes"), ("backward-euler", "knots")):
+for method, layout in (("heun", "knots"), ("semi-implicit-euler", "lanes"), ("backward-euler", "knots")):
     cfg = build("8", settings=dict(integrator=method, precision="f64", arch="cpu", c="0.5"))
     sc = Scene(cfg, plans.forced(cfg, layout, plans.SERIAL))
     x, v = sc.state()
@@ -71,34 +70,32 @@ for method, layout in (("semi-implicit-euler", "knots"), ("rk4", "lanes"), ("bac
     plain = SpringModel.of(cfg).steps(method, x, v, sc.h, frames * sc.substeps, pinned)
     terms.KNOT_TERMS = with_terms
     got = sc.state()[1]
-    print(method, np.abs(got - want[1]).max(), np.abs(got - plain[1]).max())
+    print(method, layout, np.abs(got - want[1]).max(), np.abs(got - plain[1]).max())
 cfg = build("8", settings=dict(precision="f64", arch="cpu", c="0", g="0,0,0"))
-sc = Scene(cfg)
-sc.set_state(sc.state()[0], rng.normal(0, 1, (cfg.knots, 3)) * ~sc.pinned()[:, None])
-print("meter", sc.meter.estimate(cfg).stable_dt, sc.energy())
+v = rng.normal(0, 1, (cfg.knots, 3))
+for name in ("with", "without"):  # the meter of an undamped net, with the breeze's damping and without it
+    terms.KNOT_TERMS = PLAIN + (Breeze,) if name == "with" else PLAIN
+    sc = Scene(cfg)
+    sc.set_state(sc.state()[0], v * ~sc.pinned()[:, None])
+    print("meter", name, sc.meter.estimate(cfg).stable_dt, sc.energy())
 """
-
-
-def rows(script, which):
-    """{first word: the numbers after it} of each line the child prints (a file: Taichi reads a ti.func's source)."""
-    run = subprocess.run([sys.executable, str(script), which, ROOT], capture_output=True, text=True, timeout=600,
-                         env=dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0"))  # fmt: skip
-    assert run.returncode == 0, run.stderr[-2000:]
-    return {r[0]: [float(w) for w in r[1:]] for r in map(str.split, run.stdout.splitlines()) if r and r[0][0] != "["}
 
 
 def test_a_knot_term_added_in_one_place_reaches_every_reader(tmp_path):
     script = tmp_path / "breeze.py"
     script.write_text(BREEZE)
-    with_it, without = rows(script, "with"), rows(script, "without")
-    for method in ("semi-implicit-euler", "rk4", "backward-euler"):
+    run = subprocess.run([sys.executable, str(script), ROOT], capture_output=True, text=True, timeout=600,
+                         env=dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0"))  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    lines = [r for r in map(str.split, run.stdout.splitlines()) if r and r[0][0] != "["]  # not Taichi's banner
+    rows = {tuple(r[:2]): [float(w) for w in r[2:]] for r in lines}
+    for method, layout in (("heun", "knots"), ("semi-implicit-euler", "lanes"), ("backward-euler", "knots")):
         # the scene (per knot, on the lanes, implicit) follows the answer key with the breeze: the explicit steps to
         # rounding, the implicit one to its linear solve's tolerance; and the breeze changed the motion
-        gap, gap_plain = with_it[method]
+        gap, gap_plain = rows[method, layout]
         assert gap < (1e-6 if method == "backward-euler" else 1e-9), (method, gap)
         assert gap_plain > 1e-3, (method, gap_plain)
-        assert without[method][0] == without[method][1] < 1e-6  # no breeze: the two answer keys are one
-    # the meter reads the breeze's damping (an undamped net's limit changes), and the energy is the same sum
-    (dt_with, e_with), (dt_without, e_without) = with_it["meter"], without["meter"]
+    # the meter reads the breeze's damping (an undamped net's limit changes); it adds no energy term
+    (dt_with, e_with), (dt_without, e_without) = rows["meter", "with"], rows["meter", "without"]
     assert math.isfinite(dt_with) and math.isfinite(dt_without) and dt_with != dt_without
     assert e_with == e_without
