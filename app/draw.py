@@ -38,6 +38,7 @@ def open_window(title, size, show=True):
     terminal: the one line raised here says what to do. imgui writes imgui.ini into the current folder, so the
     process moves into a private temporary folder first (every path it still needs is absolute by then)."""
     _private_cwd()
+    _zeroed_vertex_buffers()
     try:
         with _quiet_stderr():
             return ti.ui.Window(title, size, show_window=show, vsync=show)
@@ -46,6 +47,23 @@ def open_window(title, size, show=True):
             "no usable Vulkan for Taichi GGUI; on Debian/Ubuntu install: "
             "sudo apt-get install mesa-vulkan-drivers libvulkan1 (and xvfb for a window without a screen)"
         ) from exc
+
+
+def _zeroed_vertex_buffers():
+    """GGUI's vertex buffers made with zeros. taichi.ui's scene and canvas make each frame's buffer with np.ndarray
+    (whatever the memory held) and fill only what a call gives (positions, normals, per-vertex colours): the
+    texture coordinates, and a one-colour mesh's colours, are left as they were. A NaN there makes lavapipe drop
+    the whole mesh, so the drape's cloth or sphere vanished for a whole task after task 8 had been drawn in the
+    same window, in about half the runs (docs/testing.md)."""
+    import importlib
+
+    def zeroed(vertices):
+        return np.zeros((vertices.shape[0], 12), np.float32)  # 3 position, 3 normal, 2 texture, 4 colour
+
+    for name in ("taichi.ui.scene", "taichi.ui.canvas"):
+        module = importlib.import_module(name)
+        if hasattr(module, "get_vbo_field_v2"):
+            module.get_vbo_field_v2 = zeroed
 
 
 _GUI_DIR = []

@@ -93,8 +93,9 @@ def test_drape_rests_in_front_of_its_sphere(tmp_path):
 
     Drawn by `biyon render` in its own process, as a user meets it. Drawn in the suite's own process, after the
     other windows and scenes of its worker, the cloth was missing in about one fresh-clone run of six (98 % of
-    these knots in the ball's colour, in the second frame too), and never when this file or this test ran alone;
-    the cause is not known (docs/testing.md)."""
+    these knots in the ball's colour, in the second frame too), and never when this file or this test ran alone:
+    GGUI's vertex buffers held what their memory had held (app/draw.py `_zeroed_vertex_buffers`, the next test,
+    docs/testing.md)."""
     import imageio.v3 as iio
 
     from app.view import view_for
@@ -120,6 +121,21 @@ def test_drape_rests_in_front_of_its_sphere(tmp_path):
     rgb = img[img.shape[0] - 1 - px[:, 1], px[:, 0]].astype(int)
     ball = rgb[:, 2] > np.maximum(rgb[:, 0], rgb[:, 1]) + 20  # the ball's blue-violet, not cloth green or pink
     assert ball.mean() < 0.02, (ball.mean(), str(out))  # pytest keeps the frames for a look
+
+
+def test_ggui_vertex_buffers_start_as_zeros(window):
+    """taichi.ui makes each frame's vertex buffer with np.ndarray and fills only what a call gives, so a mesh's
+    texture coordinates (and a one-colour mesh's colours) held old memory, and lavapipe then dropped the drape's
+    cloth or sphere for a whole task after task 8 in about half the runs. A window of ours makes them zeros."""
+    import importlib
+
+    for name in ("taichi.ui.scene", "taichi.ui.canvas"):
+        make = importlib.import_module(name).get_vbo_field_v2
+        for n in (1225, 4096):
+            junk = np.full((n, 12), np.nan, np.float32)  # memory that the next buffer may be given
+            del junk
+            buf = make(np.zeros((n, 3)))
+            assert buf.shape == (n, 12) and buf.dtype == np.float32 and not buf.any(), name
 
 
 def _turned(view, dx, dy):
