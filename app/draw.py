@@ -308,7 +308,7 @@ def _radius_for_pixels(view: View3D, px, depth):
 def frame_rgb(window):
     """The window's current image as (H, W, 3) uint8, top row first (read each frame once)."""
     img = window.get_image_buffer_as_numpy()  # (W, H, 4) float, y up: a new array, worked on in place
-    np.clip(img, 0.0, 1.0, out=img)  # on the whole contiguous array, then flipped and cut as bytes
+    np.clip(img, 0.0, 1.0, out=img)  # on the whole contiguous array, then flipped and cut: 3 bytes a pixel kept
     img *= 255.0
     img += 0.5
-    return img.astype(np.uint8)[:, ::-1, :3].transpose(1, 0, 2)
+    return img[:, ::-1, :3].astype(np.uint8).transpose(1, 0, 2)
