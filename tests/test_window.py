@@ -146,9 +146,9 @@ def test_mouse_toggles_and_drags_like_the_helper(display, tmp_path):
     time.sleep(1.0)
     xdo(env, "mousemove", "--window", wid, *pixel(76.08, 24.72))  # star point 3
     xdo(env, "mousedown", "--window", wid, "1")
-    time.sleep(0.3)
+    time.sleep(1.0)  # each step a frame of its own, on a busy machine too (as the right click above)
     xdo(env, "mousemove", "--window", wid, *pixel(90.0, 70.0))
-    time.sleep(0.3)
+    time.sleep(1.0)  # a fresh-clone run once let go at the press's point after 0.3 s
     xdo(env, "mouseup", "--window", wid, "1")
     time.sleep(0.5)
     close_with(proc, env, wid, "Escape")
