@@ -103,7 +103,8 @@ def start_taichi():
     """Taichi as a submission's child runs it (the checker's and the live window's); then biyon's packages are
     blocked. One thread: a racy update is then at least deterministic, and reads as the serial code it is. Each
     load compiles its kernels afresh and runs them a few frames on a few hundred knots: compiling is the cost, so
-    Taichi's optimiser is off, and there is no offline cache to read or write (the folder goes with the child)."""
+    Taichi's optimiser is off, loops are not wrapped for a thread pool, and there is no offline cache to read or
+    write (the folder goes with the child)."""
     import taichi as ti
 
     ti.init(
@@ -113,10 +114,34 @@ def start_taichi():
         log_level=ti.ERROR,
         advanced_optimization=False,
         offline_cache=False,
+        make_cpu_multithreading_loop=False,  # one thread: plain loops, no pool to hand each launch to
     )
     _memoise_front_end()
     sys.meta_path.insert(0, _Block())
     return ti
+
+
+def state_kernels(ti):
+    """(put, get): a state into the fields and out of them, one launch and one compile each per field set (Taichi's
+    from_numpy and to_numpy compile a kernel per field: five per net size, most of a failing file's check)."""
+
+    @ti.kernel
+    def put(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
+            pa: ti.types.ndarray()):  # fmt: skip
+        for i in range(xa.shape[0]):
+            for d in ti.static(range(x.n)):
+                x[i][d] = xa[i, d]
+                v[i][d] = va[i, d]
+            pin[i] = pa[i]
+
+    @ti.kernel
+    def get(x: ti.template(), v: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray()):
+        for i in range(xa.shape[0]):
+            for d in ti.static(range(x.n)):
+                xa[i, d] = x[i][d]
+                va[i, d] = v[i][d]
+
+    return put, get
 
 
 def main(job_path):
@@ -125,6 +150,7 @@ def main(job_path):
     import numpy as np
 
     ti = start_taichi()
+    put, get = state_kernels(ti)
     with open("submission.py", encoding="utf-8", errors="replace") as fh:
         source = fh.read()
     report = {"variants": {}}
@@ -170,19 +196,18 @@ def main(job_path):
                     ti.field(ti.i32, x0.shape[0]),
                 )
             x, v, pin = fields[key]
-            x.from_numpy(x0)
-            v.from_numpy(v0)
-            pin.from_numpy(fixed.astype(np.int32))
-            xs, vs = [x0], [v0]
-            status = {"ok": True}
+            put(x, v, pin, x0, v0, fixed.astype(np.int32))
+            xs, vs = np.empty((probe["frames"] + 1, *x0.shape)), np.empty((probe["frames"] + 1, *x0.shape))
+            xs[0], vs[0] = x0, v0
+            status, done = {"ok": True}, 0
             try:
-                for _ in range(probe["frames"]):
+                for f in range(1, probe["frames"] + 1):
                     update(x, v, pin)
-                    xs.append(x.to_numpy())
-                    vs.append(v.to_numpy())
+                    get(x, v, xs[f], vs[f])
+                    done = f
             except BaseException as exc:
-                status = {"ok": False, "error": _tail(exc), "frame": len(xs) - 1}
-            np.savez(f"result{tag}.npz", x=np.stack(xs), v=np.stack(vs))
+                status = {"ok": False, "error": _tail(exc), "frame": done}
+            np.savez(f"result{tag}.npz", x=xs[: done + 1], v=vs[: done + 1])
             write_json(f"status{tag}.json", status)
 
 

@@ -65,21 +65,7 @@ def main():
 
     ti = runner.start_taichi()
 
-    @ti.kernel
-    def put(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
-            pa: ti.types.ndarray()):  # fmt: skip
-        for i in range(xa.shape[0]):  # the frame's state in one launch (three from_numpy cost three)
-            for d in ti.static(range(x.n)):
-                x[i][d] = xa[i, d]
-                v[i][d] = va[i, d]
-            pin[i] = pa[i]
-
-    @ti.kernel
-    def get(x: ti.template(), v: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray()):
-        for i in range(xa.shape[0]):
-            for d in ti.static(range(x.n)):
-                xa[i, d] = x[i][d]
-                va[i, d] = v[i][d]
+    put, get = runner.state_kernels(ti)  # the frame's state in one launch each way
 
     send_json(b"R", {})
     update, fields, current = None, {}, None  # current: the (n, dim) of the state the last frame ran on
