@@ -65,6 +65,7 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
             offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES,
             fast_math=False,
             advanced_optimization=os.environ.get(FAST_COMPILE) != "1",
+            **one_thread_loops(arch),
         )
     import atexit
 
@@ -75,6 +76,20 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
         )
     _state.update(arch=arch, precision=precision)
     return arch
+
+
+def one_thread_loops(arch):
+    """Taichi's init arguments for a CPU of one thread: its parallel loops compiled as plain loops. On one thread
+    they run in the same order either way, and the thread pool's wrapper only costs compile time and a hand-over
+    to the pool's thread at every launch (docs/performance.md). {} otherwise, or where the user chose."""
+    if arch != "cpu" or "TI_MAKE_CPU_MULTITHREADING_LOOP" in os.environ:
+        return {}
+    wanted = os.environ.get("TI_CPU_MAX_NUM_THREADS", "")
+    try:
+        count = int(wanted) if wanted else ti.lang.impl.default_cfg().cpu_max_num_threads
+    except ValueError:
+        return {}  # Taichi reports its own variable
+    return {"make_cpu_multithreading_loop": False} if count == 1 else {}
 
 
 def shutdown():
