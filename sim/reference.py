@@ -130,6 +130,7 @@ class SpringModel:
         self.g = np.asarray(g, dtype=float)
         self.damper = damper if c > 0 else None
         self.drag = drag  # air drag rate (sim/terms.py)
+        self._ends = np.concatenate([self.b, self.a])  # each spring's force lands on b, and its opposite on a
 
     @classmethod
     def of(cls, cfg):
@@ -150,9 +151,8 @@ class SpringModel:
 
     def accel(self, x, v, pinned=None):
         f = self.spring_forces(x, v)
-        total = np.zeros_like(x)
-        np.add.at(total, self.b, f)
-        np.add.at(total, self.a, -f)
+        both = np.concatenate([f, -f])  # summed in the order np.add.at on b, then on a, would: the same bits
+        total = np.stack([np.bincount(self._ends, both[:, d], len(x)) for d in range(x.shape[1])], axis=1)
         a = terms.numpy_accel(self, total / self.m, v)
         if pinned is not None:
             a[pinned] = 0.0
