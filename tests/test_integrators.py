@@ -1,5 +1,6 @@
 """Each integrator against its formula, its order of convergence, and the linear stability theory."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -142,9 +143,11 @@ def test_single_step_matches_formula_on_chain(method):
     np.testing.assert_allclose(got_v, want_v, rtol=0, atol=1e-8)
 
 
-def max_error_damped_spring(method, substeps):
-    """Max position error over 1 s of the damped single spring (exact solution in the spec)."""
-    sc = scene(6, points="0,0;0,50", g="0,0", integrator=method, substeps=substeps)
+def max_error_damped_spring(sc, substeps):
+    """Max position error over 1 s of the damped single spring (exact solution in the spec), on scene sc retuned to
+    `substeps` (a run-time setting: one compiled scene serves the whole ladder) and reset to its start."""
+    sc.retune(dataclasses.replace(sc.cfg, substeps=substeps))
+    sc.reset()
     wd = math.sqrt(300 - 2.5**2)
     worst = 0.0
     for f in range(1, 61):
@@ -158,7 +161,8 @@ def max_error_damped_spring(method, substeps):
 @pytest.mark.parametrize("method", tier(INTEGRATORS, {"verlet"}))
 def test_observed_order_of_convergence(method):
     ladder = (8, 16, 32, 64)
-    errors = [max_error_damped_spring(method, k) for k in ladder]
+    sc = scene(6, points="0,0;0,50", g="0,0", integrator=method)
+    errors = [max_error_damped_spring(sc, k) for k in ladder]
     slopes = [math.log2(a / b) for a, b in zip(errors, errors[1:], strict=False)]
     assert slopes[-1] == pytest.approx(EXPECTED_ORDER[method], abs=0.15), (errors, slopes)
 

@@ -133,7 +133,8 @@ def test_field_sets_are_freed():
         code = FREED.format(root=ROOT, destroy=destroy)
         child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
         survived = child.returncode == 0 and "survived" in child.stdout
-        assert survived == destroy, (destroy, child.returncode, child.stderr[-3000:])
+        # a str, so that pytest shows the child's traceback whole (it shortens a tuple's repr in the middle)
+        assert survived == destroy, f"destroy={destroy} exit {child.returncode}\n{child.stderr[-3000:]}"
 
 
 def test_the_compiled_structure_follows_the_registry():
