@@ -6,6 +6,7 @@ submission started."""
 import json
 import os
 import socket
+import threading
 import time
 import uuid
 
@@ -168,3 +169,17 @@ def test_fallback_says_unsandboxed_and_still_kills(tmp_path, monkeypatch):
     time.sleep(0.2)
     assert leftover_checks() == []
     assert running(marker) == []  # setsid escaped the process group; the token sweep found it
+
+
+def test_stop_ends_even_when_an_interrupt_left_popens_lock_taken(tmp_path):
+    """A Ctrl-C that lands between Popen.poll()'s acquire of its waitpid lock and the try that releases it leaves
+    the lock taken, and a plain wait() then blocks for ever: a class check once hung so after its Ctrl-C. stop()
+    still kills the child, reaps it and returns (here the lock is taken by hand, as that interrupt leaves it)."""
+    token = sandbox.new_token()
+    proc = sandbox.spawn(str(tmp_path), token, ["-c", "import time; time.sleep(60)"], 512)
+    assert proc._waitpid_lock.acquire(False)  # CPython's private lock: what the interrupted poll() leaves taken
+    stopping = threading.Thread(target=sandbox.stop, args=(proc, token), daemon=True)  # a hang fails, not hangs
+    stopping.start()
+    stopping.join(30)
+    assert not stopping.is_alive() and proc.returncode is not None
+    assert not sandbox.kill_tagged(token)

@@ -145,7 +145,7 @@ def stop(proc, token):
             os.killpg(proc.pid, signal.SIGKILL)
         except OSError:
             pass
-    proc.wait()
+    _reap(proc)
     try:
         os.killpg(proc.pid, signal.SIGKILL)  # what stayed in its group after the leader ended
     except OSError:
@@ -153,6 +153,20 @@ def stop(proc, token):
     end = time.perf_counter() + 2.0
     while kill_tagged(token) and time.perf_counter() < end:  # until the killed are gone (a zombie has no environ)
         time.sleep(0.005)
+
+
+def _reap(proc):
+    """proc.wait() for a killed child, even where a Ctrl-C left Popen's own waitpid lock taken: the interrupt can
+    land between poll()'s acquire of that lock and the try that releases it, and every wait() after it then
+    blocks for ever (a class check that never ended). The kill is sent already, so waitpid returns."""
+    try:
+        proc.wait(timeout=5.0)  # with a timeout, wait() only tries the lock, and gives up
+    except subprocess.TimeoutExpired:
+        try:
+            _, status = os.waitpid(proc.pid, 0)
+            proc.returncode = os.waitstatus_to_exitcode(status)
+        except ChildProcessError:  # reaped meanwhile
+            pass
 
 
 def child_env(work, token):
