@@ -2,6 +2,7 @@
 the latency from a save to the new file running on task 8, cold (the first save) and warm (the next ones).
 
     .venv/bin/python scripts/live_speed.py [--baseline CHECKOUT] [--repeats 3] [--frames 1500] [--saves 4]
+                                           [--tasks 1,4,8]
 
 Each task's demo runs in its own process under a private Xvfb, with --frames and --stats; the fps is the median
 frame's after the background checker ended. --baseline runs another checkout's app (the one before a change)
@@ -61,10 +62,10 @@ def fps_once(root, display, task, frames, work):
     return out
 
 
-def fps(roots, display, frames, repeats, work):
+def fps(roots, display, frames, repeats, work, tasks=range(1, 9)):
     """Each task's median over `repeats` runs, the roots taking turns (the machine's drift hits both alike)."""
     out = {}
-    for task in range(1, 9):
+    for task in tasks:
         runs = {root: [] for root in roots}
         for _ in range(repeats):
             for root in roots:
@@ -105,12 +106,14 @@ def main():
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--frames", type=int, default=1500)
     ap.add_argument("--saves", type=int, default=4, help="0: fps only")
+    ap.add_argument("--tasks", default="1,2,3,4,5,6,7,8", help="the tasks whose fps is measured, e.g. 1,4,8")
     args = ap.parse_args()
     xvfb, display = start_xvfb()
     work = tempfile.mkdtemp(prefix="biyon-live-speed-")
     try:
         roots = [os.path.abspath(args.root)] + ([os.path.abspath(args.baseline)] if args.baseline else [])
-        result = {"fps": fps(roots, display, args.frames, args.repeats, work)}
+        tasks = [int(t) for t in args.tasks.split(",")]
+        result = {"fps": fps(roots, display, args.frames, args.repeats, work, tasks)}
         if args.saves:
             result["saves"] = saves(os.path.abspath(args.root), display, args.saves, work)
         print(json.dumps(result))
