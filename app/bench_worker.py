@@ -115,8 +115,14 @@ def _taichi_example(arch, n=128):
         if old not in source:
             raise RuntimeError(f"Taichi's cloth example has no {old!r} to resize (taichi {ti.__version__})")
         source = source.replace(old, new.format(n=n), 1)
+    from sim.runtime import OFFLINE_CACHE_BYTES
+
     real_init = ti.init
-    ti.init = lambda *a, **k: real_init(arch=getattr(ti, arch), log_level=ti.WARN)  # it asks for Vulkan/CUDA
+    # it asks for Vulkan/CUDA; and at Taichi's default cache size its exit would trim the cache that biyon's
+    # processes share (least recently used kernels out), so the next window compiles them again
+    ti.init = lambda *a, **k: real_init(
+        arch=getattr(ti, arch), log_level=ti.WARN, offline_cache_max_size_of_files=OFFLINE_CACHE_BYTES
+    )
     try:
         example = types.ModuleType("taichi_cloth_example")
         example.__file__ = path

@@ -18,7 +18,7 @@ GGUI_PROBE = """
 import os, sys
 os.environ["ENABLE_TAICHI_HEADER_PRINT"] = "0"
 import taichi as ti
-ti.init(arch=ti.cpu, log_level=ti.ERROR)
+ti.init(arch=ti.cpu, log_level=ti.ERROR, offline_cache=False)  # Taichi's default size would trim biyon's cache
 w = ti.ui.Window("biyon doctor", (1, 1), show_window=False)
 w.get_canvas().set_background_color((1.0, 0.0, 0.0))
 print("GGUI-PIXEL", w.get_image_buffer_as_numpy()[0, 0, 0])
