@@ -123,7 +123,7 @@ def start_taichi():
 
 def state_kernels(ti):
     """(put, get): a state into the fields and out of them, one launch and one compile each per field set (Taichi's
-    from_numpy and to_numpy compile a kernel per field: five per net size, most of a failing file's check)."""
+    from_numpy and to_numpy compile a kernel per field: five per net size, a large share of a failing check)."""
 
     @ti.kernel
     def put(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
