@@ -41,6 +41,35 @@ if os.environ.get("PYTEST_XDIST_WORKER"):  # here and in every command the tests
     os.environ["TI_CPU_MAX_NUM_THREADS"] = str(_threads_a_worker())
 runtime.init("cpu", "f64")
 
+
+def _trees():
+    import taichi as ti
+
+    return ti.lang.impl.get_runtime().prog.get_snode_tree_size()
+
+
+_fresh = {"trees": _trees(), "module": None}
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_setup(item):
+    """Each test that builds fields meets Taichi as a new process does. Taichi's offline cache key of a kernel holds
+    the ids of the fields it touches, and those count every field the process made before: a scene built after
+    other tests' scenes (on a worker whose history the scheduling decides) compiles cold, one built first is found
+    in the cache. So Taichi starts afresh before a test once fields were made since its last start (writing what it
+    compiled to the cache, which the other workers' next starts read). A module that keeps a Taichi object across
+    its tests (a GGUI window) says so with KEEPS_TAICHI, and starts afresh only when it begins."""
+    module = item.module
+    same = _fresh["module"] is module and getattr(module, "KEEPS_TAICHI", False)
+    _fresh["module"] = module
+    if runtime.current()["arch"] is None:  # a test shut it down
+        runtime.init("cpu", "f64")
+    elif not same and _trees() != _fresh["trees"]:
+        runtime.shutdown()
+        runtime.init("cpu", "f64")
+    _fresh["trees"] = _trees()
+
+
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry
 EXPECTED_ORDER = {m.name: m.order for m in REGISTRY}
 

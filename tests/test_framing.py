@@ -12,6 +12,8 @@ from app.grab import pick
 SIZE = (960, 540)
 PANEL_PX = 0.27 * SIZE[0]  # app/demo.py's PANEL
 
+KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py starts Taichi afresh between others)
+
 
 @pytest.fixture(scope="module")
 def window():

@@ -9,6 +9,8 @@ from conftest import biyon, scene
 
 from sim.settings import STAR
 
+KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py starts Taichi afresh between others)
+
 
 @pytest.fixture(scope="module")
 def window():
