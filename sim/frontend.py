@@ -2,12 +2,18 @@
 (exercises/checker/runner.py), which may not import biyon's packages, loads this file by its path too."""
 
 
-def memoise_source_positions():
-    """Taichi's front end formats, for every AST node of every kernel it builds, the caret picture of the node's
-    place in the source that an error message would show (with textwrap), whether or not an error comes: a third
-    of the front end's time, paid again for each Scene (a data-oriented kernel is built per instance). The text
-    depends only on the node's place in its function's source, so it is formatted once per place. Left alone if
-    Taichi's front end is not the one this was written against."""
+def memoise_front_end():
+    """Taichi's front end repeats text work that depends only on a function's source, each time it builds a kernel
+    (a data-oriented kernel is built per instance, a ti.func once per call site): memoised here, each part left
+    alone if Taichi's front end is not the one this was written against."""
+    _memoise_source_positions()
+    _memoise_sources()
+
+
+def _memoise_source_positions():
+    """For every AST node of every kernel it builds, Taichi formats the caret picture of the node's place in the
+    source that an error message would show (with textwrap), whether or not an error comes. The text depends only
+    on the node's place in its function's source, so it is formatted once per place."""
     try:
         from taichi.lang.ast.ast_transformer_utils import ASTTransformerContext as Ctx
     except ImportError:
@@ -30,3 +36,54 @@ def memoise_source_positions():
 
     get_pos_info.memoised = True
     Ctx.get_pos_info = get_pos_info
+
+
+def _memoise_sources():
+    """Before it builds a kernel or inlines a ti.func, Taichi finds the function's source (inspect: its module
+    looked up among all, its file tokenised) and refills each line with textwrap. A function's code object
+    stands for the source it was compiled from, so its lines are found once per code object (a file loaded again
+    is new code: the checker's variants, a live reload), and each line and block is refilled once."""
+    import textwrap
+    import types
+
+    try:
+        from taichi.lang import kernel_impl
+        from taichi.lang.ast import checkers
+    except ImportError:
+        return
+    if getattr(kernel_impl.getsourcelines, "memoised", False):
+        return
+    if not all(hasattr(kernel_impl, n) for n in ("getsourcefile", "getsourcelines", "textwrap")):
+        return
+
+    def by_code(original):
+        found = {}
+
+        def memo(obj):
+            code = getattr(obj, "__code__", None)
+            if code is None:
+                return original(obj)
+            if code not in found:
+                found[code] = original(obj)
+            return found[code]
+
+        memo.memoised = True
+        return memo
+
+    def by_text(original):
+        done = {}
+
+        def memo(text, **kw):
+            key = (text, tuple(sorted(kw.items())))
+            if key not in done:
+                done[key] = original(text, **kw)
+            return done[key]
+
+        return memo
+
+    kernel_impl.getsourcefile = by_code(kernel_impl.getsourcefile)
+    kernel_impl.getsourcelines = by_code(kernel_impl.getsourcelines)
+    kernel_impl.textwrap = types.SimpleNamespace(fill=by_text(textwrap.fill), dedent=by_text(textwrap.dedent))
+    for name in ("getsourcefile", "getsourcelines"):
+        if hasattr(checkers, name):
+            setattr(checkers, name, getattr(kernel_impl, name))

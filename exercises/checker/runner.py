@@ -96,7 +96,7 @@ def _memoise_front_end():
         spec = importlib.util.spec_from_file_location("_biyon_frontend", path)
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
-        module.memoise_source_positions()
+        module.memoise_front_end()
 
 
 def start_taichi():
