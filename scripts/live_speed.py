@@ -1,7 +1,7 @@
 """The live window with a student's file (demo --solution): fps on tasks 1-8, the exchange's cost per frame, and
 the latency from a save to the new file running on task 8, cold (the first save) and warm (the next ones).
 
-    .venv/bin/python scripts/live_speed.py [--baseline CHECKOUT] [--repeats 3] [--frames 1500] [--saves 4]
+    .venv/bin/python scripts/live_speed.py [--baseline CHECKOUT ...] [--repeats 3] [--frames 1500] [--saves 4]
                                            [--tasks 1,4,8]
 
 Each task's demo runs in its own process under a private Xvfb, with --frames and --stats; the fps is the median
@@ -59,6 +59,8 @@ def fps_once(root, display, task, frames, work):
     for key in ("fps_checking", "exchange_ms", "update_ms"):
         if live.get(key) is not None:
             out[key] = live[key]
+    for phase, ms in data.get("frame_ms_by_task", {}).get(str(task), {}).items():  # where a frame's time goes
+        out[f"{phase}_ms"] = ms
     return out
 
 
@@ -102,7 +104,8 @@ def saves(root, display, count, work):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--root", default=HERE)
-    ap.add_argument("--baseline", metavar="CHECKOUT", help="another checkout's fps beside, run for run")
+    ap.add_argument("--baseline", metavar="CHECKOUT", action="append", default=[],
+                    help="another checkout's fps beside, run for run (again for more)")  # fmt: skip
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--frames", type=int, default=1500)
     ap.add_argument("--saves", type=int, default=4, help="0: fps only")
@@ -111,7 +114,7 @@ def main():
     xvfb, display = start_xvfb()
     work = tempfile.mkdtemp(prefix="biyon-live-speed-")
     try:
-        roots = [os.path.abspath(args.root)] + ([os.path.abspath(args.baseline)] if args.baseline else [])
+        roots = [os.path.abspath(args.root)] + [os.path.abspath(b) for b in args.baseline]
         tasks = [int(t) for t in args.tasks.split(",")]
         result = {"fps": fps(roots, display, args.frames, args.repeats, work, tasks)}
         if args.saves:
