@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import ROOT, scene, tier
+from conftest import ROOT, _trees, scene, tier
 
 from sim import INTEGRATORS, ConfigError, build
 
@@ -150,3 +150,13 @@ def test_the_compiled_structure_follows_the_registry():
         assert build("drape", settings=changed).structure() != base.structure(), changed
     assert build("6", settings=dict(c="2")).structure() == build("6").structure()
     assert build("6", settings=dict(c="0")).structure() != build("6").structure()
+
+
+@pytest.mark.parametrize("turn", [1, 2])
+def test_each_test_meets_taichi_with_no_fields_of_the_tests_before(turn):
+    """tests/conftest.py starts Taichi afresh before a test once fields were made: a kernel's cache key holds the
+    ids of the fields it touches, which count every field made before, so a scene built after another test's
+    compiled cold in every run. The second turn, after the first turn's scene, finds no field tree."""
+    assert _trees() == 0, "fields of an earlier test are still in this process's Taichi"
+    scene(4).advance(1)
+    assert _trees() > 0
