@@ -48,7 +48,7 @@ def _trees():
     return ti.lang.impl.get_runtime().prog.get_snode_tree_size()
 
 
-_fresh = {"trees": _trees(), "module": None}
+_fresh = {"module": None}  # the module of the test before
 
 
 @pytest.hookimpl(tryfirst=True)
@@ -64,10 +64,9 @@ def pytest_runtest_setup(item):
     _fresh["module"] = module
     if runtime.current()["arch"] is None:  # a test shut it down
         runtime.init("cpu", "f64")
-    elif not same and _trees() != _fresh["trees"]:
+    elif not same and _trees():  # a fresh Taichi has no field tree
         runtime.shutdown()
         runtime.init("cpu", "f64")
-    _fresh["trees"] = _trees()
 
 
 # the order of accuracy each integrator must show (its formula's, not the code's): from the registry
