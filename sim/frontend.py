@@ -4,10 +4,11 @@
 
 def memoise_front_end():
     """Taichi's front end repeats text work that depends only on a function's source, each time it builds a kernel
-    (a data-oriented kernel is built per instance, a ti.func once per call site): memoised here, each part left
-    alone if Taichi's front end is not the one this was written against."""
+    (a data-oriented kernel is built per instance, a ti.func once per call site): memoised here, and the debug text
+    of each field shortened; each part left alone if Taichi's front end is not the one this was written against."""
     _memoise_source_positions()
     _memoise_sources()
+    _short_declaration_tracebacks()
 
 
 def _memoise_source_positions():
@@ -87,3 +88,31 @@ def _memoise_sources():
     for name in ("getsourcefile", "getsourcelines"):
         if hasattr(checkers, name):
             setattr(checkers, name, getattr(kernel_impl, name))
+
+
+DECLARATION_FRAMES = 8  # the frames nearest a field's declaration that its debug text keeps
+
+
+def _short_declaration_tracebacks():
+    """Taichi formats the whole call stack as text for every field and SNode it creates (for an error message
+    about that field, should one come), reading each frame's source line: under a deep stack (a test runner, a
+    window's loop) that is most of what making a scene's fields costs. Only the frames nearest the declaration
+    are formatted here, which is where such a message points."""
+    import traceback
+
+    try:
+        from taichi.lang import _ndarray, impl, matrix, snode, util
+    except ImportError:
+        return
+    original = getattr(util, "get_traceback", None)
+    if original is None or getattr(original, "shortened", False):
+        return
+
+    def get_traceback(stacklevel=1):
+        frames = traceback.extract_stack(limit=DECLARATION_FRAMES + stacklevel + 1)[: -1 - stacklevel]
+        return "".join(traceback.format_list(frames))
+
+    get_traceback.shortened = True
+    for module in (util, impl, matrix, snode, _ndarray):
+        if getattr(module, "get_traceback", None) is original:
+            module.get_traceback = get_traceback
