@@ -4,7 +4,6 @@ Student's Link (app/student.py)."""
 import time
 
 import numpy as np
-import taichi as ti
 
 from sim import plan as plans
 from sim.scene import Scene
@@ -30,9 +29,9 @@ class LiveScene(Scene):
         self.student.link.forget()
         super().reset()
 
-    def set_state(self, x, v):
+    def set_state(self, x, v, pin=None):
         self.student.link.forget()
-        super().set_state(x, v)
+        super().set_state(x, v, pin)
 
     def restore(self):
         self.student.link.forget()
@@ -49,10 +48,7 @@ class LiveScene(Scene):
 
     def state_out(self):
         """x, v (f64) and fixed as the window holds them now, in one launch."""
-        n, dim = self.n, self.cfg.dim
-        x, v, pin = np.empty((n, dim)), np.empty((n, dim)), np.empty(n, np.int32)
-        self._export(x, v, pin)
-        return x, v, pin
+        return self.state_and_pins(np.float64)
 
     def _ask(self, state=None):
         """Ask for the next frame: "one frame more" when the child holds this state, else the state whole
@@ -79,27 +75,9 @@ class LiveScene(Scene):
                 x, v = x.copy(), v.copy()
                 x[keep], v[keep] = now_x[keep], now_v[keep]
                 merged = x, v, pin
-            self._import(x, v)
+            self._put(x, v, self._no_pins, 0)
             self.frame += 1
             self.time += self.dt
             if not self.blocking:
                 self._ask(merged)  # the next frame, worked out while the window draws this one
         self.student.link.times["exchange"].append(time.perf_counter() - start)
-
-    # the state out and in, in one launch each (to_numpy and from_numpy cost one per field)
-    @ti.kernel
-    def _export(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), pa: ti.types.ndarray()):
-        ti.loop_config(serialize=True)  # a few hundred knots: waking the thread pool costs more than the copy
-        for i in range(self.n):
-            for d in ti.static(range(self.cfg.dim)):
-                xa[i, d] = ti.cast(self.x[i][d], ti.f64)
-                va[i, d] = ti.cast(self.v[i][d], ti.f64)
-            pa[i] = self.pin[i]
-
-    @ti.kernel
-    def _import(self, xa: ti.types.ndarray(), va: ti.types.ndarray()):
-        ti.loop_config(serialize=True)
-        for i in range(self.n):
-            for d in ti.static(range(self.cfg.dim)):
-                self.x[i][d] = ti.cast(xa[i, d], self.x.dtype)
-                self.v[i][d] = ti.cast(va[i, d], self.v.dtype)

@@ -42,7 +42,8 @@ def main(task):
             time.sleep(0.008)
         print(f"task {task}: the exchange, median of 1000 frames: {np.median(times) * 1e3:.2f} ms")
         x, v, _ = sc.state_out()
-        print(f"  the state into the fields (one launch): {each_us(lambda: sc._import(x, v), 2000):.0f} µs")
+        put = each_us(lambda: sc._put(x, v, sc._no_pins, 0), 2000)
+        print(f"  the state into the fields (one launch): {put:.0f} µs")
         print(f"  the state out of them (after the mouse): {each_us(sc.state_out, 2000):.0f} µs")
         link = student.link
 

@@ -42,6 +42,7 @@ class Scene(Sums):
         self.record = fs.scalar(runtime.real(), RECORD)  # energies(): a frame's energy each, read back once a block
         self.peak = fs.scalar(runtime.real())  # energies(): the largest stretch of any frame
         self.a = fs.vector(cfg.dim, runtime.real(), self.n)  # accel()'s answer
+        self._no_pins = np.zeros(self.n, np.int32)  # set_state() without pins: an argument _put() ignores
         record = cfg.method
         self.verlet = record.kind == methods.VERLET
         self.implicit = record.kind == methods.IMPLICIT
@@ -101,18 +102,19 @@ class Scene(Sums):
         self.primed = False
 
     def reset(self):
-        self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)))
         pin = np.zeros(self.n, np.int32)
         pin[list(self.cfg.fixed_indices)] = FIXED
-        self.pin.from_numpy(pin)
+        self.set_state(topology.start_positions(self.cfg), np.zeros((self.n, self.cfg.dim)), pin)
         self.time, self.frame = 0.0, 0
         if self.cfg.substeps == "auto":
             self.replan()
 
-    def set_state(self, x, v):
+    def set_state(self, x, v, pin=None):
+        """The positions and velocities (and with `pin`, each knot's pin), in one launch."""
         dtype = runtime.np_real()
-        self.x.from_numpy(np.ascontiguousarray(x, dtype=dtype))
-        self.v.from_numpy(np.ascontiguousarray(v, dtype=dtype))
+        xa, va = (np.ascontiguousarray(a, dtype=dtype) for a in (x, v))
+        pins = pin is not None
+        self._put(xa, va, np.ascontiguousarray(pin, dtype=np.int32) if pins else self._no_pins, pins)
         self.primed = False
 
     def place(self, i, p):
@@ -121,10 +123,19 @@ class Scene(Sums):
         self.primed = False
 
     def state(self):
-        return self.x.to_numpy(), self.v.to_numpy()
+        x, v, _ = self.state_and_pins()
+        return x, v
 
     def pinned(self):
-        return self.pin.to_numpy() != 0
+        return self.state_and_pins()[2] != 0
+
+    def state_and_pins(self, dtype=None):
+        """x, v (in `dtype`, else the scene's precision) and each knot's pin, in one launch."""
+        dtype = dtype or runtime.np_real()
+        x, v = np.empty((self.n, self.cfg.dim), dtype), np.empty((self.n, self.cfg.dim), dtype)
+        pin = np.empty(self.n, np.int32)
+        self._get(x, v, pin)
+        return x, v, pin
 
     def set_pin(self, i, value):
         """value: FREE, FIXED or HELD (model.py); a pinned knot's velocity is zeroed."""
@@ -217,6 +228,27 @@ class Scene(Sums):
         return True, out, float(self.peak[None])
 
     # ---- kernels -------------------------------------------------------------------------------------
+    # the state in and out in one launch each: Taichi's from_numpy and to_numpy cost a kernel per field, each
+    # built by the front end (and compiled, or read from the cache) in every scene
+    @ti.kernel
+    def _put(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), pa: ti.types.ndarray(), pins: ti.i32):
+        ti.loop_config(serialize=True)  # a copy: waking the thread pool costs more
+        for i in range(self.n):
+            for d in ti.static(range(self.cfg.dim)):
+                self.x[i][d] = ti.cast(xa[i, d], self.x.dtype)
+                self.v[i][d] = ti.cast(va[i, d], self.v.dtype)
+            if pins:
+                self.pin[i] = pa[i]
+
+    @ti.kernel
+    def _get(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), pa: ti.types.ndarray()):
+        ti.loop_config(serialize=True)
+        for i in range(self.n):
+            for d in ti.static(range(self.cfg.dim)):
+                xa[i, d] = self.x[i][d]
+                va[i, d] = self.v[i][d]
+            pa[i] = self.pin[i]
+
     @ti.kernel
     def _copy(self, src: ti.template(), dst: ti.template()):
         ti.loop_config(serialize=self.serial)
