@@ -121,27 +121,26 @@ def start_taichi():
     return ti
 
 
-def state_kernels(ti):
-    """(put, get): a state into the fields and out of them, one launch and one compile each per field set (Taichi's
-    from_numpy and to_numpy compile a kernel per field: five per net size, a large share of a failing check)."""
+def state_kernel(ti):
+    """copy(x, v, pin, xa, va, pa, into): a state into the fields (into = 1, pins too) or out of them (0), in one
+    launch, and one kernel compiled per field set (Taichi's from_numpy and to_numpy compile a kernel per field,
+    and each compile is a large share of a failing check)."""
 
     @ti.kernel
-    def put(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
-            pa: ti.types.ndarray()):  # fmt: skip
+    def copy(x: ti.template(), v: ti.template(), pin: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray(),
+             pa: ti.types.ndarray(), into: ti.i32):  # fmt: skip
         for i in range(xa.shape[0]):
             for d in ti.static(range(x.n)):
-                x[i][d] = xa[i, d]
-                v[i][d] = va[i, d]
-            pin[i] = pa[i]
+                if into:
+                    x[i][d] = xa[i, d]
+                    v[i][d] = va[i, d]
+                else:
+                    xa[i, d] = x[i][d]
+                    va[i, d] = v[i][d]
+            if into:
+                pin[i] = pa[i]
 
-    @ti.kernel
-    def get(x: ti.template(), v: ti.template(), xa: ti.types.ndarray(), va: ti.types.ndarray()):
-        for i in range(xa.shape[0]):
-            for d in ti.static(range(x.n)):
-                xa[i, d] = x[i][d]
-                va[i, d] = v[i][d]
-
-    return put, get
+    return copy
 
 
 def main(job_path):
@@ -150,7 +149,7 @@ def main(job_path):
     import numpy as np
 
     ti = start_taichi()
-    put, get = state_kernels(ti)
+    copy = state_kernel(ti)
     with open("submission.py", encoding="utf-8", errors="replace") as fh:
         source = fh.read()
     report = {"variants": {}}
@@ -196,14 +195,15 @@ def main(job_path):
                     ti.field(ti.i32, x0.shape[0]),
                 )
             x, v, pin = fields[key]
-            put(x, v, pin, x0, v0, fixed.astype(np.int32))
+            pins = fixed.astype(np.int32)
+            copy(x, v, pin, x0, v0, pins, 1)
             xs, vs = np.empty((probe["frames"] + 1, *x0.shape)), np.empty((probe["frames"] + 1, *x0.shape))
             xs[0], vs[0] = x0, v0
             status, done = {"ok": True}, 0
             try:
                 for f in range(1, probe["frames"] + 1):
                     update(x, v, pin)
-                    get(x, v, xs[f], vs[f])
+                    copy(x, v, pin, xs[f], vs[f], pins, 0)
                     done = f
             except BaseException as exc:
                 status = {"ok": False, "error": _tail(exc), "frame": done}

@@ -65,7 +65,7 @@ def main():
 
     ti = runner.start_taichi()
 
-    put, get = runner.state_kernels(ti)  # the frame's state in one launch each way
+    copy = runner.state_kernel(ti)  # the frame's state in one launch each way
 
     send_json(b"R", {})
     update, fields, current = None, {}, None  # current: the (n, dim) of the state the last frame ran on
@@ -109,7 +109,7 @@ def main():
                 if (n, dim) not in fields:
                     fields[n, dim] = tuple(ti.Vector.field(dim, ti.f64, n) for _ in "xv") + (ti.field(ti.i32, n),)
                 current = n, dim
-                put(*fields[current], x0, v0, fixed)
+                copy(*fields[current], x0, v0, fixed, 1)
             elif current is None:
                 send_json(b"E", {"error": "the window asked for a next frame before any state"})
                 continue
@@ -124,7 +124,7 @@ def main():
                 continue
             took = time.perf_counter() - start
             x1, v1 = np.empty((n, dim)), np.empty((n, dim))
-            get(x, v, x1, v1)
+            copy(x, v, pin, x1, v1, np.empty(n, np.int32), 0)
             send(b"K", struct.pack("<d", took) + x1.tobytes() + v1.tobytes())
 
 
