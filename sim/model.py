@@ -10,10 +10,11 @@ are applied there too.
 import taichi as ti
 
 from . import forces, runtime, terms, topology
+from .frontend import data_oriented
 from .topology import FIXED, FREE, HELD  # noqa: F401  (the pin values, beside the model that reads them)
 
 
-@ti.data_oriented
+@data_oriented
 class State:
     """Positions and velocities: all that a step changes."""
 
@@ -23,7 +24,7 @@ class State:
         self.v = fs.vector(dim, real, n)  # velocity (units/s)
 
 
-@ti.data_oriented
+@data_oriented
 class Model:
     def __init__(self, cfg, fs):
         real = runtime.real()
@@ -46,15 +47,25 @@ class Model:
             term.fields(self, fs, real)  # the knot terms' constants (sim/terms.py): g, drag
         self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
         self.pin = fs.scalar(ti.i32, self.n)  # FREE, FIXED or HELD
+        self._written = {}  # id(field) -> the value put() wrote there last
 
     def set_params(self, cfg, k=None, c=None, m=None, g=None, l0=None):
-        self.k[None] = cfg.k if k is None else k
-        self.c[None] = cfg.c if c is None else c
-        self.m[None] = cfg.m if m is None else m
-        self.l0[None] = cfg.l0 if l0 is None else l0
+        self.put(self.k, cfg.k if k is None else k)
+        self.put(self.c, cfg.c if c is None else c)
+        self.put(self.m, cfg.m if m is None else m)
+        self.put(self.l0, cfg.l0 if l0 is None else l0)
         for term in terms.KNOT_TERMS:
             term.set(self, cfg, {} if g is None else {"g": g})
-        self.ball[0] = (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction]
+        self.put(self.ball, (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction], 0)
+
+    def put(self, field, value, at=None):
+        """field[at] = value (at None: a 0-D field), skipped when the field holds that value already: each write from
+        Python is a launch of its own, and a retune (a study's every run) sets every constant. Only this method
+        writes the run-time constants, so what it wrote last is what they hold."""
+        value = tuple(float(c) for c in value) if isinstance(value, (list, tuple)) else float(value)
+        if self._written.get(id(field)) != value:
+            field[at] = list(value) if isinstance(value, tuple) else value
+            self._written[id(field)] = value
 
     # ---- the terms, per knot -----------------------------------------------------------------------------
     @ti.func

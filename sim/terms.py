@@ -60,7 +60,7 @@ class Gravity:
 
     @staticmethod
     def set(md, cfg, over):
-        md.g[0] = list(over.get("g", cfg.g))  # the |g| slider's vector, or the Config's
+        md.put(md.g, over.get("g", cfg.g), 0)  # the |g| slider's vector, or the Config's
 
     @staticmethod
     @taichi_func
@@ -92,7 +92,7 @@ class AirDrag:
 
     @staticmethod
     def set(md, cfg, over):
-        md.drag[None] = cfg.drag
+        md.put(md.drag, cfg.drag)
 
     @staticmethod
     @taichi_func
