@@ -16,6 +16,7 @@ import taichi as ti
 
 from sim import plan as plans
 from sim import runtime, topology
+from sim.frontend import data_oriented
 
 from .view import View3D
 
@@ -95,7 +96,7 @@ def _quiet_stderr():
             os.close(saved)
 
 
-@ti.data_oriented
+@data_oriented
 class Drawing:
     """Draws `drawn` (a Scene, or anything with fields x, pin and a cfg) into a window with `view` (View2D or
     View3D)."""

@@ -12,6 +12,7 @@ thread may spin on a neighbour that is not running, and a frame then takes sever
 import taichi as ti
 
 from . import runtime
+from .frontend import data_oriented
 
 FLOW_BANDS = 2  # bands of rows a thread (the best of 1-4 measured: docs/performance.md)
 # parallel tasks of a flow launch a thread: Taichi's CPU loops hand out 512 iterations at a time (ti.loop_config's
@@ -20,7 +21,7 @@ FLOW_TASKS = 512
 FLOW_SPIN = 1 << 30  # a wait gives up (and flags stuck) after this many polls
 
 
-@ti.data_oriented
+@data_oriented
 class Flow:
     """The bands of `rows` rows (each at least `least` rows: the stencil's reach), how many passes each has done,
     and the next (pass, band) to claim."""

@@ -116,3 +116,40 @@ def _short_declaration_tracebacks():
     for module in (util, impl, matrix, snode, _ndarray):
         if getattr(module, "get_traceback", None) is original:
             module.get_traceback = get_traceback
+
+
+def data_oriented(cls):
+    """ti.data_oriented, with a quicker way to the attributes that are not kernels. Taichi's class routes every
+    attribute read (each self.x in Python, and in each kernel that the front end builds) through a Python function
+    that looks for a kernel to bind or a property of that class; any other name (a field, a number, a ti.func, a
+    plain method) is read here as Python reads it, which is what that function returns for it."""
+    import types
+
+    import taichi as ti
+
+    cls = ti.data_oriented(cls)
+    slow = cls.__getattribute__
+    plain = {}  # (type, name) -> the name is neither a kernel nor a property on any class of the type's MRO
+    functions = (types.FunctionType, types.MethodType)
+
+    def is_plain(kind, item):
+        for k in kind.__mro__:
+            if item in k.__dict__:
+                a = k.__dict__[item]
+                a = getattr(a, "__func__", a)  # a staticmethod's or classmethod's function
+                return not isinstance(a, property) and not hasattr(a, "_is_wrapped_kernel")
+        return True
+
+    def __getattribute__(self, item):
+        kind = type(self)
+        ok = plain.get((kind, item))
+        if ok is None:
+            ok = plain[kind, item] = is_plain(kind, item)
+        if ok:
+            value = object.__getattribute__(self, item)
+            if not isinstance(value, functions) or not hasattr(value, "_is_wrapped_kernel"):
+                return value
+        return slow(self, item)
+
+    cls.__getattribute__ = __getattribute__
+    return cls

@@ -13,12 +13,13 @@ zero velocity. Stable at any step; its numerical damping is the price.
 import taichi as ti
 
 from . import forces, runtime, terms
+from .frontend import data_oriented
 
 MAX_ITERATIONS = 500
 TOLERANCE = {"f64": 1e-10, "f32": 1e-5}  # relative residual of the linear solve
 
 
-@ti.data_oriented
+@data_oriented
 class Solver:
     def __init__(self, model, fs):
         """Declares its fields in the scene's FieldSet `fs`."""

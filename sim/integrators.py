@@ -7,11 +7,12 @@ NumPy twins: reference.py.
 import taichi as ti
 
 from . import runtime
+from .frontend import data_oriented
 from .model import parts, vec
 from .passes import Passes
 
 
-@ti.data_oriented
+@data_oriented
 class Explicit(Passes):
     """An explicit method's step on the per-knot layout: a field handle is a vector field over the knots, and the
     state's two copies are the scene's two States."""

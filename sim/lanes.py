@@ -27,6 +27,7 @@ import taichi as ti
 
 from . import forces, methods, runtime
 from .flow import Flow
+from .frontend import data_oriented
 from .passes import Passes
 
 AVX_BYTES = 32  # one AVX register: 8 lanes of f32, 4 of f64 (16 f32 lanes, AVX-512, measured slower)
@@ -44,7 +45,7 @@ def fits(ni, nj, lanes=None):
     return -(-nj // (lanes or lanes_for())) >= HALO
 
 
-@ti.data_oriented
+@data_oriented
 class Lanes(Passes):
     """The passes of a method (passes.py) on the lanes: a field handle is a list of three fields of L-lane
     vectors, one a coordinate, over the rows and blocks with their halos."""

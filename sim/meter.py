@@ -18,6 +18,7 @@ import taichi as ti
 
 from . import forces, runtime, stability, terms
 from . import methods as registry
+from .frontend import data_oriented
 from .stability import Estimate
 
 STEPS_K = 24  # Lanczos steps on M⁻¹K from a warm start (twice from a cold one): its top Ritz values converge first
@@ -31,7 +32,7 @@ COUPLED_MAX = 1024
 COUPLED_STEPS = 96
 
 
-@ti.data_oriented
+@data_oriented
 class Meter:
     def __init__(self, model, state, fs):
         self.md, self.st = model, state

@@ -21,6 +21,7 @@ components (scalars, or lane vectors) that the term functions take:
 import taichi as ti
 
 from . import methods
+from .frontend import data_oriented
 
 
 def stored_slopes(method):
@@ -53,7 +54,7 @@ def one_stage(method: ti.template(), x, v, a, h):
     return xn, vn
 
 
-@ti.data_oriented
+@data_oriented
 class Passes:
     """The passes of `method`'s step; a layout's class derives from it and calls fields() with its field maker."""
 

@@ -13,6 +13,7 @@ import taichi as ti
 
 from . import methods, runtime, stability, topology
 from . import plan as plans
+from .frontend import data_oriented
 from .integrators import Explicit
 from .lanes import Lanes
 from .meter import Meter
@@ -23,7 +24,7 @@ from .topology import FIXED
 RECORD = 512  # energies(): frames whose energy one read-back brings home
 
 
-@ti.data_oriented
+@data_oriented
 class Scene(Sums):
     def __init__(self, cfg, plan=None):
         runtime.init(cfg.arch, cfg.precision)

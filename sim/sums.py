@@ -5,9 +5,10 @@ Sums; its fields sums, bad, record and peak are the scene's (scene.py)."""
 import taichi as ti
 
 from . import terms
+from .frontend import data_oriented
 
 
-@ti.data_oriented
+@data_oriented
 class Sums:
     def energy(self):
         """Kinetic + spring + gravity potential energy of the active knots."""
