@@ -33,7 +33,7 @@ def add_parser(sub):
     p.add_argument("file", metavar="FILE.py|DIR", help="the submission, or a folder of submissions")
     p.add_argument("--json", metavar="FILE.json", help="results in the exercism v3 shape (one file)")
     p.add_argument("--out", metavar="DIR", help="for a folder: where results go (default DIR/results)")
-    p.add_argument("--timeout", default="15", help="wall-clock limit per submission, s (default 15, at most 600)")
+    p.add_argument("--timeout", default="30", help="wall-clock limit per submission, s (default 30, at most 600)")
     p.add_argument("--lang", choices=("ja", "en"), help="language of every message (default: from LC_ALL/LANG)")
     p.add_argument(
         "--html",

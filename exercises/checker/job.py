@@ -16,6 +16,10 @@ from .sandbox import FRONTEND, HERE, new_token, sandbox_kind, spawn, stop
 
 RUNNER = os.path.join(HERE, "runner.py")
 OUTPUT_CHARS = 500
+# the default limit on a submission's run, wall clock (app/check.py's --timeout says the same): a correct file's
+# every variant, each compiled afresh, must fit in it on a busy laptop; the parent's judging at the pause is not
+# counted, since the child only waits then
+TIMEOUT_S = 30.0
 
 
 @dataclass
@@ -64,7 +68,7 @@ def _write_job(work, variants, pause_after=None):
         json.dump(job, fh)
 
 
-def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=None):
+def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_on=None):
     """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults.
 
     With `pause_after` = k and `go_on`: the child stops after the first k variants; go_on(Run of those) says
@@ -85,11 +89,11 @@ def run(path, variants, timeout=15.0, memory_mb=4096, pause_after=None, go_on=No
                 work, token, ["runner.py", "job.json"], memory_mb,
                 stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
             )  # fmt: skip
-            ran = variants
+            ran, judged = variants, 0.0
             try:
                 if pause is not None:
-                    ran = _pause(proc, work, variants, pause, go_on, log_path, start + timeout)
-                code = proc.wait(timeout=max(start + timeout - time.perf_counter(), 0.01))
+                    ran, judged = _pause(proc, work, variants, pause, go_on, log_path, start + timeout)
+                code = proc.wait(timeout=max(start + timeout + judged - time.perf_counter(), 0.01))
             except subprocess.TimeoutExpired:
                 code = None
                 out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
@@ -106,24 +110,26 @@ PAUSED = "paused.json"  # the child's mark that the first variants are done and 
 
 
 def _pause(proc, work, variants, k, go_on, log_path, deadline):
-    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; the
-    variants that run. Raises TimeoutExpired past the deadline."""
+    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; (the
+    variants that run, the seconds go_on took, while the child waited). Raises TimeoutExpired past the deadline."""
     mark = os.path.join(work, PAUSED)
     while not os.path.exists(mark):
         if proc.poll() is not None:
-            return variants  # it ended before the pause (an error, an exit): _collect reads what there is
+            return variants, 0.0  # it ended before the pause (an error, an exit): _collect reads what there is
         if time.perf_counter() > deadline:
             raise subprocess.TimeoutExpired(proc.args, 0)
         time.sleep(0.005)
+    judging = time.perf_counter()
     first = Run(sandbox=sandbox_kind())
     _collect(first, work, variants[:k], 0, log_path)
     more = bool(go_on(first))
+    judged = time.perf_counter() - judging
     try:
         proc.stdin.write(b"go\n" if more else b"stop\n")
         proc.stdin.close()
     except OSError:
         pass  # it is gone already: its exit code says how
-    return variants if more else variants[:k]
+    return (variants if more else variants[:k]), judged
 
 
 def _collect(out, work, variants, code, log_path):

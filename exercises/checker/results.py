@@ -15,7 +15,7 @@ CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]
 EXIT = {"pass": 0, "fail": 1, "error": 2}
 
 
-def check(task, path, timeout=15.0, lang="en", motion=None, english=None):
+def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
     dict, is filled with the submission's motion beside the answer key's (motion.py) for a report; `english`, a
     list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is)."""
