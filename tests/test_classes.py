@@ -148,7 +148,7 @@ CASES = (
         ),  # fmt: skip
     ]
 )
-FAST = {"held 6", "memory 8", "partner 5", "moved first 6", "hidden literal 7", "past the end 4", "p1 + p0 8"}
+FAST = {"memory 8", "moved first 6", "hidden literal 7", "past the end 4"}  # a net, a chain, task 7, a spring
 
 
 def failing(result):

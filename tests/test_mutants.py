@@ -26,9 +26,10 @@ FAST = {
 }
 
 
-# the fast tier's three mutants (a force, the update, a whole net) and two alternatives
+# the fast tier's three mutants (a force, the update, a whole net) and one alternative (a passing task-8 file is
+# in test_checker's fast tier already)
 EVERYDAY = [m for m in CORPUS if m.id in {"task4 spring sign", "task7 heun: the half missing", "task8 gravity along z"}]
-EVERYDAY_ALTERNATIVES = [a for a in alternatives() if a[0] in {"task7 velocity Verlet", "task8 axial dashpot"}]
+EVERYDAY_ALTERNATIVES = [a for a in alternatives() if a[0] in {"task7 velocity Verlet"}]
 
 
 def _run(tmp_path, task, text):

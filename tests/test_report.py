@@ -45,6 +45,7 @@ def data_of(page):
     return json.loads(re.search(r"<script>const DATA=(.*?);</script>", page, flags=re.S).group(1).replace("<\\/", "</"))
 
 
+@pytest.mark.slow  # the class's five checks; the everyday tier keeps the one-file page
 def test_the_page_is_self_contained_and_counts_the_class(klass):
     page = read(klass / "results" / "report.html")
     assert not re.search(r"(src|href)\s*=\s*['\"]?(https?:|//)", page) and "http://" not in page
@@ -58,6 +59,7 @@ def test_the_page_is_self_contained_and_counts_the_class(klass):
     assert os.path.getsize(klass / "results" / "report.html") < 600_000
 
 
+@pytest.mark.slow  # the class's five checks; the everyday tier keeps the one-file page
 def test_common_mistakes_are_grouped_by_cause(klass):
     page = read(klass / "results" / "report.html")
     groups = re.findall(r"<div class=group data-n=(\d+)><b>([^<]+)</b>: ([^<]*)<", page)
@@ -66,6 +68,7 @@ def test_common_mistakes_are_grouped_by_cause(klass):
     assert any("not done yet" in g[2] for g in groups)
 
 
+@pytest.mark.slow  # the class's five checks; the everyday tier keeps the one-file page
 def test_similar_pairs_find_the_copy_and_not_the_template(klass):
     data = data_of(read(klass / "results" / "report.html"))
     pairs = {(p["a"], p["b"]): p["score"] for p in data["pairs"]}
@@ -73,6 +76,7 @@ def test_similar_pairs_find_the_copy_and_not_the_template(klass):
     assert not any("bob.py" in pair or "erin.py" in pair for pair in pairs)
 
 
+@pytest.mark.slow  # the class's five checks; the everyday tier keeps the one-file page
 def test_grades_csv_for_the_lms(klass):
     with open(klass / "results" / "grades.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
@@ -104,6 +108,7 @@ def test_bad_weights_are_one_line(tmp_path):
     assert not (tmp_path / "results").exists()
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(CHROMIUM is None, reason="no Chromium (scripts/setup.sh installs Debian's chromium)")
 def test_in_a_real_browser(klass, tmp_path):
     playwright = pytest.importorskip("playwright.sync_api", reason="playwright is in the test extras")
