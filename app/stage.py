@@ -91,15 +91,14 @@ class Stage:
     def rebuild(self, carry=True):
         """Scenes for the current settings; with carry, the motion goes on from the current state."""
         methods = [self.integrator] + ([self.compare] if self.compare else [])
-        old = [(sc.state(), sc.pin.to_numpy(), sc.time, sc.frame) for sc in self.scenes] if carry else []
+        old = [(sc.state_and_pins(), sc.time, sc.frame) for sc in self.scenes] if carry else []
         self.scenes = []
         for n, method in enumerate(methods):
             sc = self._scene(self.config(method), student=self.student is not None and n == 0)
             self.scenes.append(sc)
             if carry and old:
-                (x, v), pin, t, f = old[min(n, len(old) - 1)]
-                sc.set_state(x, v)
-                sc.pin.from_numpy(pin)
+                (x, v, pin), t, f = old[min(n, len(old) - 1)]
+                sc.set_state(x, v, pin)
                 sc.time, sc.frame = t, f
                 if sc.cfg.substeps == "auto":
                     sc.replan()  # the meter at the carried state (the panel's next refresh does it otherwise)
