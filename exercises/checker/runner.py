@@ -213,3 +213,8 @@ def main(job_path):
 
 if __name__ == "__main__":
     main(sys.argv[1])
+    # everything is written (each file whole, by os.replace): leave without Python's and Taichi's teardown, in
+    # which Taichi now and then crashes (SIGSEGV; seen with a file that defines no update())
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
