@@ -86,6 +86,25 @@ def ctl():
     return Controller("1", settings={"precision": "f64", "arch": "cpu"})
 
 
+def test_keys_step_tasks_and_integrators(ctl):
+    """The everyday tier's keys: the neighbours of one task and the integrators (the whole round of every task is
+    the test below, in the whole suite, as the window's own keys test is)."""
+    ctl.set_task("6")
+    ctl.key("Right")
+    assert ctl.task == "7"
+    ctl.key("Left")
+    ctl.key("Left")
+    assert ctl.task == "5"
+    ctl.key("Right")
+    assert ctl.integrator == "semi-implicit-euler"
+    ctl.key("Tab")
+    assert ctl.integrator == "heun-seed" and ctl.scenes[0].cfg.integrator == "heun-seed"
+    ctl.key("Tab", shift=True)
+    assert ctl.integrator == "semi-implicit-euler"
+    assert ctl.key("q") is False and ctl.key("Escape") is False
+
+
+@pytest.mark.slow  # it compiles every task's scenes; the everyday tier steps between neighbours (above)
 def test_keys_cycle_tasks_and_integrators(ctl):
     seen = []
     for _ in range(len(TASKS)):

@@ -36,6 +36,7 @@ def test_no_display_means_no_window_and_says_what_to_do():
     assert "Xvfb" in lines["display"] and lines["vulkan+ggui"].startswith("ok ")
 
 
+@pytest.mark.slow  # each case is a doctor run; the everyday tier keeps present, no display, no Vulkan
 def test_a_display_that_nobody_serves_is_not_a_display(tmp_path):
     r, lines = doctor(DISPLAY=":987")
     assert r.returncode == 1 and "no X server answers" in lines["display"]
@@ -48,6 +49,7 @@ def test_no_vulkan(display):
     assert "mesa-vulkan-drivers" in lines["vulkan+ggui"]
 
 
+@pytest.mark.slow  # each case is a doctor run; the everyday tier keeps present, no display, no Vulkan
 def test_no_bubblewrap_is_a_note_not_a_failure(display, tmp_path):
     r, lines = doctor(DISPLAY=display, PATH=str(tmp_path))  # nothing on PATH: no bwrap
     assert r.returncode == 0, r.stdout

@@ -120,7 +120,8 @@ print("survived")
 """
 
 
-def test_field_sets_are_freed():
+@pytest.mark.parametrize("destroy", tier([True, False], {True}))  # the everyday tier: destroy() lets a lesson go on
+def test_field_sets_are_freed(destroy):
     """Taichi allows 512 SNode trees per process: a kernel on a tree past them kills it. A scene's fields share
     one tree, and destroy() frees it for the next, so a lesson of many switches (or a study of many scenes)
     never runs out: with destroy(), 602 trees and a scene after them run; without, the process dies. Each in a
@@ -129,12 +130,11 @@ def test_field_sets_are_freed():
     import subprocess
     import sys
 
-    for destroy in (True, False):
-        code = FREED.format(root=ROOT, destroy=destroy)
-        child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-        survived = child.returncode == 0 and "survived" in child.stdout
-        # a str, so that pytest shows the child's traceback whole (it shortens a tuple's repr in the middle)
-        assert survived == destroy, f"destroy={destroy} exit {child.returncode}\n{child.stderr[-3000:]}"
+    code = FREED.format(root=ROOT, destroy=destroy)
+    child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    survived = child.returncode == 0 and "survived" in child.stdout
+    # a str, so that pytest shows the child's traceback whole (it shortens a tuple's repr in the middle)
+    assert survived == destroy, f"destroy={destroy} exit {child.returncode}\n{child.stderr[-3000:]}"
 
 
 def test_the_compiled_structure_follows_the_registry():

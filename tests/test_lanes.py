@@ -73,7 +73,7 @@ def test_lanes_match_the_per_knot_step(case, serial):
 EXPLICIT = [name for name, m in methods.METHODS.items() if m.kind != methods.IMPLICIT]
 
 
-@pytest.mark.parametrize("method", tier(EXPLICIT, {"rk4"}))
+@pytest.mark.parametrize("method", tier(EXPLICIT, {"heun"}))  # a multi-stage RK, the cheapest
 def test_every_explicit_method_on_the_lanes(method):
     """Each explicit method's stages on the lanes (issue 14), as the flow, against its per-knot stages, on the
     drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot). The serial sweep

@@ -38,7 +38,7 @@ def test_the_meter_finds_task_8s_highest_mode():
     assert stability.estimate_bound(sc.cfg).stable_dt < 0.7 * est.stable_dt  # the bound is far too cautious
 
 
-@pytest.mark.parametrize("method", tier(["semi-implicit-euler", "verlet", "heun-seed"], {"verlet"}))
+@pytest.mark.parametrize("method", tier(["semi-implicit-euler", "verlet", "heun-seed"], {"semi-implicit-euler"}))
 def test_the_meter_agrees_with_the_dense_theory(method):
     """On a 6×6 net pulled out of shape (stretched springs: a transverse stiffness), against the exact linear
     theory of the dense linearised system (every mode, coupled). The RK methods' estimate is the pure-damping
