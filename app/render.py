@@ -140,7 +140,8 @@ def write_mp4(path, images, fps):
         pix_fmt_out="yuv420p",
         macro_block_size=2,
         quality=None,
-        output_params=["-crf", "20", "-movflags", "+faststart", "-f", "mp4"],
+        # veryfast: faster than the default preset, at little cost in size on flat colours (docs/performance.md)
+        output_params=["-crf", "20", "-preset", "veryfast", "-movflags", "+faststart", "-f", "mp4"],
     )
     writer.send(None)  # start ffmpeg
     try:

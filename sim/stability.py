@@ -36,6 +36,8 @@ def radius(method, s, zeta):
 @functools.lru_cache(maxsize=4096)
 def limit(method, zeta=0.0, tol=1e-13):
     """Largest s = h·ω with spectral radius ≤ 1 on all of (0, s]; NEVER when small steps already grow."""
+    if registry.get(method).kind == registry.IMPLICIT:
+        return math.inf  # every mode decays at every step (as spectral_radius says): no scan needed
     grid = np.linspace(1e-3, 8.0, 1600)
     lo = 0.0
     for s in grid:
