@@ -160,7 +160,7 @@ def _reap(proc):
     land between poll()'s acquire of that lock and the try that releases it, and every wait() after it then
     blocks for ever (a class check that never ended). The kill is sent already, so waitpid returns."""
     try:
-        proc.wait(timeout=5.0)  # with a timeout, wait() only tries the lock, and gives up
+        proc.wait(timeout=1.0)  # with a timeout, wait() only tries the lock, and gives up (then waitpid blocks)
     except subprocess.TimeoutExpired:
         try:
             _, status = os.waitpid(proc.pid, 0)
