@@ -148,7 +148,7 @@ CASES = (
         ),  # fmt: skip
     ]
 )
-FAST = {"memory 8", "moved first 6", "hidden literal 7", "past the end 4"}  # a net, a chain, task 7, a spring
+FAST = {"memory 5", "moved first 6", "hidden literal 7", "past the end 4"}  # chains, task 7, a spring (a net: below)
 
 
 def failing(result):

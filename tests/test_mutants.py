@@ -26,9 +26,9 @@ FAST = {
 }
 
 
-# the fast tier's three mutants (a force, the update, a whole net) and one alternative (a passing task-8 file is
-# in test_checker's fast tier already)
-EVERYDAY = [m for m in CORPUS if m.id in {"task4 spring sign", "task7 heun: the half missing", "task8 gravity along z"}]
+# the fast tier's three mutants (a force, the update, a damper) and one alternative (a passing task-8 file and a
+# failing one, the resized net, are in test_checker's and test_classes' fast tier already)
+EVERYDAY = [m for m in CORPUS if m.id in {"task4 spring sign", "task7 heun: the half missing", "task6 absolute damper"}]
 EVERYDAY_ALTERNATIVES = [a for a in alternatives() if a[0] in {"task7 velocity Verlet"}]
 
 

@@ -9,7 +9,7 @@ import re
 import shutil
 
 import pytest
-from conftest import ROOT, biyon, folder_flags, shared_folder
+from conftest import ROOT, biyon, folder_flags, shared_folder, tier
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
@@ -87,15 +87,16 @@ def test_grades_csv_for_the_lms(klass):
     assert got["erin"] == (0.0, top, "error") and got["bob"][0] == 0.0 and 0 < got["dave"][0] < top
 
 
-def test_one_file_gets_its_own_page(tmp_path):
+@pytest.mark.parametrize("task", tier([6, 8], {6}))  # the everyday tier: a chain's page (a net's: the suite)
+def test_one_file_gets_its_own_page(tmp_path, task):
     path = tmp_path / "mine.py"
-    path.write_text(read(SOLUTION))
-    r = biyon("check", "8", str(path), "--html", "--lang", "ja")
+    path.write_text(read(os.path.join(ROOT, "exercises", "solutions", f"task{task}.py")))
+    r = biyon("check", str(task), str(path), "--html", "--lang", "ja")
     assert r.returncode == 0, r.stderr
     page = read(tmp_path / "mine.report.html")
     data = data_of(page)
     assert data["lang"] == "ja" and [s["file"] for s in data["students"]] == ["mine.py"]
-    assert data["students"][0]["motion"]["dim"] == 3 and len(data["reference"]) > 1
+    assert data["students"][0]["motion"]["dim"] == (3 if task == 8 else 2) and len(data["reference"]) > 1
     assert "模範解答と並べた動き" in page
 
 

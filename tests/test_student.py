@@ -51,7 +51,7 @@ def until(ctl, done, seconds=60.0):
     return longest
 
 
-@pytest.mark.parametrize("task", tier([6, 8], {8}))
+@pytest.mark.parametrize("task", tier([6, 8], {6}))
 def test_reference_solution_runs_like_the_scene(task):
     student = Student.open(os.path.join(SOL, f"task{task}.py"), str(task), "cpu", "f64")
     try:
