@@ -86,6 +86,16 @@ def ctl():
     return Controller("1", settings={"precision": "f64", "arch": "cpu"})
 
 
+def _integrator_keys_on_task_6(ctl):
+    """Tab and Shift+Tab on task 6 step through the integrators; q and Esc quit."""
+    assert ctl.task == "6" and ctl.integrator == "semi-implicit-euler"
+    ctl.key("Tab")
+    assert ctl.integrator == "heun-seed" and ctl.scenes[0].cfg.integrator == "heun-seed"
+    ctl.key("Tab", shift=True)
+    assert ctl.integrator == "semi-implicit-euler"
+    assert ctl.key("q") is False and ctl.key("Escape") is False
+
+
 def test_keys_step_tasks_and_integrators(ctl):
     """The everyday tier's keys: the neighbours of one task and the integrators (the whole round of every task is
     the test below, in the whole suite, as the window's own keys test is)."""
@@ -96,12 +106,7 @@ def test_keys_step_tasks_and_integrators(ctl):
     ctl.key("Left")
     assert ctl.task == "5"
     ctl.key("Right")
-    assert ctl.integrator == "semi-implicit-euler"
-    ctl.key("Tab")
-    assert ctl.integrator == "heun-seed" and ctl.scenes[0].cfg.integrator == "heun-seed"
-    ctl.key("Tab", shift=True)
-    assert ctl.integrator == "semi-implicit-euler"
-    assert ctl.key("q") is False and ctl.key("Escape") is False
+    _integrator_keys_on_task_6(ctl)
 
 
 @pytest.mark.slow  # it compiles every task's scenes; the everyday tier steps between neighbours (above)
@@ -114,12 +119,7 @@ def test_keys_cycle_tasks_and_integrators(ctl):
     ctl.key("Left")
     assert ctl.task == TASKS[-1]
     ctl.set_task("6")
-    assert ctl.integrator == "semi-implicit-euler"
-    ctl.key("Tab")
-    assert ctl.integrator == "heun-seed" and ctl.scenes[0].cfg.integrator == "heun-seed"
-    ctl.key("Tab", shift=True)
-    assert ctl.integrator == "semi-implicit-euler"
-    assert ctl.key("q") is False and ctl.key("Escape") is False
+    _integrator_keys_on_task_6(ctl)
 
 
 def test_pause_step_reset_gravity_damper(ctl):
