@@ -9,11 +9,14 @@ from .controls import CONTROLS
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
 FOLDED = (0.0, 0.0, 0.12, 0.08)  # the folded panel: a button that unfolds it
 OK, WARN, FAIL = (0.2, 0.8, 0.3), (1.0, 0.75, 0.1), (1.0, 0.25, 0.2)
+CHAR_PX, LINE_PX = 7, 17  # GGUI's font: a letter's width and a text line's height, in pixels
 
 
 class Panel:
-    def __init__(self, window, ctl):
+    def __init__(self, window, ctl, width_px=960, height_px=540):
         self.window, self.ctl = window, ctl
+        self.chars = max(20, int((PANEL[2] * width_px - 18) / CHAR_PX))  # a line of the panel's width
+        self.line_h = LINE_PX / height_px  # a text line as a fraction of the window's height
 
     def covers(self, px, size):
         """Whether a click at px falls on the panel (or, folded, on its small unfold button)."""
@@ -37,13 +40,13 @@ class Panel:
             if w.button("fold the panel (p)"):
                 ctl.key("p")
             w.text(f"task {ctl.task}: {TASK_TITLES.get(ctl.task, ctl.task)}")
-            if w.button("previous task"):
-                ctl.key("Left")
-            if w.button("next task"):
-                ctl.key("Right")
-            if ctl.student:
+            if ctl.student:  # the file's task only, its update() the method
                 self._student(w, ctl.student)
             else:
+                if w.button("previous task"):
+                    ctl.key("Left")
+                if w.button("next task"):
+                    ctl.key("Right")
                 w.text(f"integrator: {ctl.integrator}")
                 if w.button("next integrator"):
                     ctl.key("Tab")
@@ -63,13 +66,14 @@ class Panel:
             gmax = 3000.0 if sc.cfg.dim == 2 else 30.0
             ctl.set("gmag", w.slider_float("|g|", p["gmag"], 0.0, gmax))
             ctl.set("dt", max(1e-4, w.slider_float("dt", p["dt"], 0.001, 0.05)))
-            auto = w.checkbox("auto substeps", p["substeps"] == "auto")
-            if auto:
-                ctl.set("substeps", "auto")
-                w.text(f"substeps {sc.substeps} (auto)")
-            else:
-                n = p["substeps"] if p["substeps"] != "auto" else sc.substeps
-                ctl.set("substeps", w.slider_int("substeps", n, 1, 64))
+            if not ctl.student:  # a file's update() is one frame: substeps do not apply
+                auto = w.checkbox("auto substeps", p["substeps"] == "auto")
+                if auto:
+                    ctl.set("substeps", "auto")
+                    w.text(f"substeps {sc.substeps} (auto)")
+                else:
+                    n = p["substeps"] if p["substeps"] != "auto" else sc.substeps
+                    ctl.set("substeps", w.slider_int("substeps", n, 1, 64))
             ctl.set("gravity", w.checkbox("gravity (g)", p["gravity"]))
             ctl.set("damper", w.checkbox("damper (d)", p["damper"]))
             duel = w.checkbox("duel (c)", ctl.compare is not None)
@@ -84,28 +88,22 @@ class Panel:
         self._dialogs(gui)
 
     def _student(self, w, st):
-        w.text(f"update(): {st.name[:28]}")
+        w.text(ascii_short(f"update(): {st.name}", self.chars))
         if not st.sandboxed:
             w.text("NOT sandboxed (no bubblewrap)", color=WARN)
         colour = FAIL if st.line.startswith("kept") else OK if st.line.startswith(("loaded", "reloaded")) else WARN
-        for part in _lines(st.line, 2):
+        for part in _lines(st.line, 2, self.chars):
             w.text(part, color=colour)
-        w.text("k c m |g| dt gravity damper: reload it")
+        for part in _lines("k c m |g| dt gravity damper: reload it", 2, self.chars):
+            w.text(part)
 
     def _verdict(self, gui, st):
-        """The checker's items on the file, at the window's right: pass or fail, the first failure's message."""
-        v = st.verdict
-        with gui.sub_window("checker", 0.73, 0.0, 0.27, 0.5) as w:
-            head = {"running": "checking ...", "not run": "not checked"}.get(v.status, f"{v.status}: {v.summary}")
-            w.text(f"{head}  (v: again)", color=OK if v.status == "pass" else WARN if v.status == "running" else FAIL)
-            first = None
-            for item in v.items:
-                ok = item["status"] == "pass"
-                w.text(f"{'ok  ' if ok else 'FAIL'} {ascii_short(item['name'], 30)}", color=OK if ok else FAIL)
-                first = first or (None if ok else item)
-            if first:
-                for part in _lines(first["message"], 4):
-                    w.text(part, color=WARN)
+        """The checker's items on the file, at the window's right, in a window as tall as its lines."""
+        lines = verdict_lines(st.verdict, self.chars)
+        name = f"checker##{len(lines)}"  # GGUI sizes a window once: a new one for each height
+        with gui.sub_window(name, 1.0 - PANEL[2], 0.0, PANEL[2], (len(lines) + 2) * self.line_h) as w:
+            for text, colour in lines:
+                w.text(text, color=colour)
 
     def _dialogs(self, gui):
         ctl = self.ctl
@@ -132,9 +130,31 @@ def ascii_short(text, width):
     return head if len(head) <= width else head[: width - 3] + "..."
 
 
-def _lines(text, most, width=38):
+def verdict_lines(v, chars):
+    """The checker's verdict as the panel's lines of at most `chars`, each (text, colour): the summary, each
+    failing item by name, the first failure's message shortened, and the passing items by their short names.
+    Few lines and few letters: each glyph is drawn in software on a laptop without a GPU (docs/live.md)."""
+    head = {"running": "checking ...", "not run": "not checked"}.get(v.status, v.summary or v.status)
+    colour = OK if v.status == "pass" else WARN if v.status == "running" else FAIL
+    out = [(ascii_short(f"{head}  (v: again)", chars), colour)]
+    failed = [item for item in v.items if item["status"] != "pass"]
+    out += [(ascii_short(f"FAIL {item['name']}", chars), FAIL) for item in failed]
+    if failed:
+        out += [(part, WARN) for part in _lines(failed[0]["message"], 3, chars)]
+    passed = [ascii_short(item.get("short") or item["name"], chars - 4) for item in v.items if item["status"] == "pass"]
+    if passed:  # each name whole on its line
+        out += [(part, OK) for part in _fill(["ok:", *(f"{p}," for p in passed[:-1]), passed[-1]], 5, chars)]
+    return out
+
+
+def _lines(text, most, width):
     """`text` in lines of the panel's width, at most `most` of them."""
-    words, lines = ascii_short(text, 10**6).split(), [""]
+    return _fill(ascii_short(text, 10**6).split(), most, width)
+
+
+def _fill(words, most, width):
+    """The words (each kept whole) in lines of at most `width`, at most `most` lines; "..." where cut short."""
+    lines = [""]
     for word in words:
         if len(lines[-1]) + len(word) + 1 > width and lines[-1]:
             lines.append("")

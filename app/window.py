@@ -18,7 +18,7 @@ class Window:
         import taichi as ti
 
         self.ti, self.window, self.ctl, self.size, self.knot_style = ti, window, ctl, size, knot_style
-        self.panel = Panel(window, ctl)
+        self.panel = Panel(window, ctl, *size)
         self.fps, self._last = 0.0, time.perf_counter()
         self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": [], "plans": {}}
         self._drawings_for = None

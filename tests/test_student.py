@@ -227,6 +227,7 @@ def test_the_verdict_is_in_english_for_the_panel_and_in_lang_for_the_terminal(tm
         student.close()
     items = student.verdict.items
     assert student.verdict.status == "fail" and items, items
+    assert all(i["short"].isascii() and i["short"] for i in items), items  # the panel's names
     first = next(i for i in items if i["status"] != "pass")
     assert first["message"].isascii() and "not done yet" in first["message"], first
     said = capsys.readouterr().out

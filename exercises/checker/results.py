@@ -9,6 +9,7 @@ from .items_physics import check_physics
 from .items_star import check_task1, check_task2
 from .probes import ALONE, variants
 from .texts import say
+from .texts_items import SHORT
 
 TASKS = tuple(range(1, 9))
 CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
@@ -47,7 +48,10 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
 
     def error(key, **params):
         if english is not None:
-            english.append(dict(id="error", status="error", name="the file runs", message=say(key, "en", **params)))
+            message = say(key, "en", **params)
+            english.append(
+                dict(id="error", status="error", name="the file runs", short=SHORT["error"], message=message)
+            )
         return _error(say(key, lang, **params), run, lang, extra)
 
     if run.module.get("error"):
@@ -87,7 +91,13 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
             said = lang == "en" or not c.cause
             name = c.name if said else say(c.id, "en", **c.params)
             english.append(
-                dict(id=c.id, status=c.status, name=name, message=c.message if said else say(c.cause, "en", **c.params))
+                dict(
+                    id=c.id,
+                    status=c.status,
+                    name=name,
+                    short=SHORT.get(c.id, name),
+                    message=c.message if said else say(c.cause, "en", **c.params),
+                )
             )
     if tests and run.output:
         tests[0]["output"] = run.output
