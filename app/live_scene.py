@@ -18,31 +18,58 @@ class LiveScene(Scene):
 
     def __init__(self, cfg, student, blocking=False):
         self.student, self.blocking, self._touched = student, blocking, set()
+        self._keep, self._measured = False, None  # save() asked for; measure() of the state as it is
         super().__init__(cfg, plans.Plan(plans.KNOTS, plans.SERIAL, plans.small(cfg.knots), "the student's update()"))
 
+    # a frame's answer comes in one launch (Scene.take): the copy that save() asks for, x and v, and the sums that
+    # health() and energy() read until the state changes (each change below forgets them)
+    def save(self):
+        self._keep = True  # until the next frame is taken, the state is the one kept
+
+    def measure(self):
+        if self._measured is None:
+            self._measured = super().measure()
+        return self._measured
+
     def retune(self, cfg, replan=True):
+        self._measured = None
         super().retune(cfg, replan)
         self.student.retune(cfg)
+
+    def set_params(self, k=None, c=None, m=None, g=None, l0=None):
+        self._measured = None
+        super().set_params(k, c, m, g, l0)
+
+    def energies(self, frames):
+        out = super().energies(frames)
+        self._measured = None
+        return out
 
     # the state replaced whole: an answer on its way is for a state that is gone
     def reset(self):
         self.student.link.forget()
+        self._measured = None
         super().reset()
 
     def set_state(self, x, v, pin=None):
         self.student.link.forget()
+        self._measured = None
         super().set_state(x, v, pin)
 
     def restore(self):
         self.student.link.forget()
-        super().restore()
+        self._measured = None
+        if not self._keep:  # a frame was taken since save(): back to the copy it kept
+            super().restore()
 
     # one knot changed by the mouse: it keeps the change when the answer comes
     def place(self, i, p):
+        self._measured = None
         super().place(i, p)
         self._touched.add(i)
 
     def set_pin(self, i, value):
+        self._measured = None
         super().set_pin(i, value)
         self._touched.add(i)
 
@@ -75,7 +102,7 @@ class LiveScene(Scene):
                 x, v = x.copy(), v.copy()
                 x[keep], v[keep] = now_x[keep], now_v[keep]
                 merged = x, v, pin
-            self._put(x, v, self._no_pins, 0)
+            self._measured, self._keep = self.take(x, v, self._keep), False
             self.frame += 1
             self.time += self.dt
             if not self.blocking:

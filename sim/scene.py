@@ -241,6 +241,23 @@ class Scene(Sums):
             if pins:
                 self.pin[i] = pa[i]
 
+    def take(self, x, v, keep):
+        """A frame worked out elsewhere (a student's child): with `keep`, the state as it is now kept for
+        restore(); then x and v (f64, as they came) taken in, and the new state measured, in one launch.
+        Returns what measure() would."""
+        return self.measured(self._take(x, v, int(keep)))
+
+    @ti.kernel
+    def _take(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), keep: ti.i32) -> ti.types.vector(5, ti.f64):
+        ti.loop_config(serialize=True)  # a copy: waking the thread pool costs more
+        for i in range(self.n):
+            if keep:
+                self._saved.x[i], self._saved.v[i] = self.x[i], self.v[i]
+            for d in ti.static(range(self.cfg.dim)):
+                self.x[i][d] = ti.cast(xa[i, d], self.x.dtype)
+                self.v[i][d] = ti.cast(va[i, d], self.v.dtype)
+        return self._sums()
+
     @ti.kernel
     def _get(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), pa: ti.types.ndarray()):
         ti.loop_config(serialize=True)

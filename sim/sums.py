@@ -20,7 +20,11 @@ class Sums:
 
     def measure(self):
         """(all coordinates finite, largest stretch, energy) from one launch."""
-        s = self._measure()  # one launch that returns its sums: reading fields back costs a launch each
+        return self.measured(self._measure())  # one launch that returns its sums: a field read costs a launch each
+
+    @staticmethod
+    def measured(s):
+        """measure()'s answer from a launch's returned sums (_measure, Scene._take)."""
         # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
         return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
 
@@ -33,6 +37,11 @@ class Sums:
 
     @ti.kernel
     def _measure(self) -> ti.types.vector(5, ti.f64):  # f64 whatever the fields: a sum read back whole
+        return self._sums()
+
+    @ti.func
+    def _sums(self):
+        """The state's sums and whether a coordinate is not finite, as one f64 vector (measured())."""
         self.bad[None] = 0
         self._sum()
         return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)

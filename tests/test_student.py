@@ -66,6 +66,43 @@ def test_reference_solution_runs_like_the_scene(task):
     assert leftover_checks() == []
 
 
+def test_a_taken_frames_sums_and_copy_are_the_states_whatever_changed_it():
+    """A live frame comes in one launch (Scene.take): x and v, the copy that save() asked for, and the sums that
+    health() and energy() read until the state changes. After random frames, drags, pins, set states, resets,
+    new constants and restores, they are what a fresh measurement of the state gives, and restore() brings back
+    the state that save() saw."""
+    student = Student.open(os.path.join(SOL, "task6.py"), "6", "cpu", "f64", verdicts=False)
+    rng = np.random.default_rng(6)
+    try:
+        sc = student.scene(student.configure(build("6", settings=F64)), blocking=True)
+        for _ in range(60):
+            op, i = rng.integers(7), int(rng.integers(sc.n))
+            x, v = sc.state()
+            if op == 0:
+                sc.save()
+                sc.advance(int(rng.integers(1, 3)))
+            elif op == 1:
+                sc.place(i, x[i] + rng.normal(size=x.shape[1]) * 0.3)
+            elif op == 2:
+                sc.set_pin(i, int(rng.choice([0, 1])))
+            elif op == 3:
+                sc.set_state(x + rng.normal(size=x.shape) * 0.2, v + rng.normal(size=v.shape))
+            elif op == 4:
+                sc.reset()
+            elif op == 5:
+                sc.set_params(k=float(rng.uniform(100, 2000)))
+            else:  # a frame, then back: the state before it; a restore with no frame since save() keeps it
+                sc.save()
+                if rng.integers(2):
+                    sc.advance(1)
+                sc.restore()
+                np.testing.assert_array_equal(np.concatenate(sc.state()), np.concatenate((x, v)))
+            fresh = super(LiveScene, sc).measure()
+            assert sc.health() == fresh[:2] and sc.energy() == pytest.approx(fresh[2], rel=1e-12, abs=1e-12), op
+    finally:
+        student.close()
+
+
 @pytest.mark.slow
 def test_controller_runs_a_solution_and_duels_the_answer_key(tmp_path):
     ctl, student = controller(os.path.join(SOL, "task6.py"), 6)
