@@ -133,8 +133,9 @@ def ascii_short(text, width):
 def verdict_lines(v, chars):
     """The checker's verdict as the panel's lines of at most `chars`, each (text, colour): the summary, each
     failing item by name, the first failure's message shortened, and the passing items by their short names.
-    Few lines and few letters: each glyph is drawn in software on a laptop without a GPU (docs/live.md)."""
-    head = {"running": "checking ...", "not run": "not checked"}.get(v.status, v.summary or v.status)
+    Few lines and few letters: each glyph costs the window's own thread time, most where Vulkan is software
+    (docs/live.md)."""
+    head = {"running": "checking ...", "not run": "not checked", "error": "error"}.get(v.status, v.summary or v.status)
     colour = OK if v.status == "pass" else WARN if v.status == "running" else FAIL
     out = [(ascii_short(f"{head}  (v: again)", chars), colour)]
     failed = [item for item in v.items if item["status"] != "pass"]

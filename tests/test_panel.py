@@ -35,7 +35,7 @@ def test_every_item_is_listed_pass_or_fail_within_the_width(seed):
     v, chars = random_verdict(rng), rng.randint(20, 60)
     lines = [text for text, _ in verdict_lines(v, chars)]
     assert all(len(t) <= chars and t.isascii() for t in lines), (chars, lines)
-    head = {"running": "checking", "not run": "not checked"}.get(v.status, v.summary)
+    head = {"running": "checking", "not run": "not checked", "error": "error"}.get(v.status, v.summary)
     assert lines[0].startswith(head), lines
     failed = [i for i in v.items if i["status"] != "pass"]
     fail_lines = [t for t in lines if t.startswith("FAIL ")]
