@@ -37,11 +37,15 @@ class Meter:
     def __init__(self, model, state, fs):
         self.md, self.st = model, state
         self.w = fs.vector(model.dim, runtime.real(), model.n)  # the vector a product is taken of
-        self.out = fs.vector(model.dim, runtime.real(), model.n)  # M⁻¹K·w or M⁻¹C·w
         self.warm = {}  # product -> the last top Ritz vector
 
     @ti.kernel
-    def _apply(self, what: ti.template()):
+    def _apply(self, what: ti.template(), wa: ti.types.ndarray(), out: ti.types.ndarray()):
+        """out = M⁻¹K·w or M⁻¹C·w (what), w taken in from wa: one launch a product (from_numpy and to_numpy would
+        be two more, and a kernel each to compile in every scene)."""
+        for i in range(self.md.n):
+            for d in ti.static(range(self.md.dim)):
+                self.w[i][d] = wa[i, d]
         for i in range(self.md.n):
             o = self.w[i] * 0
             if i < self.md.active and self.md.pin[i] == 0:
@@ -49,12 +53,13 @@ class Meter:
                 if ti.static(what == forces.DAMP):
                     for term in ti.static(terms.on(self.md, "damping")):
                         o += term.damping(self.md, self.w[i])
-            self.out[i] = o
+            for d in ti.static(range(self.md.dim)):
+                out[i, d] = o[d]
 
     def _product(self, what, vec):
-        self.w.from_numpy(vec.reshape(self.md.n, self.md.dim).astype(runtime.np_real()))
-        self._apply(what)
-        return self.out.to_numpy().reshape(-1).astype(np.float64)
+        out = np.empty((self.md.n, self.md.dim))
+        self._apply(what, vec.reshape(self.md.n, self.md.dim).astype(runtime.np_real()), out)
+        return out.reshape(-1)
 
     def _free(self):
         free = (self.md.pin.to_numpy() == 0) & (np.arange(self.md.n) < self.md.active)

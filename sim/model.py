@@ -7,6 +7,7 @@ in forces.py. The sphere contact is not a force but a projection after each step
 are applied there too.
 """
 
+import numpy as np
 import taichi as ti
 
 from . import forces, runtime, terms, topology
@@ -47,7 +48,9 @@ class Model:
             term.fields(self, fs, real)  # the knot terms' constants (sim/terms.py): g, drag
         self.ball = fs.vector(5, real, 1)  # sphere centre, radius and friction μ (ball[0])
         self.pin = fs.scalar(ti.i32, self.n)  # FREE, FIXED or HELD
-        self._written = {}  # id(field) -> the value put() wrote there last
+        self._staged = {}  # id(field) -> the value put() asked for, until set_params() writes them all
+        self._slots = []  # (field, offset in the values' vector, components; 0: a 0-D field), in put()'s order
+        self._written = None  # the values' vector that _write_constants() wrote last
 
     def set_params(self, cfg, k=None, c=None, m=None, g=None, l0=None):
         self.put(self.k, cfg.k if k is None else k)
@@ -57,15 +60,37 @@ class Model:
         for term in terms.KNOT_TERMS:
             term.set(self, cfg, {} if g is None else {"g": g})
         self.put(self.ball, (list(cfg.sphere) if cfg.sphere else [0.0] * 4) + [cfg.friction], 0)
+        self._write_staged()
 
     def put(self, field, value, at=None):
-        """field[at] = value (at None: a 0-D field), skipped when the field holds that value already: each write from
-        Python is a launch of its own, and a retune (a study's every run) sets every constant. Only this method
-        writes the run-time constants, so what it wrote last is what they hold."""
+        """Ask for field[at] = value (at None: a 0-D field, else at 0 of a vector field); set_params() then writes
+        every run-time constant in one launch, and none when they all hold their values already. Written from
+        Python, each constant (each component of a vector) would be a launch of its own and, in each new scene,
+        a kernel of Taichi's own to build and compile."""
         value = tuple(float(c) for c in value) if isinstance(value, (list, tuple)) else float(value)
-        if self._written.get(id(field)) != value:
-            field[at] = list(value) if isinstance(value, tuple) else value
-            self._written[id(field)] = value
+        if not any(s[0] is field for s in self._slots):
+            self._slots.append((field, sum(max(s[2], 1) for s in self._slots), len(value) if at is not None else 0))
+        self._staged[id(field)] = value
+
+    def _write_staged(self):
+        values = []
+        for field, _, width in self._slots:
+            value = self._staged[id(field)]
+            values += list(value) if width else [value]
+        values = tuple(values)
+        if values != self._written:
+            self._write_constants(np.asarray(values, runtime.np_real()))
+            self._written = values
+
+    @ti.kernel
+    def _write_constants(self, values: ti.types.ndarray()):
+        for q in ti.static(range(len(self._slots))):
+            field, at, width = ti.static(self._slots[q])
+            if ti.static(width == 0):
+                field[None] = values[at]
+            else:
+                for a in ti.static(range(width)):
+                    field[0][a] = values[at + a]
 
     # ---- the terms, per knot -----------------------------------------------------------------------------
     @ti.func

@@ -209,8 +209,8 @@ class Scene(Sums):
         not finite either). Each frame's sums go into a field that comes back once per RECORD frames: a kernel's
         return value costs a read-back of its own at every frame, several times the measuring launch itself."""
         out = np.empty(frames)
-        self.bad[None] = 0
-        self.peak[None] = 0.0
+        self._health(out, 0, 0, 1)  # bad and peak start afresh
+        peak = 0.0
         one_launch = self.serial and not self.lanes and not self.implicit and self.cfg.motion == "physics"
         for start in range(0, frames, RECORD):
             n = min(RECORD, frames - start)
@@ -223,10 +223,10 @@ class Scene(Sums):
                 for q in range(n):
                     self.advance(1)
                     self._measure_into(q)
-            out[start : start + n] = self.record.to_numpy()[:n]
-            if self.bad[None]:
-                return False, out[: start + n], float(self.peak[None])
-        return True, out, float(self.peak[None])
+            bad, peak = self._health(out, start, n, 0)  # the block's energies into out, in the same launch
+            if bad:
+                return False, out[: start + n], float(peak)
+        return True, out, float(peak)
 
     # ---- kernels -------------------------------------------------------------------------------------
     # the state in and out in one launch each: Taichi's from_numpy and to_numpy cost a kernel per field, each

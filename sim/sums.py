@@ -50,6 +50,19 @@ class Sums:
     def _measure_into(self, q: ti.i32):
         self._record(q)
 
+    @ti.kernel
+    def _health(self, out: ti.types.ndarray(), start: ti.i32, n: ti.i32, reset: ti.i32) -> ti.types.vector(2, ti.f64):
+        """energies(): record[:n] into out[start:], and (bad, peak) as they are; with `reset`, both cleared after.
+        One launch: read from Python, each field (and to_numpy) would be a launch, and a kernel to compile, each."""
+        ti.loop_config(serialize=True)
+        for q in range(n):
+            out[start + q] = self.record[q]
+        seen = ti.Vector([ti.cast(self.bad[None], ti.f64), ti.cast(self.peak[None], ti.f64)])
+        if reset:
+            self.bad[None] = 0
+            self.peak[None] = 0.0
+        return seen
+
     @ti.func
     def _record(self, q):
         """energies(): the energy into record[q]; `bad` and `peak` keep what any frame of the run saw."""
