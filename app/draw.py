@@ -112,8 +112,6 @@ class Drawing:
         fs = self.fields = runtime.FieldSet()  # one SNode tree, freed by destroy()
         self.indices = fs.scalar(ti.i32, max(len(pairs), 2))
         self.has_lines = len(pairs) > 0
-        self.rot = fs.matrix(3, 3, ti.f32)  # the 3D view's rotation
-        self.pivot = fs.vector(3, ti.f32, 1)  # ... about this point (pivot[0])
         self.squares_3d = self.dim == 3 and not self.surface and knot_style == "squares"
         if self.dim == 2 or self.squares_3d:
             # Two triangles per knot, free knots first, then fixed ones on top (the star's closing point lies
@@ -173,13 +171,15 @@ class Drawing:
                     self.square_colors[base + t] = ti.Vector(BLUE if layer else RED)
 
     @ti.kernel
-    def _fill3d(self):
+    def _fill3d(self, rot: ti.types.matrix(3, 3, ti.f32), pivot: ti.types.vector(3, ti.f32)):
+        """The knots turned by the view's rotation `rot` about `pivot` (arguments: written into fields from Python,
+        each of their components would be a launch of its own, every frame)."""
         ti.loop_config(serialize=self.small)
         for i in range(self.verts.shape[0]):
             k = i
             if ti.static(self.surface):
                 k = self.knot_of[i]
-            self.verts[i] = self.rot[None] @ (ti.cast(self.drawn.x[k], ti.f32) - self.pivot[0]) + self.pivot[0]
+            self.verts[i] = rot @ (ti.cast(self.drawn.x[k], ti.f32) - pivot) + pivot
             if ti.static(not self.surface):
                 self.colors[i] = ti.Vector(RED) if self.drawn.pin[k] == 0 else ti.Vector(BLUE)
         if ti.static(self.surface):
@@ -203,9 +203,7 @@ class Drawing:
                 canvas.lines(self.verts, width=1.2 / h, indices=self.indices, color=self.line_color)
             canvas.triangles(self.squares, per_vertex_color=self.square_colors)
             return
-        self.rot[None] = v.rot.astype(np.float32)
-        self.pivot[0] = [float(c) for c in v.target]
-        self._fill3d()
+        self._fill3d(ti.Matrix(v.rot.astype(np.float32).tolist()), ti.Vector([float(c) for c in v.target]))
         if self.surface:
             scene.mesh(
                 self.verts, indices=self.triangles, normals=self.normals, per_vertex_color=self.colors, two_sided=True
@@ -309,7 +307,7 @@ def _radius_for_pixels(view: View3D, px, depth):
 def frame_rgb(window):
     """The window's current image as (H, W, 3) uint8, top row first (read each frame once)."""
     img = window.get_image_buffer_as_numpy()  # (W, H, 4) float, y up: a new array, worked on in place
-    np.clip(img, 0.0, 1.0, out=img)  # on the whole contiguous array, then flipped and cut: 3 bytes a pixel kept
-    img *= 255.0
+    np.clip(img, 0.0, 1.0, out=img)  # on the whole contiguous array, then bytes, then flipped and cut: the one
+    img *= 255.0  # strided copy moves bytes, not floats
     img += 0.5
-    return img[:, ::-1, :3].astype(np.uint8).transpose(1, 0, 2)
+    return np.ascontiguousarray(img.astype(np.uint8)[:, ::-1, :3].transpose(1, 0, 2))
