@@ -139,20 +139,26 @@ class SpringModel:
         return cls(topology.springs(cfg), cfg.k, cfg.c, cfg.m, cfg.g, cfg.damper, cfg.drag)
 
     def spring_forces(self, x, v):
-        """Force on knot b of each spring (knot a feels the opposite)."""
-        d = x[self.b] - x[self.a]
-        length = np.linalg.norm(d, axis=1)
-        e = d / np.maximum(length, 1e-30)[:, None]
-        f = (-self.k * (length - self.rest))[:, None] * e
+        """Force on knot b of each spring (knot a feels the opposite). x, v: (knots, D), or a batch of states
+        (..., knots, D), each row the same bits as alone."""
+        d = x[..., self.b, :] - x[..., self.a, :]
+        length = np.linalg.norm(d, axis=-1)
+        e = d / np.maximum(length, 1e-30)[..., None]
+        f = (-self.k * (length - self.rest))[..., None] * e
         if self.damper:
-            dv = v[self.b] - v[self.a]
-            f -= self.c * (np.sum(dv * e, axis=1)[:, None] * e if self.damper == "axial" else dv)
+            dv = v[..., self.b, :] - v[..., self.a, :]
+            f -= self.c * (np.sum(dv * e, axis=-1)[..., None] * e if self.damper == "axial" else dv)
         return f
 
     def accel(self, x, v, pinned=None):
+        """The acceleration of (knots, D) states, or of a batch (..., knots, D) with pinned (..., knots)."""
         f = self.spring_forces(x, v)
-        both = np.concatenate([f, -f])  # summed in the order np.add.at on b, then on a, would: the same bits
-        total = np.stack([np.bincount(self._ends, both[:, d], len(x)) for d in range(x.shape[1])], axis=1)
+        both = np.concatenate([f, -f], axis=-2)  # summed in the order np.add.at on b, then on a, would: the same bits
+        n, dim = x.shape[-2], x.shape[-1]
+        batch = int(np.prod(x.shape[:-2], dtype=int))
+        ends = self._ends if batch == 1 else (self._ends + n * np.arange(batch)[:, None]).ravel()  # a state's own bins
+        flat = both.reshape(-1, dim)
+        total = np.stack([np.bincount(ends, flat[:, d], batch * n) for d in range(dim)], axis=1).reshape(x.shape)
         a = terms.numpy_accel(self, total / self.m, v)
         if pinned is not None:
             a[pinned] = 0.0

@@ -111,20 +111,28 @@ def _probe_where(p):
     return "behaviour.where.start", {"frames": p.frames}
 
 
-def _compare(model, method, p, x, v, dt, moving=None):
-    """(relative error, frame, knot index, quantity, want, got) of the submission's frames against the key's.
-    Pinned knots, and those not in `moving` (task 3 moves p1 only), keep their state as it was."""
-    pinned = p.fixed.astype(bool)
+def _compare(model, method, group, dt, moving=None):
+    """[(relative error, frame, knot index, quantity, want, got)] of each (probe, x, v) in `group` (as many frames
+    each, one model): the submission's frames against the key's, whose steps run on the group's states at once
+    (each state the same bits as alone). Pinned knots, and those not in `moving` (task 3 moves p1 only), keep
+    their state as it was."""
+    pinned = np.array([p.fixed.astype(bool) for p, _, _ in group])
     if moving is not None:
-        pinned = pinned | ~np.isin(np.arange(len(pinned)), moving)
-    xr, vr = p.x0, p.v0
+        pinned = pinned | ~np.isin(np.arange(pinned.shape[1]), moving)
+    x0, v0 = np.array([p.x0 for p, _, _ in group]), np.array([p.v0 for p, _, _ in group])
+    xr, vr = x0, v0
     keys_x, keys_v = [], []
-    for _ in range(len(x) - 1):
+    for _ in range(len(group[0][1]) - 1):
         xr, vr = model.step(method, xr, vr, dt, pinned)
         keys_x.append(xr)
         keys_v.append(vr)
-    kx, kv = np.array(keys_x), np.array(keys_v)
-    kx[:, pinned], kv[:, pinned] = p.x0[pinned], p.v0[pinned]
+    shape = (len(keys_x), *x0.shape)
+    kx, kv = np.array(keys_x).reshape(shape), np.array(keys_v).reshape(shape)  # (frames, probe, knot, D)
+    kx[:, pinned], kv[:, pinned] = x0[pinned], v0[pinned]
+    return [_worst(kx[:, n], kv[:, n], x, v, p) for n, (p, x, v) in enumerate(group)]
+
+
+def _worst(kx, kv, x, v, p):
     worst = (0.0, 0, 0, "position", None, None)
     for quantity, key_states, got, start in (("position", kx, x[1:], p.x0), ("velocity", kv, v[1:], p.v0)):
         moved = np.abs(key_states - start).max() if key_states.size else 0.0
@@ -154,19 +162,29 @@ def judge(ctx, dampers=None):
     if not cases:
         return None, None
     dampers = dampers or (("relative", "axial") if key.net else ("relative",))
+    # the cases of one variant with as many frames share a model and are stepped together: a group
+    groups = {}
+    for n, (variant, _, _, _, (x, _)) in enumerate(cases):
+        groups.setdefault((variant.name, len(x)), []).append(n)
+    group_of = {n: g for g, members in groups.items() for n in members}
+    moving = [1] if key.task == 3 else None
     # the closest method reproduces the most situations (then: the smallest worst error), so that the mismatch
     # shown is where the file parts from the method it follows, not a situation of a method it never followed
     best = None  # ((situations missed, worst error), the worst case, method)
     accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
-    models = {}  # (case, damper) -> its answer-key model: the same for every method
+    models = {}  # (group, damper) -> its answer-key model: the same for every method
     for method in [m.name for m in REGISTRY if m.name in accepted]:  # the registry's order: a stable answer
         for damper in dampers:
-            worst, missed = None, 0
-            for n, (variant, p, k, st, (x, v)) in enumerate(cases):
-                if (n, damper) not in models:
-                    models[n, damper] = _model(k, st, damper)
-                model = models[n, damper]
-                err = _compare(model, method, p, x, v, k.dt, [1] if key.task == 3 else None)
+            worst, missed, errs = None, 0, {}
+            for n, (variant, p, k, st, _) in enumerate(cases):
+                g = group_of[n]
+                if n not in errs:  # the whole group's errors, from one batch of key steps
+                    if (g, damper) not in models:
+                        models[g, damper] = _model(k, st, damper)
+                    members = groups[g]
+                    group = [(cases[q][1], *cases[q][4]) for q in members]
+                    errs.update(zip(members, _compare(models[g, damper], method, group, k.dt, moving), strict=True))
+                err = errs[n]
                 missed += err[0] > TOL
                 if worst is None or err[0] > worst[0][0]:
                     worst = (err, variant, p, k, st)
