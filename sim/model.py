@@ -67,12 +67,14 @@ class Model:
         every run-time constant in one launch, and none when they all hold their values already. Written from
         Python, each constant (each component of a vector) would be a launch of its own and, in each new scene,
         a kernel of Taichi's own to build and compile."""
+        assert at in (None, 0), at  # the constants are 0-D fields or element 0 of a vector field
         value = tuple(float(c) for c in value) if isinstance(value, (list, tuple)) else float(value)
         if not any(s[0] is field for s in self._slots):
             self._slots.append((field, sum(max(s[2], 1) for s in self._slots), len(value) if at is not None else 0))
         self._staged[id(field)] = value
 
     def _write_staged(self):
+        """What put() asked for, in one launch, unless every constant holds it already."""
         values = []
         for field, _, width in self._slots:
             value = self._staged[id(field)]
