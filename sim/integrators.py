@@ -1,7 +1,7 @@
 """The explicit methods per knot: the passes of sim/passes.py (from each method's registry record) run as loops
 over the knots, one loop a pass, reading and writing the scene's two States. `step(s, h)` goes from state s to
-state 1 - s; verlet reuses the a that its previous step left (`prime` sets it after the host changes the state).
-NumPy twins: reference.py.
+state `to(s)` (s itself for a Runge-Kutta method of several stages: passes.py); verlet reuses the a that its
+previous step left (`prime` sets it after the host changes the state). NumPy twins: reference.py.
 """
 
 import taichi as ti
@@ -27,7 +27,7 @@ class Explicit(Passes):
 
     @ti.func
     def step(self, s: ti.template(), h):
-        """One step of h from state s into state 1 - s: the passes in order, each one loop over the knots (the
+        """One step of h from state s into state to(s): the passes in order, each one loop over the knots (the
         last copies the knots that take no part in the physics)."""
         for p in ti.static(range(self.passes)):
             if ti.static(p < self.passes - 1):
@@ -37,7 +37,7 @@ class Explicit(Passes):
                 for i in range(self.n):
                     if i < self.active:
                         self.run_pass(p, s, i, 0, h)
-                    else:
+                    elif ti.static(not self.in_place):
                         self.X[1 - s][i], self.V[1 - s][i] = self.X[s][i], self.V[s][i]
 
     @ti.func
@@ -65,4 +65,4 @@ class Explicit(Passes):
     @ti.func
     def finish(self, s: ti.template(), i, b, x0: ti.template(), xn: ti.template(), vn: ti.template()):
         x, v = self.md.settle_parts(self.md.pin[i] == 0, x0, xn, vn)
-        self.X[1 - s][i], self.V[1 - s][i] = vec(x), vec(v)
+        self.X[ti.static(self.to(s))][i], self.V[ti.static(self.to(s))][i] = vec(x), vec(v)

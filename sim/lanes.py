@@ -142,7 +142,7 @@ class Lanes(Passes):
             self._frame(count, h)
         else:
             self.flow.run(self, count * self.passes, h)
-        self.unpack(count % 2)
+        self.unpack(0 if self.in_place else count % 2)
 
     @ti.kernel
     def _prime(self):
@@ -155,7 +155,9 @@ class Lanes(Passes):
         """count substeps in one serial launch, alternating between the copies."""
         ti.loop_config(serialize=True)
         for n in range(count):
-            if n % 2 == 0:
+            if ti.static(self.in_place):
+                self._sweep(0, h)
+            elif n % 2 == 0:
                 self._sweep(0, h)
             else:
                 self._sweep(1, h)
@@ -167,7 +169,9 @@ class Lanes(Passes):
         for b in range(self.seg):
             for pp in ti.static(range(self.passes)):
                 if p == pp:
-                    if n % 2 == 0:
+                    if ti.static(self.in_place):
+                        self.run_pass(pp, 0, r, b, h)
+                    elif n % 2 == 0:
                         self.run_pass(pp, 0, r, b, h)
                     else:
                         self.run_pass(pp, 1, r, b, h)
@@ -226,6 +230,7 @@ class Lanes(Passes):
 
     @ti.func
     def finish(self, s: ti.template(), r, b, x0: ti.template(), xn: ti.template(), vn: ti.template()):
-        """Model.settle_parts on a block (its lanes' pins as the mask), into copy 1 - s."""
+        """Model.settle_parts on a block (its lanes' pins as the mask), into copy to(s)."""
         x, v = self.md.settle_parts(self.P[r + HALO, b + HALO] == 0, x0, xn, vn)
-        self._store(self.X[1 - s] + self.V[1 - s], r + HALO, b, x + v, 1)
+        t = ti.static(self.to(s))
+        self._store(self.X[t] + self.V[t], r + HALO, b, x + v, 1)

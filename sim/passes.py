@@ -15,7 +15,14 @@ components (scalars, or lane vectors) that the term functions take:
 - put(F, r, b, values): written where neighbours read them (the lanes: with the halo copies);
 - keep(F, r, b, values): written for this place alone;
 - accel_at(X, V, r, b): the acceleration at the state (X, V), zero where pinned (Model.accel);
-- finish(s, r, b, x0, xn, vn): Model.settle of the step from x0 to (xn, vn), into copy 1 - s.
+- finish(s, r, b, x0, xn, vn): Model.settle of the step from x0 to (xn, vn), into copy `to(s)`.
+
+A Runge-Kutta method of several stages settles in place (to(s) = s): its last pass reads its own place's state
+and its neighbours' stage states, never their positions, so its step goes from copy 0 into copy 0, and a layout
+compiles its passes once, not once for each copy (the lanes' flow kernel of rk4 took half the compile time). A
+one-pass method reads its neighbours' positions as it goes: it steps from copy s into copy 1 - s. So does
+verlet, whose kick could settle in place too: its serial lanes ran about 6 % slower so (one thread, 128² net,
+scripts/lanes_speed.py), and its two short passes compile quickly either way.
 """
 
 import taichi as ti
@@ -65,6 +72,8 @@ class Passes:
         assert rec.explicit
         self.method, self.kind, self.stages = method, rec.kind, rec.stages
         self.passes = len(rec.passes)
+        # RK of several stages: the step settles into the copy it came from (the module's docstring)
+        self.in_place = self.kind == methods.RK and self.passes > 1
         self.rows = tuple(rec.a) + (tuple(rec.b),)  # RK: stage t's row of a, then the weights b
         (x0, v0), (x1, v1) = copies or ((make(), make()), (make(), make()))
         self.X, self.V = (x0, x1), (v0, v1)  # the state and its ping-pong twin
@@ -79,6 +88,10 @@ class Passes:
         self.slot = tuple(kept.index(j) if j in kept else -1 for j in range(self.stages))  # stage -> its fields
         self.KX = [make() for _ in kept]  # stored stage slopes of x
         self.KV = [make() for _ in kept]  # ... and of v
+
+    def to(self, s):
+        """The copy that a step from copy s settles into."""
+        return s if self.in_place else 1 - s
 
     @ti.func
     def run_pass(self, p: ti.template(), s: ti.template(), r, b, h):

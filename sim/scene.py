@@ -187,9 +187,10 @@ class Scene(Sums):
             elif motion == "physics" and self.serial:
                 self._frames_serial(1, self.substeps, self.h, 0)
             elif motion == "physics":
+                in_place = self.stepper.in_place  # then every substep goes from states[0] into states[0]
                 for q in range(self.substeps):
-                    self._step(q % 2, self.h)
-                if self.substeps % 2:
+                    self._step(0 if in_place else q % 2, self.h)
+                if self.substeps % 2 and not in_place:
                     self._copy(self.states[1], self.states[0])
             elif motion == "rotate":
                 angle = 2.0 * math.pi * self.cfg.turns * self.h
@@ -294,9 +295,10 @@ class Scene(Sums):
         for q in range(frames):
             for _ in range(nsub):
                 self.stepper.step(0, h)
-                for i in range(self.n):
-                    self.x[i] = self.states[1].x[i]
-                    self.v[i] = self.states[1].v[i]
+                if ti.static(not self.stepper.in_place):  # RK of several stages settles into states[0]
+                    for i in range(self.n):
+                        self.x[i] = self.states[1].x[i]
+                        self.v[i] = self.states[1].v[i]
             if measure:
                 self._record(q)
 
