@@ -19,10 +19,10 @@ components (scalars, or lane vectors) that the term functions take:
 
 A Runge-Kutta method of several stages settles in place (to(s) = s): its last pass reads its own place's state
 and its neighbours' stage states, never their positions, so its step goes from copy 0 into copy 0, and a layout
-compiles its passes once, not once for each copy (the lanes' flow kernel of rk4 took half the compile time). A
-one-pass method reads its neighbours' positions as it goes: it steps from copy s into copy 1 - s. So does
-verlet, whose kick could settle in place too: its serial lanes ran about 6 % slower so (one thread, 128² net,
-scripts/lanes_speed.py), and its two short passes compile quickly either way.
+compiles its passes once, not once for each copy: compile time, which a first frame waits for. A one-pass
+method reads its neighbours' positions as it goes: it steps from copy s into copy 1 - s. So does verlet, whose
+kick could settle in place too: its serial lanes ran slower so, and its two short passes compile quickly either
+way (docs/testing.md, "Kept instead").
 """
 
 import taichi as ti

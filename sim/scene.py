@@ -288,9 +288,10 @@ class Scene(Sums):
 
     @ti.kernel
     def _frames_serial(self, frames: ti.i32, nsub: ti.i32, h: float, measure: ti.i32):
-        """Frames of substeps in one serial launch: each substep from states[0] into states[1] and back (one copy
-        of the step's code: compile time, which a window's Tab switch waits for, grows with every copy). With
-        `measure`, each frame's sums go into record[frame] (energies())."""
+        """Frames of substeps in one serial launch: each substep from states[0] into states[1] and back, or into
+        states[0] itself (RK of several stages: passes.py); one copy of the step's code either way (compile time,
+        which a window's Tab switch waits for, grows with every copy). With `measure`, each frame's sums go into
+        record[frame] (energies())."""
         ti.loop_config(serialize=True)
         for q in range(frames):
             for _ in range(nsub):
