@@ -34,10 +34,12 @@ def follow_ratios(fit0, fit1, key, key1):
             out[term] = (s1[term] / e1) / (s0[term] / e0)
     if s0["g"] and s1["g"] and abs(s0["g"]) > TOL:
         out["g"] = s1["g"] / s0["g"]  # both already relative to their own g
-    for cls, r0 in s0["rest"].items():
-        r1 = s1["rest"].get(cls)
-        if r1 and r0:
-            out[f"rest.{cls}"] = r1 / r0
+    r0, r1 = slot_rests(fit0, key), slot_rests(fit1, key1)
+    by_class = {}
+    for slot, a in r0.items():
+        if slot in r1 and abs(a - 1) <= TOL:  # else the rest is wrong as written (or the spring is missing: a
+            by_class.setdefault(slot[0], []).append(r1[slot] / a)  # ratio of roundings): the springs' items say so
+    out.update({f"rest.{cls}": float(np.median(v)) for cls, v in by_class.items()})
     return out
 
 

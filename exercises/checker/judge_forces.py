@@ -230,21 +230,15 @@ def judge_damper(fit, key, m_w, missing=()):
 
 
 def summary(fit, key, m_w):
-    """The median k/m, c/m, g along the handout's g, and rest/expected of a fit (None where absent)."""
-    st = fit.stencil
-    have = key.present(st)
-    rests = key.rest_of(st)
-    kd, kl, cr, cls_rest = [], [], [], {}
+    """The median k/m, c/m and g along the handout's g of a fit (None where absent)."""
+    have = key.present(fit.stencil)
+    kd, cr = [], []
     for i in fit.knots:
         for s in np.flatnonzero(have[i]):
             kd.append(-fit.coef[i, s, 0])
-            kl.append(fit.coef[i, s, 1])
             cr.append(-fit.coef[i, s, 3] - fit.coef[i, s, 4])
-            if kd[-1]:
-                cls_rest.setdefault(st.cls[s], []).append(kl[-1] / kd[-1] / rests[s])
     g_e = np.asarray(key.g, float)
     out = {"k": float(np.median(kd)) if kd else None, "c": float(np.median(cr)) if cr else None}
     out["c"] = out["c"] if key.task >= 6 else None
     out["g"] = float(np.median(fit.g[fit.knots] @ g_e) / (g_e @ g_e)) if key.task >= 5 else None
-    out["rest"] = {c: float(np.median(v)) for c, v in cls_rest.items()}
     return out
