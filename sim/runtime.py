@@ -185,5 +185,9 @@ class FieldSet:
 
     def destroy(self):
         if self.tree is not None:
+            # Taichi checks each field made since its last kernel at the next kernel's compile, reading the
+            # field's SNodes: a freed tree's would be read after it is freed (a wrong shape error, now and then,
+            # or worse). ti.sync() runs those checks now, while the tree lives, and waits for running kernels.
+            ti.sync()
             self.tree.destroy()
             self.tree = None

@@ -110,6 +110,8 @@ for n in range(601):
         f.fill(1.0)  # used by a kernel, as a scene's fields are (compiling is the cost: every 50th)
     if {destroy}:
         fs.destroy()
+        # no field of a freed tree waits for Taichi's checks at the next compile, which would read its SNodes
+        assert not runtime.ti.lang.impl.get_runtime().matrix_fields
 fs = runtime.FieldSet()
 f = fs.vector(3, runtime.real(), 10)
 fs.finalize()
@@ -124,9 +126,10 @@ print("survived")
 def test_field_sets_are_freed(destroy):
     """Taichi allows 512 SNode trees per process: a kernel on a tree past them kills it. A scene's fields share
     one tree, and destroy() frees it for the next, so a lesson of many switches (or a study of many scenes)
-    never runs out: with destroy(), 602 trees and a scene after them run; without, the process dies. Each in a
-    child process of its own: a worker that had destroyed hundreds of trees beside its other tests' fields once
-    crashed in a later test's field access (Taichi's SNode bookkeeping), which the app never does."""
+    never runs out: with destroy(), 602 trees and a scene after them run (49 of them freed between two kernels,
+    as a scene left before its first frame is: Taichi's checks at the next compile once read their freed SNodes,
+    about one run in 20); without, the process dies. Each in a child process of its own, as the process limit
+    needs."""
     import subprocess
     import sys
 
