@@ -92,6 +92,8 @@ def dt_power(power):
     def make(task):
         if task == 3:
             return changed(solution(task), "velocity[1] + a * dt", f"velocity[1] + a * dt**{power}")
+        if task == 8:
+            return changed(solution(task), "velocity[n] += acc[n] * dt", f"velocity[n] += acc[n] * dt**{power}")
         return changed(solution(task), "velocity[i] += acc[i] * dt", f"velocity[i] += acc[i] * dt**{power}")
 
     return make
@@ -128,6 +130,9 @@ CASES = (
     + [("sqrt(2 * h) 8", 8, root_of_2h, "item.constants", "constants.rest_follows.shear")]
     + [(f"velocity never changed {t}", t, velocity_never_changed, "item.forces", "forces.none") for t in (4, 5, 6, 8)]
     + [(f"v by a·dt**{p} {t}", t, dt_power(p), "item.update", "update.v_dt") for t in (3, 4) for p in (-1, 0.5)]
+    # dt² leaves the small-dt variant's Δv at rounding's level: the one-stage reading must allow for its noise
+    + [(f"v by a·dt**2 {t}", t, dt_power(2), "item.update", "update.v_dt_twice") for t in (3, 4)]
+    + [("v by a·dt**2 8", 8, dt_power(2), "item.update.net", "update.v_dt_twice")]
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [

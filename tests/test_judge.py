@@ -65,3 +65,16 @@ def test_a_literal_rest_is_named_for_every_draw_and_nothing_else_is(case, want):
         assert judge_constants.literal_verdicts(ratios, key) == want, ratios
         first = first or ratios  # every ratio that the judges read is a property of the law, not of the draw
         assert ratios.keys() == first.keys() and all(abs(ratios[t] / first[t] - 1) < 1e-6 for t in first), ratios
+
+
+def test_whole_numbers_are_told_by_the_accelerations_that_can_show_a_fraction():
+    from exercises.checker.residual import _whole
+
+    rng = np.random.default_rng(3)
+    integers = np.round(rng.normal(0, 2000, (12, 6, 2)))
+    assert _whole(integers + rng.normal(0, 1e-8, integers.shape))  # an i32 accumulator, measured
+    floats = rng.normal(0, 2000, (12, 6, 2))
+    assert not _whole(floats)
+    floats[0, 0] = 3e11  # one division by a small number: huge beside the rest, whole at any fraction
+    assert not _whole(floats)
+    assert not _whole(np.zeros((12, 6, 2)))

@@ -14,6 +14,9 @@ from .fit import one_stage
 from .texts import fmt, fmt_dt, fmt_pair
 
 ONE_STAGE = 1e-4  # the frame is one stage (Δv = τv·a, Δx = τx·v + γ·Δv) up to this residual (relative)
+# ... or up to this one where v += a·dt^p with p > 1: the small-dt variant's Δv is then DT0^(p−1) times as small
+# against v's rounding, and the measured forces that much noisier (their error, not the frame's, is the residual)
+ONE_STAGE_NOISY = 1e-2
 MATCH = 1e-4  # a multi-stage or loop-order candidate matches the submission's step (relative)
 # the multi-stage methods, tried with the student's forces
 MULTI = tuple(m.name for m in registry.REGISTRY if m.explicit and m.kind != registry.ONE_STAGE)
@@ -50,23 +53,25 @@ def update_numbers(ctx, m):
     every = np.ones(len(a), bool)
     tau_x, gamma, tau_v, res = one_stage(*stack, a, every)
     power = 1.0
-    if res < ONE_STAGE and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
+    if res < ONE_STAGE_NOISY and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
         p = math.log(tau_v / m["tau0"]) / math.log(m["dt_w"] / m["tau0"])
         near = min(POWERS, key=lambda q: abs(p - q))
-        if abs(p - near) < 0.02:  # the forces look scaled by tau0^(p−1) only because dt is used as dt^p
+        # the forces look scaled by tau0^(p−1) only because dt is used as dt^p
+        if abs(p - near) < 0.02 and (res < ONE_STAGE or near > 1):
             power = near
             factor = m["tau0"] ** (1 - power)
             m["fit0"] = f0.scaled(factor)
             m["fit1"] = m["fit1"].scaled(factor) if m["fit1"] is not None else None
             tau_v /= factor
-    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "res": res, "power": power}
+    tol = ONE_STAGE_NOISY if power > 1 else ONE_STAGE
+    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "one_stage": res < tol, "tol": tol * 0.1}
 
 
 def identify_method(ctx, m):
     """The one-stage reading, or the multi-stage / loop-order method that reproduces the frame with the measured
     forces: (method or None, problem (key, params) or None)."""
     u, dt = m["update"], m["dt_w"]
-    if u["res"] < ONE_STAGE:
+    if u["one_stage"]:
         problem = _tau_problem(u, dt, ctx.task)
         if problem:
             return None, problem
@@ -145,7 +150,7 @@ def moved_in_loop(method, accel, x, v, h, pinned):
 
 def _tau_problem(u, dt, task):
     tx, tv, gamma = u["tau_x"], u["tau_v"], u["gamma"]
-    close = lambda a, b: abs(a - b) <= 1e-5 * abs(b)  # noqa: E731
+    close = lambda a, b: abs(a - b) <= u["tol"] * abs(b)  # noqa: E731
     if task == 7 and close(tx, 2 * dt) and close(gamma, dt) and close(tv, dt):
         return "update.half_missing", {}
     for which, tau in (("x", tx), ("v", tv)):

@@ -91,7 +91,7 @@ def unexplained(ctx, m):
     name = st.knot_name
     acc = np.stack([a[f0.knots] for _, _, a in states]) * m["tau0"] / m["dt_w"] if m["dt_literal"] else None
     a = np.stack([s[2][f0.knots] for s in states]) if acc is None else acc
-    if np.abs(a).max() > 0 and np.abs(a - np.round(a)).max() < 1e-6 * np.abs(a).max():
+    if _whole(a):
         return "forces.whole", {"a": name(worst), "value": fmt(states[0][2][worst])}
     for i in [int(q) for q in order[:SEARCHED] if f0.residual[q] > RESIDUAL]:  # a knot with few extra partners
         j = partner(st, states, i)
@@ -99,6 +99,18 @@ def unexplained(ctx, m):
             return "forces.partner", {"a": name(i), "b": name(j), "task": ctx.task}
     bad = [int(i) for i in f0.knots if f0.residual[i] > RESIDUAL]
     return _at_edges(st, bad) or ("forces.unexplained", {"a": name(worst), "res": f"{f0.residual[worst]:.2g}"})
+
+
+WHOLE_BELOW = 1e5  # an acceleration below this shows a fraction (measured to about 1e-8); above, any is "whole"
+
+
+def _whole(a):
+    """True when the accelerations are whole numbers: every one of them that can show a fraction (most must),
+    within 1e-4 of an integer, and not all zero. A few huge ones (a division by a small number) decide nothing."""
+    small = np.abs(a) < WHOLE_BELOW
+    if 2 * small.sum() < a.size or not np.abs(a[small]).max(initial=0) > 0:
+        return False
+    return bool(np.abs(a[small] - np.round(a[small])).max() < 1e-4)
 
 
 def _at_edges(stencil, bad):
