@@ -234,8 +234,9 @@ KERNEL_HEAD = (
         ("    while True:\n        position[0][0] += 1.0\n", "error", "timed out"),
         ("    for i in position:\n        position[i] = position[i] / 0.0\n", "fail", ""),
         ("    for i in position:\n        position[i] = ti.Vector([1.0, 2.0, 3.0])\n", "error", "update() raised"),
+        ("    for i in position:\n        position[i - 2000000000][0] = 1.0\n", "error", "outside its shape"),
     ],
-    ids=["kernel endless loop", "NaN", "wrong shape"],
+    ids=["kernel endless loop", "NaN", "wrong shape", "index outside the field"],
 )
 @pytest.mark.slow
 def test_broken_kernels(tmp_path, body, status, words):

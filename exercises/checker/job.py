@@ -132,6 +132,9 @@ def _pause(proc, work, variants, k, go_on, log_path, deadline):
     return (variants if more else variants[:k]), judged
 
 
+SIGNALS = {int(s) for s in signal.Signals}
+
+
 def _collect(out, work, variants, code, log_path):
     with open(log_path, "rb") as fh:
         text = fh.read(64 * 1024).decode("utf-8", "replace")
@@ -152,9 +155,13 @@ def _collect(out, work, variants, code, log_path):
                 out.errors[key] = f"{status.get('error', 'failed')} (frame {status.get('frame', '?')})"
             out.results[key] = _read_arrays(os.path.join(work, f"result{vi}_{n}.npz"), p)
     if out.problem is None and code != 0:
-        if code is not None and code < 0:
-            sig = signal.Signals(-code).name
-            out.problem = ("problem.killed", {"sig": sig})
+        signum = -code if code is not None and code < 0 else None
+        if out.sandbox == "bwrap" and code is not None and code > 128 and code - 128 in SIGNALS:
+            signum = code - 128  # bubblewrap's own exit for a child that a signal ended
+        if signum in (signal.SIGSEGV, signal.SIGBUS):  # no index is checked on the CPU: one outside a field
+            out.problem = ("problem.crashed", {"sig": signal.Signals(signum).name})
+        elif signum is not None:
+            out.problem = ("problem.killed", {"sig": signal.Signals(signum).name})
         else:
             out.problem = ("problem.exit", {"code": code})
     elif out.problem is None and len(out.results) < expected and "error" not in out.module:

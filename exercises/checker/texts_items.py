@@ -230,6 +230,12 @@ ITEMS = {
         "the check process was killed by {sig} (out of memory, or a crash in a kernel?)",
         "チェック用のプロセスが {sig} で強制終了しました（メモリ不足、またはカーネル内のクラッシュ？）",
     ),
+    "problem.crashed": (
+        "the file crashed the check process ({sig}): on the CPU Taichi checks no index, so a field read or written "
+        "outside its shape (a negative index, one past the end) reaches memory that is not the field's",
+        "ファイルがチェック用のプロセスをクラッシュさせました（{sig}）：CPU では Taichi は添字を確かめないので、"
+        "フィールドの範囲外（負の添字や末尾の次）を読み書きすると、フィールドのものではないメモリに触れます",
+    ),
     "problem.exit": (
         "the file exited with code {code} before the checks finished (sys.exit or os._exit?)",
         "チェックが終わる前にファイルが終了コード {code} で終了しました（sys.exit や os._exit？）",
