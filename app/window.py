@@ -69,9 +69,9 @@ class Window:
 
     def announce(self):
         """Whether this frame is a notice that the scene is compiling, drawn before a scene's first frame here:
-        the window cannot draw while Taichi compiles, which takes up to a minute on a machine that has not
-        compiled that scene before (the drape's rk4 lanes: 84 s cold), and seconds with Taichi's offline cache
-        warm. Two frames (imgui lays a new window out in its first and draws it from the second), each with its
+        the window cannot draw while Taichi compiles, which takes tens of seconds on a machine that has not
+        compiled that scene before (the drape's rk4 lanes, docs/window.md), and seconds with Taichi's offline
+        cache warm. Two frames (imgui lays a new window out in its first and draws it from the second), each with its
         events as usual; then the scenes count as run."""
         new = [sc for sc in self.ctl.scenes if sc not in self._ran]
         if not new:
