@@ -1,9 +1,10 @@
 """Does a verdict depend on the draw? A check runs a file from new random states every time (probes.py), so the
 same file must get the same items every time. This checks each file of the mutation corpus (tests/mutants.py,
-with its correct alternatives) and of the generated mutants (tests/generate.py) several times, sandboxed as
-`biyon check` runs them, and prints every file whose failing items differ between its draws (docs/checker.md).
+with its correct alternatives), of the classes of mistakes (tests/test_classes.py) and of the generated mutants
+(tests/generate.py) several times, sandboxed as `biyon check` runs them, and prints every file whose failing
+items differ between its draws (docs/checker.md).
 
-    .venv/bin/python scripts/verdict_draws.py [--corpus hand|generated|both] [--draws 2] [--jobs 2]
+    .venv/bin/python scripts/verdict_draws.py [--corpus hand|classes|generated|all] [--draws 2] [--jobs 2]
 """
 
 import argparse
@@ -20,12 +21,16 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 def files(corpus):
     """[(name, task, source)] of the chosen corpus."""
     out = []
-    if corpus in ("hand", "both"):
+    if corpus in ("hand", "all"):
         import mutants
 
         out += [(m.id, m.task, m.text) for m in mutants.corpus()]
         out += [(name, task, text) for name, task, text in mutants.alternatives()]
-    if corpus in ("generated", "both"):
+    if corpus in ("classes", "all"):
+        import test_classes
+
+        out += [(name, task, make(task)) for name, task, make, _, _ in test_classes.CASES]
+    if corpus in ("generated", "all"):
         import generate
 
         out += [(name, task, text) for task in generate.TASKS for name, text in generate.mutants(task)]
@@ -50,7 +55,7 @@ def draws(job):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--corpus", choices=("hand", "generated", "both"), default="both")
+    p.add_argument("--corpus", choices=("hand", "classes", "generated", "all"), default="all")
     p.add_argument("--draws", type=int, default=2, help="checks of each file (at least 2)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="files checked at once")
     args = p.parse_args()
