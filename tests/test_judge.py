@@ -1,6 +1,7 @@
 """The checker's judges on measured terms, with no child process: fits of known laws on the probes' kind of
 random states, many draws each. A check draws new states every time, so a verdict must not rest on a ratio of
-two roundings (a term that is absent as written): it must give the same items for every draw."""
+two roundings (a term that is absent as written): it must give the same items for every draw. And the residual's
+"whole numbers" reading, on accelerations as a check measures them."""
 
 import numpy as np
 import pytest
