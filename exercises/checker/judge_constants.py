@@ -34,11 +34,9 @@ def follow_ratios(fit0, fit1, key, key1):
             out[term] = (s1[term] / e1) / (s0[term] / e0)
     if s0["g"] and s1["g"] and abs(s0["g"]) > TOL:
         out["g"] = s1["g"] / s0["g"]  # both already relative to their own g
-    r0, r1 = slot_rests(fit0, key), slot_rests(fit1, key1)
     by_class = {}
-    for slot, a in r0.items():
-        if slot in r1 and abs(a - 1) <= TOL:  # else the rest is wrong as written (or the spring is missing: a
-            by_class.setdefault(slot[0], []).append(r1[slot] / a)  # ratio of roundings): the springs' items say so
+    for slot, (a, b) in right_rests(fit0, fit1, key, key1).items():
+        by_class.setdefault(slot[0], []).append(b / a)
     out.update({f"rest.{cls}": float(np.median(v)) for cls, v in by_class.items()})
     return out
 
@@ -88,17 +86,21 @@ def slot_rests(fit, key):
     return {slot: float(np.median(v)) for slot, v in out.items()}
 
 
+def right_rests(fit0, fit1, key, key1):
+    """{slot: (written, changed)}, each slot's measured rest over its key's, for the slots whose rest was right
+    as written. The others say nothing of how the rest followed its constant: a rest wrong as written (or a
+    missing spring, whose rest is a ratio of roundings) is for the springs' items."""
+    r0, r1 = slot_rests(fit0, key), slot_rests(fit1, key1)
+    return {slot: (a, r1[slot]) for slot, a in r0.items() if slot in r1 and abs(a - 1) <= TOL}
+
+
 def rest_verdicts(fit0, fit1, key):
     """[(class, direction, measured rest, expected rest)] in the changed variant, for each spring class and
     direction whose rest length changed otherwise than h (or l0) did: a literal in one direction of a class
     (the class's median hides it), or sqrt(2 * h) in place of sqrt(2) * h, which equals it at h = 1 only."""
     changed = key.as_changed()
-    r0, r1 = slot_rests(fit0, key), slot_rests(fit1, changed)
     out = []
-    for slot, a in r0.items():
-        b = r1.get(slot)
-        if b is None or not a or abs(a - 1) > TOL:
-            continue  # the rest length is wrong already as written: the springs' items say so
+    for slot, (a, b) in right_rests(fit0, fit1, key, changed).items():
         if abs(b / a - 1) > TOL:
             want = REST_FACTOR[slot[0]] * changed.rest
             out.append((slot[0], slot[1], b * want, want))

@@ -63,15 +63,19 @@ def update_numbers(ctx, m):
             m["fit0"] = f0.scaled(factor)
             m["fit1"] = m["fit1"].scaled(factor) if m["fit1"] is not None else None
             tau_v /= factor
-    tol = ONE_STAGE_NOISY if power > 1 else ONE_STAGE
-    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "one_stage": res < tol, "tol": tol * 0.1}
+    return {"tau_x": tau_x, "gamma": gamma, "tau_v": tau_v, "res": res, "power": power}
+
+
+def _one_stage_tol(u):
+    """The residual up to which the frame reads as one stage."""
+    return ONE_STAGE_NOISY if u["power"] > 1 else ONE_STAGE
 
 
 def identify_method(ctx, m):
     """The one-stage reading, or the multi-stage / loop-order method that reproduces the frame with the measured
     forces: (method or None, problem (key, params) or None)."""
     u, dt = m["update"], m["dt_w"]
-    if u["one_stage"]:
+    if u["res"] < _one_stage_tol(u):
         problem = _tau_problem(u, dt, ctx.task)
         if problem:
             return None, problem
@@ -150,7 +154,8 @@ def moved_in_loop(method, accel, x, v, h, pinned):
 
 def _tau_problem(u, dt, task):
     tx, tv, gamma = u["tau_x"], u["tau_v"], u["gamma"]
-    close = lambda a, b: abs(a - b) <= u["tol"] * abs(b)  # noqa: E731
+    tol = 0.1 * _one_stage_tol(u)  # τ is read to a tenth of the frame's residual
+    close = lambda a, b: abs(a - b) <= tol * abs(b)  # noqa: E731
     if task == 7 and close(tx, 2 * dt) and close(gamma, dt) and close(tv, dt):
         return "update.half_missing", {}
     for which, tau in (("x", tx), ("v", tv)):
