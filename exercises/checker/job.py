@@ -55,8 +55,8 @@ class Run:
     variants: list = field(default_factory=list)  # the variants that ran (all, or those before a pause)
 
 
-def _write_job(work, variants, pause_after=None):
-    arrays, job = {}, {"variants": [], "pause_after": pause_after}
+def _write_job(work, variants, pause_after=None, serve=False):
+    arrays, job = {}, {"variants": [], "pause_after": pause_after, "serve": serve}
     for vi, var in enumerate(variants):
         for n, p in enumerate(var.probes):
             arrays.update({f"x{vi}_{n}": p.x0, f"v{vi}_{n}": p.v0, f"fixed{vi}_{n}": p.fixed})
@@ -68,11 +68,14 @@ def _write_job(work, variants, pause_after=None):
         json.dump(job, fh)
 
 
-def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_on=None):
+def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_on=None, serve=None):
     """Run the submission at `path` on each variant's probes in a child; never raises for the submission's faults.
 
     With `pause_after` = k and `go_on`: the child stops after the first k variants; go_on(Run of those) says
-    whether it runs the rest (the same child: Taichi starts once). out.variants says which variants ran."""
+    whether it runs the rest (the same child: Taichi starts once). out.variants says which variants ran.
+    With `serve`: once the variants are done, serve(Run of them, ask) runs while the child waits, and
+    ask(overrides, [Probe]) runs more probes in that child (Ask.__call__). Only the child's own time counts
+    towards `timeout`, as at the pause."""
     work = os.path.realpath(tempfile.mkdtemp(prefix="biyon-check-"))
     out = Run(sandbox=sandbox_kind())
     start = time.perf_counter()
@@ -82,17 +85,20 @@ def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_
         shutil.copy(RUNNER, os.path.join(work, "runner.py"))
         shutil.copy(FRONTEND, os.path.join(work, "frontend.py"))  # the runner's front-end speed-up
         pause = pause_after if go_on is not None and pause_after is not None and pause_after < len(variants) else None
-        _write_job(work, variants, pause)
+        _write_job(work, variants, pause, serve is not None)
         log_path = os.path.join(work, "output.txt")
+        piped = pause is not None or serve is not None
         with open(log_path, "wb") as log:
             proc = spawn(
                 work, token, ["runner.py", "job.json"], memory_mb,
-                stdin=subprocess.DEVNULL if pause is None else subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
+                stdin=subprocess.PIPE if piped else subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
             )  # fmt: skip
             ran, judged = variants, 0.0
             try:
                 if pause is not None:
-                    ran, judged = _pause(proc, work, variants, pause, go_on, log_path, start + timeout)
+                    ran, judged = _pause(proc, work, variants, pause, go_on, log_path, start + timeout, serve is None)
+                if serve is not None:
+                    judged += _serve(proc, work, ran, serve, log_path, start + timeout + judged)
                 code = proc.wait(timeout=max(start + timeout + judged - time.perf_counter(), 0.01))
             except subprocess.TimeoutExpired:
                 code = None
@@ -109,16 +115,22 @@ def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_
 PAUSED = "paused.json"  # the child's mark that the first variants are done and it waits on stdin
 
 
-def _pause(proc, work, variants, k, go_on, log_path, deadline):
-    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; (the
-    variants that run, the seconds go_on took, while the child waited). Raises TimeoutExpired past the deadline."""
-    mark = os.path.join(work, PAUSED)
+def _wait_for(proc, mark, deadline):
+    """True once the child has written `mark`; False if it ended first. Raises TimeoutExpired past the deadline."""
     while not os.path.exists(mark):
         if proc.poll() is not None:
-            return variants, 0.0  # it ended before the pause (an error, an exit): _collect reads what there is
+            return os.path.exists(mark)
         if time.perf_counter() > deadline:
             raise subprocess.TimeoutExpired(proc.args, 0)
-        time.sleep(0.005)
+        time.sleep(0.003)
+    return True
+
+
+def _pause(proc, work, variants, k, go_on, log_path, deadline, close=True):
+    """Wait for the child's pause mark (or its end), ask go_on about the first k variants, answer the child; (the
+    variants that run, the seconds go_on took, while the child waited). Raises TimeoutExpired past the deadline."""
+    if not _wait_for(proc, os.path.join(work, PAUSED), deadline):
+        return variants, 0.0  # it ended before the pause (an error, an exit): _collect reads what there is
     judging = time.perf_counter()
     first = Run(sandbox=sandbox_kind())
     _collect(first, work, variants[:k], 0, log_path)
@@ -126,10 +138,70 @@ def _pause(proc, work, variants, k, go_on, log_path, deadline):
     judged = time.perf_counter() - judging
     try:
         proc.stdin.write(b"go\n" if more else b"stop\n")
-        proc.stdin.close()
+        proc.stdin.flush()
+        if close:
+            proc.stdin.close()
     except OSError:
         pass  # it is gone already: its exit code says how
     return (variants if more else variants[:k]), judged
+
+
+class Ask:
+    """ask(overrides, probes): more probes in the waiting child, on the file with `overrides` (a module loaded
+    already is reused, so no compile). Returns [(x, v) or None] per probe, or None when the child did not answer
+    (it died, or the time ran out: the check goes on without these). `waited`: the child's seconds."""
+
+    def __init__(self, proc, work, budget):
+        self.proc, self.work, self.budget, self.round, self.waited = proc, work, budget, 0, 0.0
+        self.dead = False
+
+    def __call__(self, overrides, probes):
+        if self.dead or not probes:
+            return None if self.dead else []
+        r, self.round = self.round, self.round + 1
+        arrays = {}
+        for n, p in enumerate(probes):
+            arrays.update({f"xm{r}_{n}": p.x0, f"vm{r}_{n}": p.v0, f"fixedm{r}_{n}": p.fixed})
+        np.savez(os.path.join(self.work, f"more{r}.npz"), **arrays)
+        line = {"round": r, "overrides": overrides, "probes": [{"frames": p.frames} for p in probes]}
+        asked = time.perf_counter()
+        try:
+            self.proc.stdin.write((json.dumps(line) + "\n").encode())
+            self.proc.stdin.flush()
+            ok = _wait_for(self.proc, os.path.join(self.work, f"done{r}.json"), asked + self.budget - self.waited)
+        except (OSError, subprocess.TimeoutExpired):
+            ok = False
+        self.waited += time.perf_counter() - asked
+        done = _read_json(os.path.join(self.work, f"done{r}.json")) if ok else None
+        if done is None or "error" in done:
+            self.dead = done is None
+            return None
+        out = []
+        for n, p in enumerate(probes):
+            status = _read_json(os.path.join(self.work, f"statusm{r}_{n}.json")) or {}
+            arrays = _read_arrays(os.path.join(self.work, f"resultm{r}_{n}.npz"), p) if status.get("ok") else None
+            out.append(arrays if arrays is not None and len(arrays[0]) == p.frames + 1 else None)
+        return out
+
+
+def _serve(proc, work, variants, serve, log_path, deadline):
+    """Wait for the child to finish the variants, then serve(Run of them, Ask); the seconds that were not the
+    child's (the parent's judging). The child is told to end either way."""
+    if not _wait_for(proc, os.path.join(work, "ready.json"), deadline):
+        return 0.0
+    began = time.perf_counter()
+    first = Run(sandbox=sandbox_kind(), variants=list(variants))
+    _collect(first, work, variants, 0, log_path)
+    ask = Ask(proc, work, max(deadline - began, 0.0))
+    try:
+        serve(first, ask)
+    finally:
+        try:
+            proc.stdin.write(b"end\n")
+            proc.stdin.close()
+        except OSError:
+            pass
+    return time.perf_counter() - began - ask.waited
 
 
 SIGNALS = {int(s) for s in signal.Signals}

@@ -143,6 +143,63 @@ def state_kernel(ti):
     return copy
 
 
+def run_probes(update, probes, data, prefix, fields, copy, ti):
+    """Run update() from each probe's state for its frames; write result{prefix}{n}.npz and status{prefix}{n}.json."""
+    import numpy as np
+
+    for n, probe in enumerate(probes):
+        tag = f"{prefix}{n}"
+        x0, v0, fixed = data[f"x{tag}"], data[f"v{tag}"], data[f"fixed{tag}"]
+        key = x0.shape
+        if key not in fields:  # same shape, same fields: a variant's kernels compile once
+            fields[key] = (
+                ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
+                ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
+                ti.field(ti.i32, x0.shape[0]),
+            )
+        x, v, pin = fields[key]
+        pins = fixed.astype(np.int32)
+        copy(x, v, pin, x0, v0, pins, 1)
+        xs, vs = np.empty((probe["frames"] + 1, *x0.shape)), np.empty((probe["frames"] + 1, *x0.shape))
+        xs[0], vs[0] = x0, v0
+        status, done = {"ok": True}, 0
+        try:
+            for f in range(1, probe["frames"] + 1):
+                update(x, v, pin)
+                copy(x, v, pin, xs[f], vs[f], pins, 0)
+                done = f
+        except BaseException as exc:
+            status = {"ok": False, "error": _tail(exc), "frame": done}
+        np.savez(f"result{tag}.npz", x=xs[: done + 1], v=vs[: done + 1])
+        write_json(f"status{tag}.json", status)
+
+
+def serve(source, loaded, fields, copy, ti):
+    """After the job: the parent asks for more probes (a shrunk counterexample), one round a line on stdin
+    ({"round": r, "overrides": {...}, "probes": [{"frames": F}, ...]}, states in more{r}.npz), until "end".
+    A round on constants already loaded reuses that module: its kernels are compiled already."""
+    import numpy as np
+
+    write_json("ready.json", {})
+    for line in sys.stdin:
+        if line.strip() in ("", "end"):
+            return
+        ask = json.loads(line)
+        r, overrides = ask["round"], ask["overrides"]
+        name = json.dumps(overrides, sort_keys=True)
+        if name not in loaded:
+            try:
+                loaded[name] = getattr(load(source, f"submission_more{r}", overrides)[0], "update", None)
+            except BaseException as exc:
+                write_json(f"done{r}.json", {"error": _tail(exc)})
+                continue
+        update = loaded[name]
+        if callable(update):
+            with np.load(f"more{r}.npz") as data:
+                run_probes(update, ask["probes"], dict(data), f"m{r}_", fields, copy, ti)
+        write_json(f"done{r}.json", {} if callable(update) else {"error": "no update()"})
+
+
 def main(job_path):
     with open(job_path) as fh:
         job = json.load(fh)
@@ -154,12 +211,12 @@ def main(job_path):
         source = fh.read()
     report = {"variants": {}}
     data = np.load("probes.npz")
-    fields = {}
+    fields, loaded = {}, {}  # loaded: each variant's update() by its overrides, for serve()
     for vi, variant in enumerate(job["variants"]):
         if vi == job.get("pause_after"):  # the parent judges the first variants, then says whether to go on
             write_json("paused.json", {})
             if sys.stdin.readline().strip() != "go":
-                return
+                break
         try:
             module, done = load(source, f"submission_{vi}", variant["overrides"])
         except BaseException as exc:  # SyntaxError, ImportError, SystemExit, anything
@@ -184,31 +241,10 @@ def main(job_path):
             if vi == 0:
                 return
             continue
-        for n, probe in enumerate(variant["probes"]):
-            tag = f"{vi}_{n}"
-            x0, v0, fixed = data[f"x{tag}"], data[f"v{tag}"], data[f"fixed{tag}"]
-            key = x0.shape
-            if key not in fields:  # same shape, same fields: a variant's kernels compile once
-                fields[key] = (
-                    ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
-                    ti.Vector.field(x0.shape[1], ti.f64, x0.shape[0]),
-                    ti.field(ti.i32, x0.shape[0]),
-                )
-            x, v, pin = fields[key]
-            pins = fixed.astype(np.int32)
-            copy(x, v, pin, x0, v0, pins, 1)
-            xs, vs = np.empty((probe["frames"] + 1, *x0.shape)), np.empty((probe["frames"] + 1, *x0.shape))
-            xs[0], vs[0] = x0, v0
-            status, done = {"ok": True}, 0
-            try:
-                for f in range(1, probe["frames"] + 1):
-                    update(x, v, pin)
-                    copy(x, v, pin, xs[f], vs[f], pins, 0)
-                    done = f
-            except BaseException as exc:
-                status = {"ok": False, "error": _tail(exc), "frame": done}
-            np.savez(f"result{tag}.npz", x=xs[: done + 1], v=vs[: done + 1])
-            write_json(f"status{tag}.json", status)
+        loaded.setdefault(json.dumps(variant["overrides"], sort_keys=True), update)
+        run_probes(update, variant["probes"], data, f"{vi}_", fields, copy, ti)
+    if job.get("serve"):
+        serve(source, loaded, fields, copy, ti)
 
 
 if __name__ == "__main__":
