@@ -49,6 +49,12 @@ def add_parser(sub):
         help="grades.csv: an item's weight (default 1 each), e.g. item.gravity=2,item.damper=0.5",
     )
     p.add_argument(
+        "--seed",
+        metavar="N",
+        help="draw the random states from N (default: from each file's content and the checker's version, so "
+        "that the same file always gets the same verdict; the JSON records the seed)",
+    )
+    p.add_argument(
         "--no-sandbox",
         action="store_true",
         help="for a folder where bubblewrap cannot run: check the files anyway, as plain child processes",
@@ -70,6 +76,16 @@ def _timeout(text):
     if not (0 < value <= TIMEOUT_MAX):
         raise ConfigError(f"--timeout: {text[:80]!r} is not a number of seconds; allowed: more than 0, at most 600")
     return value
+
+
+def _seed(text):
+    from exercises.checker.results import SEED_MAX
+
+    if text is None:
+        return None
+    if not re.fullmatch(r"[0-9]{1,19}", text.strip() if text.isascii() else "x") or int(text) > SEED_MAX:
+        raise ConfigError(f"--seed: {text[:80]!r} is not a seed; allowed: a whole number from 0 to {SEED_MAX}")
+    return int(text)
 
 
 def _weights(text):
@@ -98,6 +114,7 @@ def run(args):
     task, timeout = _task(args.task), _timeout(args.timeout)
     lang = args.lang or default_lang()
     args.weight_map = _weights(args.weights)
+    args.seed = _seed(args.seed)
     if os.path.isdir(args.file):
         if args.json:
             raise ConfigError("--json: takes one file's results; allowed for a folder: --out DIR")
@@ -117,7 +134,7 @@ def run(args):
     from exercises.checker import EXIT, check, summary_lines
 
     motion = {} if page else None
-    result = check(task, args.file, timeout, lang, motion=motion)
+    result = check(task, args.file, timeout, lang, motion=motion, seed=args.seed)
     if dest:
         with atomic_path(dest) as tmp:
             _write_json(tmp, result)
@@ -167,7 +184,7 @@ def _folder(task, args, timeout, lang):
         try:
             for name in files:
                 motion = {} if page else None
-                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion)
+                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion, seed=args.seed)
                 _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
                 entries.append({"file": name, "time": _now(), "result": result, "motion": motion})
                 rows.append(_row(name, result))

@@ -1,8 +1,8 @@
-"""Does a verdict depend on the draw? A check runs a file from new random states every time (probes.py), so the
-same file must get the same items every time. This checks each file of the mutation corpus (tests/mutants.py,
-with its correct alternatives), of the classes of mistakes (tests/test_classes.py) and of the generated mutants
-(tests/generate.py) several times, sandboxed as `biyon check` runs them, and prints every file whose failing
-items differ between its draws (docs/checker.md).
+"""Does a verdict depend on the draw? A check draws its random states from a seed (the file's content and the
+checker's version by default, so a re-run agrees with itself), and the items must not depend on which seed.
+This checks each file of the mutation corpus (tests/mutants.py, with its correct alternatives), of the classes
+of mistakes (tests/test_classes.py) and of the generated mutants (tests/generate.py) several times, sandboxed as
+`biyon check` runs them, and prints every file whose failing items differ between its draws (docs/checker.md).
 
     .venv/bin/python scripts/verdict_draws.py [--corpus hand|classes|generated|all] [--draws 2] [--jobs 2]
 """
@@ -47,8 +47,8 @@ def draws(job):
         with open(path, "w", encoding="utf-8") as fh:
             fh.write(text)
         out = []
-        for _ in range(count):
-            result = check(task, path)
+        for draw in range(count):  # seeds 0, 1, …: the default seed would draw the same states every time
+            result = check(task, path, seed=draw)
             out.append((result["status"], tuple(sorted(t["id"] for t in result["tests"] if t["status"] != "pass"))))
     return name, out
 

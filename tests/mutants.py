@@ -350,7 +350,8 @@ def alternatives():
     return out
 
 
-WHOLE_RUN = ("item.trajectory", "item.turn.period", "item.turn.size")  # whole runs: fail with any mistake
+# whole runs: they fail with any mistake (the behaviour item reports a second mistake's situation as well)
+WHOLE_RUN = ("item.trajectory", "item.turn.period", "item.turn.size", "item.behaviour")
 
 
 def judge(mutant, result):

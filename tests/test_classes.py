@@ -123,7 +123,7 @@ CASES = (
     + [(f"memory {t}", t, memory, "item.forces", "forces.memory") for t in (*CHAIN, 8)]
     + [(f"whole {t}", t, whole, "item.forces", "forces.whole") for t in (*CHAIN, 8)]
     + [(f"partner {t}", t, partner, "item.forces", "forces.partner") for t in (*CHAIN, 8)]
-    + [(f"hidden literal {t}", t, hidden_literal, "item.behaviour", "behaviour.off") for t in (*CHAIN, 8)]
+    + [(f"hidden literal {t}", t, hidden_literal, "item.behaviour", "behaviour.shrunk") for t in (*CHAIN, 8)]
     + [(f"past the end {t}", t, past_the_end, "item.forces", "forces.ends") for t in CHAIN]
     + [("past the edge 8", 8, past_the_end, "item.forces", "forces.edges")]
     + [(f"p1 + p0 {t}", t, sum_for_difference, "item.forces", "forces.position") for t in (*CHAIN, 8)]
@@ -136,13 +136,13 @@ CASES = (
     + [(f"velocity in loop {t}", t, velocity_in_loop, "item.forces_first", "loop.velocity") for t in (6,)]
     + [(f"moved first {t}", t, moved_first, "item.forces_first", "loop.first") for t in (4, 5, 6)]
     + [
-        ("NI for NJ", 8, lambda t: solution(t).replace("* NJ + j", "* NI + j"), "item.behaviour", "behaviour.off"),
+        ("NI for NJ", 8, lambda t: solution(t).replace("* NJ + j", "* NI + j"), "item.behaviour", "behaviour.shrunk"),
         (
             "range(100)",
             8,
             lambda t: changed(solution(t), "range(NI * NJ)", "range(100)"),
             "item.behaviour",
-            "behaviour.off",
+            "behaviour.shrunk",
         ),  # fmt: skip
         (
             "update raises",
@@ -156,8 +156,13 @@ CASES = (
 FAST = {"memory 5", "moved first 6", "hidden literal 7", "past the end 4"}  # chains, task 7, a spring (a net: below)
 
 
-def failing(result):
-    return {(t["id"], t["cause"]) for t in result["tests"] if t["status"] != "pass"}
+def failing(result, item=None):
+    """The failing (id, cause) pairs; with `item`, the behaviour item's own leaves out where another item is
+    expected (it fails with any mistake, and reports the smallest situation where the file differs)."""
+    out = {(t["id"], t["cause"]) for t in result["tests"] if t["status"] != "pass"}
+    if item not in (None, "item.behaviour"):
+        out = {(i, c) for i, c in out if i != "item.behaviour" or c not in ("behaviour.shrunk", "behaviour.off")}
+    return out
 
 
 @pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])
@@ -166,7 +171,8 @@ def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
     path = tmp_path / f"{name.replace(' ', '_')}.py"
     path.write_text(make(task))
     result = check(task, str(path))
-    assert result["status"] == "fail" and failing(result) == {(item, cause)}, (result["status"], failing(result))
+    got = failing(result, item)
+    assert result["status"] == "fail" and got == {(item, cause)}, (result["status"], got)
 
 
 def test_a_resized_net_is_named_in_the_message(tmp_path):
@@ -183,7 +189,7 @@ def test_a_constant_changed_alone_is_named_in_the_message(tmp_path):
     path = tmp_path / "hidden.py"
     path.write_text(hidden_literal(5))
     line = next(t["message"] for t in check(5, str(path))["tests"] if t["status"] == "fail")
-    assert "with k alone changed to 411" in line and "should be" in line, line
+    assert "k alone changed to 411" in line and "should be" in line, line
 
 
 def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):

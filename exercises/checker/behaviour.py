@@ -48,6 +48,8 @@ class Mismatch:
     quantity: str  # "position" | "velocity"
     want: np.ndarray
     got: np.ndarray
+    method: str = ""  # the accepted method and damper it comes closest to: the shrink's answer key
+    damper: str = "relative"
 
 
 def situations(ctx, key):
@@ -75,7 +77,8 @@ def situations(ctx, key):
     return out
 
 
-def _model(k, st, damper):
+def model_of(k, st, damper):
+    """The answer key's SpringModel with constants k on stencil st."""
     return SpringModel(springs_of(k, st, k.rest), k.k, k.c, k.m, k.g, damper)
 
 
@@ -180,7 +183,7 @@ def judge(ctx, dampers=None):
                 g = group_of[n]
                 if n not in errs:  # the whole group's errors, from one batch of key steps
                     if (g, damper) not in models:
-                        models[g, damper] = _model(k, st, damper)
+                        models[g, damper] = model_of(k, st, damper)
                     members = groups[g]
                     group = [(cases[q][1], *cases[q][4]) for q in members]
                     errs.update(zip(members, _compare(models[g, damper], method, group, k.dt, moving), strict=True))
@@ -191,12 +194,14 @@ def judge(ctx, dampers=None):
                 if best is not None and (missed, worst[0][0]) >= best[0]:
                     break  # already no closer than the best candidate so far
             if best is None or (missed, worst[0][0]) < best[0]:
-                best = ((missed, worst[0][0]), worst, method)
+                best = ((missed, worst[0][0]), worst, method, damper)
             if missed == 0:
                 return method, None
     (_, f, i, quantity, want, got), variant, p, k, st = best[1]
     situation, params = where_of(variant, p, key)
-    return None, Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got))
+    miss = Mismatch(situation, params, f, st.knot_name(i), quantity, np.asarray(want), np.asarray(got))
+    miss.method, miss.damper = best[2], best[3]
+    return None, miss
 
 
 def where_of(variant, p, key):

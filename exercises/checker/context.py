@@ -32,6 +32,9 @@ class Ctx:
     variants: list
     lang: str = "en"
     out: list = field(default_factory=list)
+    measured: dict | None = None  # tasks 3–8: the term fit and the update's numbers (items_physics.measure)
+    mismatch: object = None  # where the file parts from the answer key (behaviour.Mismatch), to be shrunk
+    counter: object = None  # the shrunk counterexample (shrink.Counter)
 
     @property
     def probes(self):
@@ -47,6 +50,10 @@ class Ctx:
         said.cause, said.params = message, params
         self.out.append(said)
         return status == "pass"
+
+    def restate(self, check, message, params):
+        """Say `check` again with another message (the same status and item)."""
+        check.message, check.cause, check.params = say(message, self.lang, **params), message, params
 
     def traj(self, name, variant="written"):
         return self.run.results.get((variant, name))

@@ -75,6 +75,7 @@ def check_physics(ctx):
         _others_stay(ctx)
     still = _velocity_still(ctx)
     m = None if still else measure(ctx)
+    ctx.measured = m
     if still:  # no force reaches the velocity: nothing to measure, one cause
         ctx.add("item.forces", "fail", "forces.none")
     elif m is None:
@@ -269,7 +270,8 @@ def _behaviour(ctx, probe):
             resized=more,
             **extra,
         )
-    elif miss is not None and not failed:
+    elif miss is not None:  # reported beside a named cause too: a second mistake shows here (results.py shrinks it)
+        ctx.mismatch = miss
         want, got = fmt_pair(miss.want, miss.got)
         ctx.add(
             "item.behaviour",

@@ -21,24 +21,21 @@ TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
 ALONE = "alone."  # the variants that change one constant: run last, and only when all else passes
 
 
-def _rng():
-    return np.random.default_rng(int.from_bytes(np.random.bytes(4), "little"))  # new states every check
-
-
-def variants(task):
-    """The variants the submission runs as, each with its probes (task 1 runs nothing)."""
+def variants(task, seed=0):
+    """The variants the submission runs as, each with its probes (task 1 runs nothing), their random states
+    drawn from `seed` (results.seed_of: the file's content and the checker's own source)."""
     star = np.array(STAR, float)
     zeros, none = np.zeros_like(star), np.zeros(6, int)
     if task == 1:  # the app calls update() every frame in task 1 too: it must run and move nothing
         return [Variant("written", {}, [Probe("still", star, zeros, none, 2)])]
     if task == 2:
-        rng = _rng()
+        rng = np.random.default_rng(seed)
         dragged = star + rng.uniform(-30, 30, star.shape)  # points where the mouse left them, not the star
         return [
             Variant("written", {}, [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2)]),
             Variant("turned", {"dt": TURN_DT}, [Probe("star", star, zeros, none, 1)]),
         ]
-    return variants_for(task, _rng())
+    return variants_for(task, np.random.default_rng(seed))
 
 
 def _fit_probes(key, rest, rng):

@@ -3,7 +3,10 @@
 Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does not import, raises, hangs, exits).
 """
 
-from . import job
+import hashlib
+import os
+
+from . import explain, job, shrink
 from .context import Ctx
 from .items_physics import check_physics
 from .items_star import check_task1, check_task2
@@ -14,13 +17,39 @@ from .texts_items import SHORT
 TASKS = tuple(range(1, 9))
 CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
 EXIT = {"pass": 0, "fail": 1, "error": 2}
+SEED_MAX = 2**63 - 1  # --seed takes 0 … SEED_MAX
 
 
-def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None):
+def _checker_digest():
+    """The checker's own source, hashed: a changed checker draws other states, the same one the same states."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    h = hashlib.sha256()
+    for name in sorted(os.listdir(here)):
+        if name.endswith(".py"):
+            with open(os.path.join(here, name), "rb") as fh:
+                h.update(name.encode() + b"\0" + fh.read())
+    return h.digest()
+
+
+def seed_of(path):
+    """The seed of a file's random states: its content and the checker's version, so that a re-run, a classmate's
+    copy and the teacher's class check draw the same states and give the same verdict."""
+    try:
+        with open(path, "rb") as fh:
+            content = fh.read()
+    except OSError:
+        content = b""
+    digest = hashlib.sha256(_checker_digest() + content).digest()
+    return int.from_bytes(digest[:8], "little") & SEED_MAX
+
+
+def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None, seed=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
     dict, is filled with the submission's motion beside the answer key's (motion.py) for a report; `english`, a
-    list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is)."""
-    plan = variants(task)
+    list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is).
+    `seed` draws the random states (default: seed_of(path)); the result records it."""
+    seed = seed_of(path) if seed is None else int(seed)
+    plan = variants(task, seed)
     first = [v for v in plan if not v.name.startswith(ALONE)]
 
     judged = {}  # the first variants' verdict: the final one when no other variant runs
@@ -34,7 +63,19 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         judged["ctx"] = ctx
         return all(c.status == "pass" for c in ctx.out)
 
-    run = job.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on)
+    def serve(done, ask):  # the child waits: judge what it ran, and shrink a difference in that same child
+        ctx = judged.get("ctx") if [v.name for v in done.variants] == [v.name for v in first] else None
+        if ctx is None:
+            ctx = Ctx(task, done, done.variants, lang)
+            try:
+                CHECKS[task](ctx)
+            except Exception:
+                return  # judged again below, where the error is reported
+        judged["final"] = ctx
+        if ctx.mismatch is not None:
+            _shrink(ctx, ask)
+
+    run = job.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on, serve=serve)
     plan = run.variants or plan
     if motion is not None:
         from .motion import motion as motion_of
@@ -44,7 +85,7 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         except Exception as exc:  # a file whose numbers cannot be drawn: the report says so
             motion.update(error=f"no motion to draw ({type(exc).__name__}: {exc})"[:200])
     problem = say(run.problem[0], lang, **run.problem[1]) if run.problem else None
-    extra = {"lang": lang, "sandbox": run.sandbox}
+    extra = {"lang": lang, "sandbox": run.sandbox, "seed": seed}
 
     def error(key, **params):
         if english is not None:
@@ -62,8 +103,10 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         return error(run.problem[0], **run.problem[1]) if run.problem else error("error.silent")
     if task > 1 and not run.module.get("has_update"):
         return error("error.no_update")
-    ctx = judged.get("ctx") if [v.name for v in plan] == [v.name for v in first] else None
-    if ctx is not None:  # the child stopped at its pause: the same numbers, judged once already
+    ctx = judged.get("final")
+    if ctx is None and [v.name for v in plan] == [v.name for v in first]:
+        ctx = judged.get("ctx")
+    if ctx is not None:  # judged while the child waited: the same numbers
         ctx.run = run
     else:
         ctx = Ctx(task, run, plan, lang)
@@ -90,24 +133,54 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         for c in ctx.out:
             said = lang == "en" or not c.cause
             name = c.name if said else say(c.id, "en", **c.params)
-            english.append(
-                dict(
-                    id=c.id,
-                    status=c.status,
-                    name=name,
-                    short=SHORT.get(c.id, name),
-                    message=c.message if said else say(c.cause, "en", **c.params),
-                )
-            )
+            message = c.message if said else say(c.cause, "en", **_english(ctx, c))
+            english.append(dict(id=c.id, status=c.status, name=name, short=SHORT.get(c.id, name), message=message))
+            if c.cause in SHRUNK and ctx.counter is not None:
+                english[-1]["knot"] = int(ctx.counter.knot)  # the window rings it
     if tests and run.output:
         tests[0]["output"] = run.output
     statuses = {t["status"] for t in tests}
     status = "error" if "error" in statuses else "fail" if "fail" in statuses else "pass"
     result = {"version": 3, "status": status, "tests": tests, **extra}
+    if ctx.counter is not None:
+        line = next((t["message"] for t in tests if t["cause"] == "behaviour.shrunk"), "")
+        result["counterexample"] = {**shrink.picture(ctx.counter), "message": line}
     if status != "pass":
         first = next(t for t in tests if t["status"] == status)
         result["message"] = f"{first['name']}: {first['message']}"
     return result
+
+
+SHRUNK = ("behaviour.shrunk",)
+TERMS = ("spring", "gravity", "damper", "mass")  # item.<term>…: the items that a fit's reading names
+
+
+def _shrink(ctx, ask):
+    """Replace the behaviour item's first difference by the smallest situation that still differs; where the term
+    fit's reading fails in the shrink's situations, the term items it named say so instead of a cause."""
+    miss = ctx.mismatch
+    fit = ctx.measured["fit0"] if ctx.measured else None
+    try:
+        counter = shrink.shrink(ctx, ask, miss.method, miss.damper, fit)
+    except Exception:  # a state the shrink cannot read: the first difference stands
+        return
+    if counter is None:
+        return
+    ctx.counter = counter
+    said = next(c for c in ctx.out if c.id == "item.behaviour")
+    ctx.restate(said, "behaviour.shrunk", explain.params_of(counter, ctx.lang))
+    for c in ctx.out:
+        if c.status == "fail" and c.id.removeprefix("item.").startswith(TERMS) and not counter.fit_holds:
+            ctx.restate(c, "shrunk.unsupported", {})
+        elif c.cause == "forces.unexplained":  # it gave up: the counterexample says where
+            ctx.restate(c, "forces.unexplained.shrunk", c.params)
+
+
+def _english(ctx, c):
+    """A check's parameters in English: the shrink's are rendered words, said again."""
+    if c.cause == "behaviour.shrunk":
+        return explain.params_of(ctx.counter, "en")
+    return c.params
 
 
 def _plain(id_, name, status, message, task, cause="", params=None):

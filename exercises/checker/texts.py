@@ -12,11 +12,12 @@ from sim.methods import REGISTRY
 
 from .texts_forces import FORCES
 from .texts_items import ITEMS
+from .texts_shrink import SHRINK
 from .texts_update import UPDATE
 
 LANGS = ("en", "ja")
 
-M = {**ITEMS, **FORCES, **UPDATE}
+M = {**ITEMS, **FORCES, **UPDATE, **SHRINK}
 M.update({f"method.{m.name}": m.note for m in REGISTRY if m.note})  # the integrator registry's notes
 
 

@@ -1,0 +1,253 @@
+"""The shrunk counterexample: when a file differs from the answer key, the simplest situation where it still
+differs, found in the check's own child (job.Ask: a module loaded already runs new states without a compile).
+
+The variants are tried from the handout's constants outwards: dt tiny (only the forces count), the handout's dt
+(the update too), one constant changed at a time, the net of another size, every constant changed. In each,
+situations.py's ladder runs in one round, simplest first; the first situation that differs is the
+counterexample, and the others of that round say what its difference follows (sensitivity): the knot that
+moved, the axis, stretched against compressed, a velocity of its own against a relative one.
+"""
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from .answer_key import DT0, RESIZED, key_for, springs_of
+from .behaviour import TOL, model_of
+from .situations import ladder
+
+SAME = 1e-3  # relative: two responses read as equal, or as a plain ratio, within this
+RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"))
+
+
+@dataclass
+class Counter:
+    """The smallest situation found, and what differs there."""
+
+    variant: str  # small-dt | written | alone.<name> | resized | changed
+    key: object  # the answer key's constants there
+    stencil: object
+    sit: object  # situations.Situation
+    knot: int
+    frame: int  # 1-based
+    quantity: str  # acceleration | position
+    want: np.ndarray
+    got: np.ndarray
+    why: tuple  # (message key, params)
+    spring: tuple | None  # (partner, rest, length) of the one spring that the move changed at `knot`
+    measuring: bool  # dt tiny: the forces alone
+    fit_holds: bool = True  # the term fit predicts the file in every situation of the measuring round
+
+
+def _variants(ctx, key):
+    """(name, overrides, Key, shape, measuring) in the order tried: the handout's constants first."""
+    applied = set(ctx.run.module.get("variants", {}).get("changed", {}).get("applied", []))
+    out = [("small-dt", {"dt": DT0}, dataclasses.replace(key, dt=DT0), None, True), ("written", {}, key, None, False)]
+    for name in key.names:
+        if name in applied:
+            overrides, k = key.alone(name)
+            out.append((f"alone.{name}", overrides, k, None, False))
+    sized = set(ctx.run.module.get("variants", {}).get("resized", {}).get("applied", []))
+    if key.net and {"NI", "NJ"} <= sized:
+        out.append(("resized", {"NI": RESIZED[0], "NJ": RESIZED[1]}, key, RESIZED, False))
+    if applied:
+        out.append(("changed", key.changed(), key.as_changed(), None, True))
+    return out
+
+
+def _key_runs(model, method, k, sits, moving):
+    """The answer key's (x, v) trajectory of each situation, stepped in batches of equal frames."""
+    out = [None] * len(sits)
+    by_frames = {}
+    for n, s in enumerate(sits):
+        by_frames.setdefault(s.probe.frames, []).append(n)
+    for frames, members in by_frames.items():
+        x = np.array([sits[n].probe.x0 for n in members])
+        v = np.array([sits[n].probe.v0 for n in members])
+        pinned = np.array([sits[n].probe.fixed != 0 for n in members])
+        if moving is not None:
+            pinned |= ~np.isin(np.arange(pinned.shape[1]), moving)
+        xs, vs = [x], [v]
+        for _ in range(frames):
+            x, v = model.step(method, x, v, k.dt, pinned)
+            x, v = np.array(x), np.array(v)
+            x[pinned], v[pinned] = xs[0][pinned], vs[0][pinned]
+            xs.append(x)
+            vs.append(v)
+        for q, n in enumerate(members):
+            out[n] = (np.array([a[q] for a in xs]), np.array([a[q] for a in vs]))
+    return out
+
+
+def _errors(k, sit, key_run, got, measuring):
+    """(frames, knots) relative errors of the file's trajectory against the key's, and which quantity shows it."""
+    (kx, kv), (fx, fv) = key_run, got
+    x0, v0 = sit.probe.x0, sit.probe.v0
+    floor = 1e-3 * k.k * k.rest / k.m * k.dt  # a 0.1 % stretch's Δv: the scale where nothing should move
+    scale_v = max(np.abs(kv[1:] - v0).max(), floor)
+    ev = np.abs(fv[1:] - kv[1:]).max(axis=2) / scale_v
+    if measuring:  # dt tiny: positions move by rounding only
+        return ev, np.zeros_like(ev)
+    scale_x = max(np.abs(kx[1:] - x0).max(), floor * k.dt)
+    return ev, np.abs(fx[1:] - kx[1:]).max(axis=2) / scale_x
+
+
+def _first(k, sits, keys, gots, measuring):
+    """The index of the first situation that differs, its (frame, knot) and quantity; or None."""
+    for n, (s, kr, got) in enumerate(zip(sits, keys, gots, strict=True)):
+        if got is None:
+            continue
+        if not (np.isfinite(got[0]).all() and np.isfinite(got[1]).all()):
+            bad = ~(np.isfinite(got[0]).all(axis=2) & np.isfinite(got[1]).all(axis=2))[1:]
+            f, i = np.argwhere(bad)[0]
+            return n, int(f), int(i), "position"
+        ev, ex = _errors(k, s, kr, got, measuring)
+        err = np.maximum(ev, ex)
+        if err.max() > TOL:
+            f, i = np.unravel_index(int(np.argmax(err)), err.shape)
+            return n, int(f), int(i), "acceleration" if ev[f, i] >= ex[f, i] else "position"
+    return None
+
+
+def _response(run, knot, frame, quantity, dt, x0, v0):
+    """What one situation does at `knot`: Δv/dt over the frame, or the displacement after it."""
+    x, v = run
+    if quantity == "acceleration":
+        return (v[frame] - v[frame - 1])[knot] / dt
+    return (x[frame] - x0)[knot]
+
+
+def ratio_of(df, dk):
+    """('none' | 'twice' | 'half' | 'opposite' | 'other' | 'direction' | 'should_not', ratio): how the file's
+    change df reads against the key's dk."""
+    nk = np.linalg.norm(dk)
+    if nk == 0 or nk < 1e-9 * max(np.linalg.norm(df), 1e-300):
+        return "should_not", 0.0
+    r = float(df @ dk / (nk * nk))
+    if np.linalg.norm(df - r * dk) > SAME * nk:
+        return "direction", r
+    for target, word in RATIOS:
+        if abs(r - target) <= SAME * max(abs(target), 1.0):
+            return word, r
+    return "other", r
+
+
+def _same_at(k, sit, kr, got, knot, measuring):
+    if got is None:
+        return False
+    ev, ex = _errors(k, sit, kr, got, measuring)
+    return float(np.maximum(ev, ex)[:, knot].max()) <= TOL
+
+
+def _why(k, sits, keys, gots, n, frame, knot, quantity, measuring, spring):
+    """(message key, params): what the difference at situation n follows, from the other situations of the
+    round (they share the base: the rest state, situation 0, which matched)."""
+    s = sits[n]
+    if s.level == "rest":
+        return "shrunk.why.rest", {}
+    if s.level == "pinned":
+        return "shrunk.why.pinned", {"pin": s.pin}
+    if s.level == "frames":
+        return "shrunk.why.frames", {"f": frame}
+    args = (knot, frame, quantity, k.dt)
+    dk = _response(keys[n], *args, s.probe.x0, s.probe.v0) - _response(keys[0], *args, sits[0].probe.x0,
+                                                                        sits[0].probe.v0)  # fmt: skip
+    df = _response(gots[n], *args, s.probe.x0, s.probe.v0) - _response(gots[0], *args, sits[0].probe.x0,
+                                                                        sits[0].probe.v0)  # fmt: skip
+    word, r = ratio_of(df, dk)
+    params = {"ratio": f"{r:.3g}"}
+    if s.level == "drift":
+        return "shrunk.why.drift", params
+    cause = f"shrunk.why.{word}"
+    # what else holds: the same knot moved the other way, or along another axis
+    other = [q for q, t in enumerate(sits) if t.level == s.level and t.mover == s.mover and t.axis == s.axis
+             and t.sign != s.sign]  # fmt: skip
+    if other and _same_at(k, sits[other[0]], keys[other[0]], gots[other[0]], knot, measuring):
+        o = sits[other[0]].probe.x0
+        if spring is not None and (np.linalg.norm(o[knot] - o[spring[0]]) - spring[1]) * (spring[2] - spring[1]) < 0:
+            params["state"] = "compressed" if spring[2] > spring[1] else "stretched"  # where it matches
+            return cause, {**params, "but": "spring"}
+        return cause, {**params, "but": "sign"}
+    axes = [q for q, t in enumerate(sits) if t.level == s.level and t.mover == s.mover and t.axis != s.axis]
+    fine = [sits[q].axis for q in axes if _same_at(k, sits[q], keys[q], gots[q], knot, measuring)]
+    if fine:
+        return cause, {**params, "but": "axis", "other_axis": fine[0]}
+    return cause, params
+
+
+def _spring_at(k, st, sit, knot):
+    """(partner, rest, length) when the situation changed exactly one spring at `knot`: the mover's."""
+    j = sit.mover
+    if sit.level not in ("moved", "pinned", "frames") or j < 0 or j == knot:
+        return None
+    slots = np.flatnonzero(st.partner[knot] == j)
+    have = k.present(st)
+    if len(slots) != 1 or not have[knot, slots[0]]:
+        return None
+    rest = k.rest_of(st)[slots[0]]
+    return j, float(rest), float(np.linalg.norm(sit.probe.x0[knot] - sit.probe.x0[j]))
+
+
+def _fit_holds(fit, k, sits, gots):
+    """Does the term fit predict the file's Δv/dt at every knot of every situation of a measuring round?"""
+    if fit is None:
+        return True
+    scale = max(k.k * k.rest / k.m, np.linalg.norm(k.g), 1.0)
+    for s, got in zip(sits, gots, strict=True):
+        if got is None or s.probe.frames != 1:
+            continue
+        a = (got[1][1] - s.probe.v0) / k.dt
+        predicted = fit.accel(s.probe.x0, s.probe.v0)
+        live = fit.knots[(s.probe.fixed[fit.knots] == 0)]
+        if np.abs(a[live] - predicted[live]).max() > SAME * scale:
+            return False
+    return True
+
+
+def shrink(ctx, ask, method, damper, fit=None):
+    """The Counter of the simplest situation where the file differs from the answer key (run with `method` and
+    `damper`, the accepted ones it comes closest to), or None: it differs in none of them, or the child is gone."""
+    key = key_for(ctx.task)
+    moving = [1] if key.task == 3 else None
+    for name, overrides, k, shape, measuring in _variants(ctx, key):
+        st = key.stencil(shape)
+        sits = ladder(k, st, not measuring)
+        gots = ask(overrides, [s.probe for s in sits])
+        if gots is None:
+            return None
+        model = model_of(k, st, damper)
+        keys = _key_runs(model, method, k, sits, moving)
+        found = _first(k, sits, keys, gots, measuring)
+        if found is None:
+            continue
+        n, f, i, quantity = found
+        frame = f + 1
+        s = sits[n]
+        x0, v0 = s.probe.x0, s.probe.v0
+        want = _response(keys[n], i, frame, quantity, k.dt, x0, v0)
+        got = _response(gots[n], i, frame, quantity, k.dt, x0, v0)
+        if quantity == "position":
+            want, got = keys[n][0][frame][i], gots[n][0][frame][i]
+        spring = _spring_at(k, st, s, i)
+        why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
+        holds = _fit_holds(fit, k, sits, gots) if name == "small-dt" else True
+        return Counter(name, k, st, s, i, frame, quantity, want, got, why, spring, measuring, holds)
+    return None
+
+
+def picture(c):
+    """The counterexample as data for a drawing: the knots, the springs, the knot that differs and the one that
+    moved, and the answer key's and the file's value there."""
+    springs = springs_of(c.key, c.stencil)
+    return {
+        "x": np.round(c.sit.probe.x0, 6).tolist(),
+        "v": np.round(c.sit.probe.v0, 6).tolist(),
+        "fixed": c.sit.probe.fixed.astype(int).tolist(),
+        "edges": springs[:, :2].astype(int).tolist(),
+        "knot": c.knot,
+        "mover": c.sit.mover,
+        "quantity": c.quantity,
+        "want": np.asarray(c.want, float).tolist(),
+        "got": np.asarray(c.got, float).tolist(),
+    }
