@@ -206,7 +206,9 @@ def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):
     )
     path = tmp_path / "copy.py"
     path.write_text(text)
-    assert failing(check(2, str(path))) == {("item.turn.state", "turn.snaps_back")}
+    # it also turns the pinned points (its loop has no fixed[i] == 0): the pins item says so
+    want = {("item.turn.state", "turn.snaps_back"), ("item.turn.pins", "turn.pin_moved")}
+    assert failing(check(2, str(path))) == want
 
 
 def test_velocities_in_the_force_loop_without_a_damper_are_no_mistake(tmp_path):

@@ -31,7 +31,7 @@ ACCEPTED = {  # the methods the update item passes (with the registry's note); a
 }
 # the situations judged, per variant: which of its probes, and how a message names them
 SITUATIONS = {
-    "written": ("random", "random2", "held0", "held1", "close", "handout", "star", "net"),
+    "written": ("random", "random2", "edge", "low", "held0", "held1", "close", "handout", "star", "net"),
     "changed": None,  # every fit probe
     "resized": None,
 }
@@ -111,6 +111,8 @@ def _probe_where(p):
         return "behaviour.where.held", {"frames": p.frames}
     if p.name.startswith("random"):
         return "behaviour.where.random", {}
+    if p.name in ("edge", "low"):
+        return f"behaviour.where.{p.name}", {}
     return "behaviour.where.start", {"frames": p.frames}
 
 

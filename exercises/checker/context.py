@@ -35,6 +35,7 @@ class Ctx:
     measured: dict | None = None  # tasks 3–8: the term fit and the update's numbers (items_physics.measure)
     mismatch: object = None  # where the file parts from the answer key (behaviour.Mismatch), to be shrunk
     counter: object = None  # the shrunk counterexample (shrink.Counter)
+    source: str = ""  # the file's text: a hint about a line is given only where the file has that line
 
     @property
     def probes(self):

@@ -2,6 +2,8 @@
 the small-dt and changed variants; the update rule, the fixed points, a whole trajectory and l = 0 on the file
 as written. Each item judges its own term, so one mistake fails the items it belongs to and no other."""
 
+import re
+
 import numpy as np
 
 from . import behaviour, judge_constants, judge_forces, residual
@@ -98,13 +100,20 @@ def check_physics(ctx):
 
 
 def _velocity_still(ctx):
-    """True when no free knot's velocity changed in a frame from a stretched random state (the positions may have
-    moved by v·dt): the velocity update, or the acceleration it adds, is missing."""
-    x, v = ctx.traj("random")
-    free = ctx.probes["random"].fixed == 0
-    if ctx.task == 3:
-        free = free & (np.arange(len(free)) == 1)
-    return len(v) > 1 and bool(free.any()) and np.array_equal(v[1][free], v[0][free])
+    """True when no free knot's velocity changed in any frame of any state of the written variant (the positions
+    may have moved by v·dt): the velocity update, or the acceleration it adds, is missing."""
+    seen = False
+    for name, p in ctx.probes.items():  # every state of the written variant: a velocity that changes in any
+        traj = ctx.traj(name)
+        free = p.fixed == 0
+        if ctx.task == 3:
+            free = free & (np.arange(len(free)) == 1)
+        if traj is None or len(traj[1]) < 2 or not free.any():
+            continue
+        seen = True
+        if not np.array_equal(traj[1][1:, free], np.broadcast_to(traj[1][0][free], traj[1][1:, free].shape)):
+            return False
+    return seen
 
 
 def _unexplained(ctx, m):
@@ -228,7 +237,8 @@ def _fixed(ctx, m):
         held = max(held, step[p.fixed[pinned] == 2].max(initial=0.0))
         speed = max(speed, np.abs(v[:, pinned]).max())
     if held > 0 and held >= moved:
-        ctx.add("item.fixed", "fail", "fixed.held_moved", d=fmt(held))
+        one_minus = re.search(r"1(\.0*)?\s*-\s*fixed\s*\[", ctx.source) is not None  # the hint's own line
+        ctx.add("item.fixed", "fail", "fixed.held_moved.one_minus" if one_minus else "fixed.held_moved", d=fmt(held))
     elif moved > 0:
         ctx.add("item.fixed", "fail", "fixed.moved", d=fmt(moved))
     elif speed > 0:

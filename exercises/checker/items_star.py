@@ -103,18 +103,22 @@ def check_task2(ctx):
     best = min(errs, key=errs.get)
     matrix = _frame_matrix(x[0], x[1])
     turned = math.degrees(math.atan2(matrix[0, 1], matrix[0, 0]))
+    orthogonal = np.allclose(matrix @ matrix.T, np.eye(2), atol=1e-6)
     if errs[best] <= 1e-6 * 80:
         ctx.add("item.turn.matrix", "pass" if best == "turn.ok" else "fail", best)
-    elif np.allclose(matrix @ matrix.T, np.eye(2), atol=1e-6):
+    elif orthogonal and np.linalg.det(matrix) > 0:
         ctx.add("item.turn.matrix", "fail", "turn.angle", deg=f"{turned:.4g}", want=f"{360 * H:.4g}")
-    else:
-        want, got = fmt_pair(candidates["turn.ok"][0], x[1][0])
-        ctx.add("item.turn.matrix", "fail", "turn.other", want=want, got=got)
+    else:  # the point that differs most: the others may be right (a mirror keeps the points on its axis)
+        i = int(np.argmax(np.abs(candidates["turn.ok"] - x[1]).max(axis=1)))
+        want, got = fmt_pair(candidates["turn.ok"][i], x[1][i])
+        cause = "turn.mirrored" if orthogonal else "turn.other"
+        ctx.add("item.turn.matrix", "fail", cause, a=f"p{i}", want=want, got=got)
     if abs(dt - H) > 1e-9:
         ctx.add("item.turn.dt", "fail", "turn.dt_value", dt=fmt_dt(dt), want=fmt_dt(H))
     else:
         _turn_follows_dt(ctx, x)
     _from_state(ctx, theta)
+    _pins(ctx)
     if any(c.id == "item.turn.matrix" and c.status != "pass" for c in ctx.out):
         return  # the size and the period follow from the one frame's map, which that item has judged
     r0, r60 = np.linalg.norm(x[0], axis=1), np.linalg.norm(x[-1], axis=1)
@@ -167,3 +171,30 @@ def _turn_follows_dt(ctx, x):
         ctx.add("item.turn.dt", "fail", "constants.literal", name="dt", value=fmt_dt(H))
     else:
         ctx.add("item.turn.dt", "pass", "turn.dt_ok")
+
+
+def _pins(ctx):
+    """A right click pins a point in task 2 too: a point with fixed = 1 or 2 stays where it is, and the free ones
+    turn by the file's own map of one frame (as measured on the star: the matrix item judges that map)."""
+    name = "item.turn.pins"
+    if ctx.probe_missing("pinned", name):
+        return
+    x, _ = ctx.traj("pinned")
+    p = ctx.probes["pinned"]
+    star = ctx.traj("star")[0]
+    matrix = _frame_matrix(star[0], star[1])
+    want = [x[0]]
+    for _ in range(len(x) - 1):
+        nxt = want[-1] @ matrix.T
+        nxt[p.fixed != 0] = x[0][p.fixed != 0]
+        want.append(nxt)
+    off = np.abs(np.array(want) - x).max(axis=2)
+    f, i = np.unravel_index(int(np.argmax(off)), off.shape)
+    if off[f, i] <= 1e-9 * 80:
+        ctx.add(name, "pass", "turn.pins_ok")
+        return
+    want_i, got_i = fmt_pair(want[f][i], x[f][i])
+    if p.fixed[i] != 0:
+        ctx.add(name, "fail", "turn.pin_moved", f=int(f), a=f"p{i}", pin=int(p.fixed[i]), want=want_i, got=got_i)
+    else:
+        ctx.add(name, "fail", "turn.pin_free", f=int(f), a=f"p{i}", want=want_i, got=got_i)

@@ -135,12 +135,24 @@ def _law(law, fit, key, cls):
         return "spring.unnormalised", where
     if kind == "k":
         ks = [d[1]["k"] for _, d in items]
-        same = np.ptp(ks) <= TOL * key.k and len(items) == len(law)
+        slots = [(i, s) for i in fit.knots for s in np.flatnonzero(key.present(st)[i]) if st.cls[s] == cls]
+        right = [q for q in slots if q not in law]  # the slots of this class where k is the handout's
+        same = np.ptp(ks) <= TOL * key.k and len(items) == len(law) and not right
         word = ratio_word(values["k"], key.k)
-        if word == "negative":  # with springs alone, −a in the force or in v += a·dt read the same
+        if word == "negative" and not right:  # with springs alone, −a in the force or in v += a·dt read the same
             return ("spring.sign" if key.task >= 5 else "spring.sign_or_update"), where
-        name = f"spring.k.{word}" if same else "spring.k_at"
-        return name, {**where, "k": fmt(values["k"]), "want": fmt(key.k)}
+        params = {**where, "k": fmt(values["k"]), "want": fmt(key.k)}
+        rests = key.rest_of(st)
+        if not _close(values["rest"], rests[s], rests[s]):  # the rest length is off too: say both, name neither
+            rest = values["rest"] if abs(values["rest"]) > TOL * rests[s] else 0.0
+            return "spring.k_rest", {**params, "rest": fmt(rest), "l0": fmt(rests[s])}
+        degree = key.present(st).sum(axis=1)
+        off_at = {int(degree[i]) for i, _ in law}
+        if right and {int(degree[i]) for i, _ in right} == {1} and len(off_at) == 1 and off_at != {1}:
+            # right at the knots with one spring, off at every knot with more: the springs' sum is the mistake
+            (j, _), n = right[0], int(degree[i])
+            return "spring.k.by_degree", {**params, "n": n, "one": st.knot_name(j)}
+        return (f"spring.k.{word}" if same else "spring.k_at"), params
     rest = values["rest"]
     want = key.rest_of(st)[s]
     other = _which_rest(rest, key, cls)

@@ -31,8 +31,12 @@ def variants(task, seed=0):
     if task == 2:
         rng = np.random.default_rng(seed)
         dragged = star + rng.uniform(-30, 30, star.shape)  # points where the mouse left them, not the star
+        pins = none.copy()
+        pins[rng.choice(np.arange(1, 5), size=2, replace=False)] = (1, 2)  # a right click's 1, the mouse's 2
+        written = [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2),
+                   Probe("pinned", dragged, zeros, pins, 2)]  # fmt: skip
         return [
-            Variant("written", {}, [Probe("star", star, zeros, none, 60), Probe("dragged", dragged, zeros, none, 2)]),
+            Variant("written", {}, written),
             Variant("turned", {"dt": TURN_DT}, [Probe("star", star, zeros, none, 1)]),
         ]
     return variants_for(task, np.random.default_rng(seed))
@@ -115,6 +119,11 @@ def _written_probes(key, rng):
             v = zeros.copy()
             v[1] = rng.normal(0, 50, 2)
             probes.append(Probe(name, rand, v, fixed0, 1))
+        for name, p1 in (("edge", rng.choice([-1.0, 1.0], 2) * VIEW_2D), ("low", (rng.uniform(-10, 10), -60.0))):
+            state, v = two.copy(), zeros.copy()
+            state[1] = p1  # p1 dragged to the window's edge, or at the bottom of its swing below p0
+            v[1] = rng.normal(0, 50, 2)
+            probes.append(Probe(name, state, v, fixed0, 1))
         close = two.copy()
         close[1] = close[0] + CLOSE * 30.0 * _unit(rng, 2)
         probes.append(Probe("close", close, zeros, fixed0, 2))
@@ -143,6 +152,7 @@ def _written_probes(key, rng):
         v = rng.normal(0, speed, x.shape)
         v[fixed == 1] = 0.0
         probes.append(Probe(name, x, v, fixed, 1))
+    probes += _across_the_view(key, st, rest, speed, fixed, rng)
     meet = start.copy()
     meet[meet_pair[0]] = meet[meet_pair[1]]
     probes.append(Probe(long_name, start, np.zeros_like(start), long_fixed, 30 if key.net else 60))
@@ -151,6 +161,37 @@ def _written_probes(key, rng):
     close[meet_pair[0]] = close[meet_pair[1]] + CLOSE * rest * _unit(rng, start.shape[1])
     probes.append(Probe("close", close, np.zeros_like(start), long_fixed, 2))
     return probes
+
+
+def _across_the_view(key, st, rest, speed, fixed, rng):
+    """States where the window takes the knots, not only near the start: the chain or net dragged to the view's
+    edges, and hanging at the lowest point of its swing (every segment straight down, stretched), each at speed."""
+    if key.net:  # the 3D view frames the net and SAG × its width below it
+        width = rest * (max(st.shape) - 1)
+        edge = rng.uniform([-width, -(1 + SAG) * width, -width], [width, 0.0, width])
+    else:  # the 2D view: 640×480 pixels at 2.4 a unit is ±133 across and ±100 up and down
+        edge = rng.choice([-1.0, 1.0], 2) * VIEW_2D
+    x = rest_state(st, rest, rng, stretch=0.3)
+    x += edge - x.mean(axis=0)
+    low = np.zeros_like(x)
+    down = np.eye(x.shape[1])[1]
+    if key.net:  # every row hanging below the first, the net turned to the vertical
+        i, j = np.divmod(np.arange(st.n), st.shape[1])
+        low[:, 0] = (j - (st.shape[1] - 1) / 2) * rest
+        low -= np.outer(i * rest * 1.3, down)
+    else:
+        low -= np.outer(np.arange(st.n) * rest * 1.3, down)
+    low += np.eye(x.shape[1])[0] * rng.uniform(-rest, rest)
+    out = []
+    for name, state in (("edge", x), ("low", low)):
+        v = rng.normal(0, speed, x.shape)
+        v[fixed == 1] = 0.0
+        out.append(Probe(name, state, v, fixed, 1))
+    return out
+
+
+VIEW_2D = np.array([130.0, 95.0])  # a knot near the 2D window's edge, in world units
+SAG = 0.4  # a pinned net under gravity hangs about this fraction of its width below its start (app/view.py)
 
 
 def _unit(rng, dim):

@@ -31,6 +31,15 @@ def _checker_digest():
     return h.digest()
 
 
+def _source(path):
+    """The file's text, for the messages that name a line of it (never run here: the child runs it)."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as fh:
+            return fh.read()
+    except OSError:
+        return ""
+
+
 def seed_of(path):
     """The seed of a file's random states: its content and the checker's version, so that a re-run, a classmate's
     copy and the teacher's class check draw the same states and give the same verdict."""
@@ -49,13 +58,14 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
     list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is).
     `seed` draws the random states (default: seed_of(path)); the result records it."""
     seed = seed_of(path) if seed is None else int(seed)
+    source = _source(path)
     plan = variants(task, seed)
     first = [v for v in plan if not v.name.startswith(ALONE)]
 
     judged = {}  # the first variants' verdict: the final one when no other variant runs
 
     def go_on(partial):  # the constants changed one at a time matter only to a file that passes everything else
-        ctx = Ctx(task, partial, first, lang)
+        ctx = Ctx(task, partial, first, lang, source=source)
         try:
             CHECKS[task](ctx)
         except Exception:
@@ -66,7 +76,7 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
     def serve(done, ask):  # the child waits: judge what it ran, and shrink a difference in that same child
         ctx = judged.get("ctx") if [v.name for v in done.variants] == [v.name for v in first] else None
         if ctx is None:
-            ctx = Ctx(task, done, done.variants, lang)
+            ctx = Ctx(task, done, done.variants, lang, source=source)
             try:
                 CHECKS[task](ctx)
             except Exception:
@@ -109,7 +119,7 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
     if ctx is not None:  # judged while the child waited: the same numbers
         ctx.run = run
     else:
-        ctx = Ctx(task, run, plan, lang)
+        ctx = Ctx(task, run, plan, lang, source=source)
         try:
             CHECKS[task](ctx)
         except Exception as exc:  # a check that cannot read the numbers is an error, not a crash

@@ -13,12 +13,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim.methods import REGISTRY
+
 from .answer_key import DT0, RESIZED, key_for, springs_of
-from .behaviour import TOL, model_of
+from .behaviour import ACCEPTED, TOL, model_of
 from .situations import ladder
 
 SAME = 1e-3  # relative: two responses read as equal, or as a plain ratio, within this
-RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"))
+RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"), (1.0, "slightly"))
 
 
 @dataclass
@@ -144,7 +146,7 @@ def _why(k, sits, keys, gots, n, frame, knot, quantity, measuring, spring):
     """(message key, params): what the difference at situation n follows, from the other situations of the
     round (they share the base: the rest state, situation 0, which matched)."""
     s = sits[n]
-    if s.level == "rest":
+    if s.level in ("rest", "again"):
         return "shrunk.why.rest", {}
     if s.level == "pinned":
         return "shrunk.why.pinned", {"pin": s.pin}
@@ -200,40 +202,73 @@ def _fit_holds(fit, k, sits, gots):
         a = (got[1][1] - s.probe.v0) / k.dt
         predicted = fit.accel(s.probe.x0, s.probe.v0)
         live = fit.knots[(s.probe.fixed[fit.knots] == 0)]
-        if np.abs(a[live] - predicted[live]).max() > SAME * scale:
+        if len(live) and np.abs(a[live] - predicted[live]).max() > SAME * scale:
             return False
     return True
 
 
+def _candidates(ctx, key, method, damper):
+    """The accepted (method, damper) pairs, the behaviour item's closest first: the shrink keeps the one whose
+    first difference comes latest, so that a file right in one method is not shown another's difference."""
+    dampers = ("relative", "axial") if key.net else ("relative",)
+    accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
+    pairs = [(m.name, d) for m in REGISTRY if m.name in accepted for d in dampers]
+    return [(method, damper)] + [q for q in pairs if q != (method, damper)]
+
+
 def shrink(ctx, ask, method, damper, fit=None):
-    """The Counter of the simplest situation where the file differs from the answer key (run with `method` and
-    `damper`, the accepted ones it comes closest to), or None: it differs in none of them, or the child is gone."""
+    """The Counter of the simplest situation where the file differs from the answer key (run with the accepted
+    method and damper that it follows furthest), or None: it differs in none of them, or the child is gone."""
     key = key_for(ctx.task)
     moving = [1] if key.task == 3 else None
-    for name, overrides, k, shape, measuring in _variants(ctx, key):
+    holds = True  # the small-dt round (the first) says whether the term fit's reading holds
+    left = _candidates(ctx, key, method, damper)
+    best = None  # (position of the first difference, Counter's parts)
+    for rank, (name, overrides, k, shape, measuring) in enumerate(_variants(ctx, key)):
         st = key.stencil(shape)
         sits = ladder(k, st, not measuring)
         gots = ask(overrides, [s.probe for s in sits])
         if gots is None:
             return None
-        model = model_of(k, st, damper)
-        keys = _key_runs(model, method, k, sits, moving)
-        found = _first(k, sits, keys, gots, measuring)
-        if found is None:
-            continue
-        n, f, i, quantity = found
-        frame = f + 1
-        s = sits[n]
-        x0, v0 = s.probe.x0, s.probe.v0
-        want = _response(keys[n], i, frame, quantity, k.dt, x0, v0)
-        got = _response(gots[n], i, frame, quantity, k.dt, x0, v0)
-        if quantity == "position":
-            want, got = keys[n][0][frame][i], gots[n][0][frame][i]
-        spring = _spring_at(k, st, s, i)
-        why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
-        holds = _fit_holds(fit, k, sits, gots) if name == "small-dt" else True
-        return Counter(name, k, st, s, i, frame, quantity, want, got, why, spring, measuring, holds)
-    return None
+        if name == "small-dt":
+            holds = _fit_holds(fit, k, sits, gots)
+        models, still = {}, []
+        for cand in left:
+            if cand[1] not in models:
+                models[cand[1]] = model_of(k, st, cand[1])
+            keys = _key_runs(models[cand[1]], cand[0], k, sits, moving)
+            found = _first(k, sits, keys, gots, measuring)
+            if found is None:
+                still.append(cand)
+            elif best is None or (rank, found[0]) > best[0]:
+                best = ((rank, found[0]), (name, k, st, sits, keys, gots, measuring, found))
+        left = still
+        if not left:  # every candidate has differed: the latest first difference is the counterexample
+            break
+    if best is None or left:  # one method reproduces every situation: the shrink has nothing simpler to show
+        return None
+    name, k, st, sits, keys, gots, measuring, (n, f, i, quantity) = best[1]
+    frame = f + 1
+    s = sits[n]
+    x0, v0 = s.probe.x0, s.probe.v0
+    want = _response(keys[n], i, frame, quantity, k.dt, x0, v0)
+    got = _response(gots[n], i, frame, quantity, k.dt, x0, v0)
+    if quantity == "position":
+        want, got = keys[n][0][frame][i], gots[n][0][frame][i]
+    spring = _spring_at(k, st, s, i)
+    why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
+    if _remembers(k, sits, gots, measuring):
+        why = ("shrunk.why.memory", {})
+    return Counter(name, k, st, s, i, frame, quantity, want, got, why, spring, measuring, holds)
+
+
+def _remembers(k, sits, gots, measuring):
+    """True when the round's last situation, the rest state again, came out otherwise than its first: the file
+    keeps something from one call to the next."""
+    if sits[-1].level != "again" or gots[0] is None or gots[-1] is None:
+        return False
+    ev, ex = _errors(k, sits[0], gots[0], gots[-1], measuring)
+    return float(np.maximum(ev, ex).max()) > TOL
 
 
 def picture(c):

@@ -7,7 +7,8 @@ simplicity (shrink.py runs them in the check's own child and reports the first w
 - moving: one knot moving along one axis, everything else still (one relative velocity);
 - drift:  every knot moving together (no relative velocity);
 - pinned: one knot moved and fixed (1) or held by the mouse (2);
-- frames: a moved knot, several frames (what one frame leaves behind for the next).
+- frames: a moved knot, several frames (what one frame leaves behind for the next);
+- again:  the rest state once more, last: a file that keeps something from one call to the next shows.
 """
 
 from dataclasses import dataclass, field
@@ -25,7 +26,7 @@ FRAMES = 3  # the "frames" level
 
 @dataclass
 class Situation:
-    level: str  # rest | moved | moving | drift | pinned | frames
+    level: str  # rest | moved | moving | drift | pinned | frames | again
     probe: Probe
     mover: int = -1  # the knot moved, moving or fixed (-1: none, or every knot)
     axis: int = -1
@@ -90,4 +91,5 @@ def ladder(key, st, written_dt):
             xs = x.copy()
             xs[j, 0] += shift
             out.append(Situation("frames", Probe("frames", xs, zero, free, FRAMES), j, 0, 1, shift))
+    out.append(Situation("again", Probe("again", x, zero, free, 1)))  # the rest state once more: memory shows
     return out

@@ -83,6 +83,18 @@ FORCES = {
         "the spring force has the wrong sign: fs = −k·x",
         "ばねの力の符号が逆です：fs = −k·x",
     ),
+    "spring.k_rest": (
+        "the spring between {a} and {b} behaves as one with k = {k} and rest length {rest}, where the handout has "
+        "k = {want} and l0 = {l0}: see how its length l and direction e are computed from the positions now",
+        "{a} と {b} の間のばねが k = {k}、自然長 {rest} のばねとして働いています（資料では k = {want}、l0 = {l0}）："
+        "長さ l と向き e を今の位置から求めているか確かめてください",
+    ),
+    "spring.k.by_degree": (
+        "a knot between {n} springs does not feel their sum: the spring between {a} and {b} behaves as k = {k}, "
+        "though at {one}, which has one spring, k is the handout's {want}; add every spring's force in full",
+        "{n}本のばねにつながる質点が、ばねの力の和を受けていません：{a} と {b} の間のばねは k = {k} として働き"
+        "ますが、ばねが1本の {one} では資料どおり k = {want} です。各ばねの力をそのまま足してください",
+    ),
     "spring.k_at": (
         "the spring between {a} and {b} behaves as k = {k}; the handout's k = {want}",
         "{a} と {b} の間のばねが k = {k} として働いています。資料では k = {want}",

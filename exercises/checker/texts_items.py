@@ -23,6 +23,10 @@ ITEMS = {
         "1フレームが資料の回転行列 x' = cos(2π·dt)x + sin(2π·dt)y, y' = −sin(2π·dt)x + cos(2π·dt)y",
     ),
     "item.turn.dt": ("the angle follows dt (2π·dt a frame)", "回転角が dt に従う（1フレーム 2π·dt）"),
+    "item.turn.pins": (
+        "a pinned point (fixed = 1, or 2 while the mouse holds it) stays; the others turn",
+        "固定した点（fixed = 1、マウスでつかむ間は 2）は動かず、ほかの点は回る",
+    ),
     "item.turn.size": ("the star keeps its size", "星形の大きさが変わらない"),
     "item.turn.period": (
         "one turn per second: back at the start after 60 frames",
@@ -190,8 +194,25 @@ ITEMS = {
         "1フレームで {deg}° 回っています。dt = 1/60 で1秒1回転なら1フレーム {want}° です",
     ),
     "turn.other": (
-        "after one frame point 0 should be at {want}; found {got}",
-        "1フレーム後、点0は {want} のはずが {got} でした",
+        "after one frame {a} should be at {want}; found {got}",
+        "1フレーム後、{a} は {want} のはずが {got} でした",
+    ),
+    "turn.mirrored": (
+        "one frame mirrors the star instead of turning it (its matrix has determinant −1): after one frame {a} "
+        "should be at {want}, found {got}; a turn has +sin·y in x' and −sin·x in y'",
+        "1フレームで星形が回らずに鏡映しになっています（行列式が −1）：1フレーム後、{a} は {want} のはずが {got} "
+        "でした。回転は x' に +sin·y、y' に −sin·x です",
+    ),
+    "turn.pins_ok": ("pinned points stay, the others turn", "固定した点は動かず、ほかの点は回る"),
+    "turn.pin_moved": (
+        "frame {f}: {a} is pinned (fixed = {pin}) and should stay at {want}, found {got}: turn a point only when "
+        "fixed[i] == 0",
+        "フレーム{f}：{a} は固定されていて（fixed = {pin}）{want} にとどまるはずが {got} でした。fixed[i] == 0 の"
+        "点だけを回してください",
+    ),
+    "turn.pin_free": (
+        "frame {f}: with some points pinned, the free {a} should turn to {want}, found {got}",
+        "フレーム{f}：固定した点があるとき、自由な {a} は {want} へ回るはずが {got} でした",
     ),
     "turn.dt_value": (
         "your file's dt = {dt}; the handout's dt = {want}",
@@ -285,6 +306,7 @@ SHORT = {
     "item.turn.state": "from the state",
     "item.turn.matrix": "matrix",
     "item.turn.dt": "dt",
+    "item.turn.pins": "pins",
     "item.turn.size": "size",
     "item.turn.period": "period",
     "item.moves.p1": "p1 moves",

@@ -62,6 +62,20 @@ SHRINK = {
     "shrunk.quantity.position": ("position after the frame", "フレーム後の位置"),
     "shrunk.when.moved": ("when {j} moves along {axis}", "{j} が {axis} 方向に動いたとき"),
     "shrunk.when.moving": ("when {j} moves at a speed along {axis}", "{j} が {axis} 方向に速度を持つとき"),
+    "shrunk.why.memory": (
+        "the same state gave another result when it came again: update() keeps something from one call to the next "
+        "(a field or a variable that is not reset, or a state measured once)",
+        "同じ状態をもう一度与えると結果が変わりました：update() が前の呼び出しの何かを残しています（リセットしない"
+        "フィールドや変数、一度だけ測った状態）",
+    ),
+    "shrunk.why.slightly": (
+        "{a}'s {quantity} changes about as it should {when}, but not exactly: a term is off by a little",
+        "{when}、{a} の{quantity}はほぼ正しく変わりますが、正確ではありません：どこかの項が少しずれています",
+    ),
+    "shrunk.where.again": (
+        "every knot at rest again, after the other situations",
+        "ほかの状況のあとで、もう一度すべての質点が静止した状態",
+    ),
     "shrunk.why.rest": (
         "it differs already at rest, where every spring is at its rest length",
         "ばねがすべて自然長の静止状態ですでに違います",

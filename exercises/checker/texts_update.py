@@ -168,6 +168,12 @@ UPDATE = {
     ),
     "fixed.held_moved": (
         "a knot held by the mouse (fixed = 2) moved by {d}: a knot is free only when fixed[i] == 0 (the mouse writes "
+        "2 while it holds a knot, a right click 1)",
+        "マウスでつかんだ質点（fixed = 2）が {d} 動きました：自由なのは fixed[i] == 0 のときだけです（マウスは"
+        "つかんでいる間 2 を、右クリックは 1 を書きます）",
+    ),
+    "fixed.held_moved.one_minus": (
+        "a knot held by the mouse (fixed = 2) moved by {d}: a knot is free only when fixed[i] == 0 (the mouse writes "
         "2, so 1 − fixed[i] moves it backwards)",
         "マウスでつかんだ質点（fixed = 2）が {d} 動きました：自由なのは fixed[i] == 0 のときだけです（マウスは 2 を"
         "書くので、1 − fixed[i] では逆向きに動きます）",
@@ -200,6 +206,11 @@ UPDATE = {
     "behaviour.position": ("position", "位置"),
     "behaviour.velocity": ("velocity", "速度"),
     "behaviour.where.random": ("from a random state", "ランダムな状態から"),
+    "behaviour.where.edge": ("from a state near the window's edge", "ウィンドウの端近くの状態から"),
+    "behaviour.where.low": (
+        "from a state hanging low, at the bottom of its swing",
+        "振れの最下点近く、低く垂れ下がった状態から",
+    ),
     "behaviour.where.held": (
         "from a random state with knots fixed (fixed = 1) and held by the mouse (fixed = 2), {frames} frames",
         "固定した質点（fixed = 1）とマウスでつかんだ質点（fixed = 2）のあるランダムな状態から{frames}フレーム",

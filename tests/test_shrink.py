@@ -1,0 +1,246 @@
+"""Issue 36: the checker explains any mistake. Each of the six shapes that its files took, by class (a family of
+mistakes applied to every task it fits): the smallest situation where the file differs is found in the check's own
+child, said in the handout's terms with the numbers that differ, and only a cause that the file shows is named.
+Plus the seed: the same file gets the same verdict and the same messages."""
+
+import json
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT, tier
+
+from exercises.checker import check
+from exercises.checker.results import seed_of
+
+CHAIN = (4, 5, 6, 7)
+
+
+def solution(task):
+    with open(os.path.join(ROOT, "exercises", "solutions", f"task{task}.py"), encoding="utf-8") as fh:
+        return fh.read()
+
+
+def changed(text, old, new):
+    assert old in text, (old, text)
+    return text.replace(old, new)
+
+
+def spring_law(task, new):
+    """The spring's magnitude −k·(l − l0) replaced by `new` (the net's rest is the spring's own)."""
+    rest = "rest" if task == 8 else "l0"
+    return changed(solution(task), f"-k * (l - {rest}) * e", new.replace("REST", rest))
+
+
+def stretched_only(task):
+    return spring_law(task, "-k * ti.max(l - REST, 0.0) * e")
+
+
+def compressed_only(task):
+    return spring_law(task, "-k * ti.min(l - REST, 0.0) * e")
+
+
+def speeds_damper(task):
+    """The damper on |v1| − |v0| (the speeds) along e, not on the relative velocity v1 − v0."""
+    return changed(solution(task), "- c * (v1 - v0)", "- c * (v1.norm() - v0.norm()) * e")
+
+
+def averaged(task):
+    """A middle knot's two spring forces averaged, not added."""
+    return changed(solution(task), "acc[i] = f / m", "acc[i] = f / m / ti.select((i > 0) & (i < n - 1), 2.0, 1.0)")
+
+
+def length_at_import(task):
+    """Task 3's spring length and direction from the start, measured once at import."""
+    text = changed(solution(task), "@ti.kernel", "import math\nL = math.hypot(position[1][0] - position[0][0], "
+                   "position[1][1] - position[0][1])  # measured once\n\n\n@ti.kernel")  # fmt: skip
+    return changed(text, "    l = d.norm()  # spring length\n", "    l = L  # spring length\n")
+
+
+def one_stage_off(task):
+    """Task 7's second stage weighted ¼, ¾ instead of Heun's ½, ½."""
+    return changed(solution(task), "position[i] += 0.5 * (v0 + v1) * dt", "position[i] += (0.25 * v0 + 0.75 * v1) * dt")
+
+
+def kept_velocity(task):
+    """p moved with the average of this frame's velocity and a copy kept from the frame before."""
+    text = changed(
+        solution(task), "@ti.kernel", "prev = ti.Vector.field(2, float, shape=len(position))\n\n\n@ti.kernel"
+    )
+    kept = "            position[i] += 0.5 * (velocity[i] + prev[i]) * dt\n            prev[i] = velocity[i]"
+    return changed(text, "            position[i] += velocity[i] * dt", kept)
+
+
+def held_not_one(task):
+    return re.sub(r"if fixed\[(\w+)\] == 0:", r"if fixed[\1] != 1:", solution(task))
+
+
+def one_minus_fixed(task):
+    """The update multiplied by 1 − fixed[i] in place of the if: the mouse's 2 moves the knot backwards."""
+    text = changed(solution(task), "        if fixed[i] == 0:\n            velocity[i] += acc[i] * dt\n",
+                   "        if True:\n            velocity[i] += acc[i] * dt * (1 - fixed[i])\n")  # fmt: skip
+    return changed(text, "position[i] += velocity[i] * dt", "position[i] += velocity[i] * dt * (1 - fixed[i])")
+
+
+def mirrored(task):
+    return changed(solution(task), "-sin_t * p[0] + cos_t * p[1]", "sin_t * p[0] - cos_t * p[1]")
+
+
+def hidden_k(task):
+    """k written as a literal where the spring uses it: right as written, wrong when k alone changes."""
+    rest = "rest" if task == 8 else "l0"
+    return changed(solution(task), f"-k * (l - {rest})", f"-300.0 * (l - {rest})")
+
+
+def failing(result):
+    return {t["id"]: t for t in result["tests"] if t["status"] != "pass"}
+
+
+def shrunk(result):
+    said = failing(result).get("item.behaviour")
+    assert said is not None and said["cause"] == "behaviour.shrunk", failing(result)
+    return said["message"]
+
+
+NUMBERS = re.compile(r"should be (\(.*?\)|[-\d.e]+),? found (\(.*?\)|[-\d.e]+)")
+
+
+def assert_numbers_differ(result):
+    """Shape 6: every "should be X, found Y" that a message shows differs at the digits it shows."""
+    for t in result["tests"]:
+        for want, got in NUMBERS.findall(t["message"]):
+            assert want != got, t["message"]
+
+
+# (class, tasks, make, what the counterexample's message must say: the knot, the partner, the axis, the condition)
+LOCATED = [
+    ("stretched only", (*CHAIN, 8), stretched_only, r"compressed|moves the other way"),
+    ("compressed only", (4, 6), compressed_only, r"stretched from .*while the spring is compressed"),
+    ("speeds damper", (6, 7, 8), speeds_damper, r"moving at .* along [+−][xyz]"),
+    ("averaged", (4, 6), averaged, r"p5 moved .* along \+x .*half as much"),
+    ("one stage off", (7,), one_stage_off, r"position after the frame should be"),
+    ("kept velocity", (4, 5), kept_velocity, r"keeps something from one call to the next"),
+]
+CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
+FAST = {("stretched only", 4), ("speeds damper", 8), ("averaged", 6), ("kept velocity", 4)}
+
+
+@pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[:2] in FAST}), ids=lambda c: f"{c[0]} {c[1]}")
+def test_the_smallest_situation_locates_the_mistake(tmp_path, case):
+    """Shapes 1 and 2: a file that no term explains (it gave up) or whose update is no known method gets the
+    simplest situation where it differs, and what the difference follows there."""
+    name, task, make, want = case
+    path = tmp_path / "f.py"
+    path.write_text(make(task))
+    result = check(task, str(path))
+    line = shrunk(result)
+    assert re.search(want, line), line
+    assert "smallest situation found" in line and "should be" in line, line
+    gave_up = [t for t in failing(result).values() if t["cause"].startswith("forces.unexplained")]
+    assert all(t["cause"] == "forces.unexplained.shrunk" for t in gave_up), gave_up
+    assert "forces.none" not in {t["cause"] for t in failing(result).values()}  # shape 5: its velocity changes
+    assert_numbers_differ(result)
+    assert result["counterexample"]["knot"] >= 0 and result["counterexample"]["message"] == line
+
+
+@pytest.mark.parametrize("task", tier((4, 5, 6, 7, 8), {5}))
+def test_one_constant_alone_is_named_not_all_of_them(tmp_path, task):
+    """Shape 3: a literal in place of k shows with k alone changed, not with every constant changed at once."""
+    path = tmp_path / "k.py"
+    path.write_text(hidden_k(task))
+    line = shrunk(check(task, str(path)))
+    assert "k alone changed to 411" in line and "constants changed" not in line, line
+
+
+@pytest.mark.parametrize("task", tier((4, 6), {4}))
+def test_averaged_springs_are_not_called_half_of_k(tmp_path, task):
+    """Shape 4: the forces of a middle knot's two springs averaged read as k = 150 there, but the ends (one
+    spring) feel 300: the cause named is the sum, not k."""
+    path = tmp_path / "avg.py"
+    path.write_text(averaged(task))
+    said = failing(check(task, str(path)))
+    assert said["item.spring.law"]["cause"] == "spring.k.by_degree", said["item.spring.law"]
+    assert "half the handout" not in said["item.spring.law"]["message"]
+
+
+def test_a_length_measured_once_is_not_called_a_wrong_k(tmp_path):
+    """Shape 4: l fixed at import makes the force −k(L − l0)/L·d, a spring of another k *and* rest 0: both said."""
+    path = tmp_path / "once.py"
+    path.write_text(length_at_import(3))
+    result = check(3, str(path))
+    said = failing(result)
+    assert said["item.spring.law"]["cause"] == "spring.k_rest", said["item.spring.law"]
+    assert "rest length 0" in said["item.spring.law"]["message"]
+    assert "at rest" in shrunk(result)
+
+
+def test_a_mirrored_star_is_not_called_a_turn(tmp_path):
+    """Shapes 4 and 6: a mirror is orthogonal but no turn; the point shown is one that differs."""
+    path = tmp_path / "mirror.py"
+    path.write_text(mirrored(2))
+    result = check(2, str(path))
+    assert failing(result)["item.turn.matrix"]["cause"] == "turn.mirrored", failing(result)
+    assert_numbers_differ(result)
+
+
+@pytest.mark.parametrize(
+    "make,cause",
+    [(held_not_one, "fixed.held_moved"), (one_minus_fixed, "fixed.held_moved.one_minus")],
+    ids=["!= 1", "1 - fixed"],
+)
+def test_the_pin_hint_names_only_code_the_file_has(tmp_path, make, cause):
+    """Shape 5: "1 − fixed[i] moves it backwards" is said only of a file that has 1 − fixed[i]."""
+    path = tmp_path / "pin.py"
+    path.write_text(make(4))
+    said = failing(check(4, str(path)))
+    assert said["item.fixed"]["cause"] == cause, said["item.fixed"]
+
+
+def test_task2_pins_a_point(tmp_path):
+    """Task 2 probes pins too (1 and the mouse's 2): a file that turns every point fails, and says which."""
+    path = tmp_path / "nopin.py"
+    path.write_text(changed(solution(2), "        if fixed[i] == 0:\n", "        if True:\n"))
+    said = failing(check(2, str(path)))
+    assert set(said) == {"item.turn.pins"}, said
+    assert re.search(r"p\d is pinned \(fixed = [12]\)", said["item.turn.pins"]["message"])
+
+
+def test_a_floor_below_the_start_fails(tmp_path):
+    """Item 5: the probes reach the view's edges and the bottom of the swing, so a knot stopped at a height the
+    start never reaches fails on every draw."""
+    path = tmp_path / "floor.py"
+    path.write_text(changed(solution(6), "            position[i] += velocity[i] * dt",
+                            "            position[i] += velocity[i] * dt\n"
+                            "            position[i][1] = ti.max(position[i][1], -150.0)"))  # fmt: skip
+    for seed in (0, 1, 2):
+        result = check(6, str(path), seed=seed)
+        assert result["status"] == "fail" and "item.behaviour" in failing(result), (seed, failing(result))
+
+
+def _verdict(result):
+    return result["status"], [(t["id"], t["status"], t["message"]) for t in result["tests"]], result["seed"]
+
+
+def test_the_same_file_gets_the_same_verdict_ten_times(tmp_path):
+    path = tmp_path / "same.py"
+    path.write_text(stretched_only(5))
+    first = _verdict(check(5, str(path)))
+    assert first[2] == seed_of(str(path))
+    for _ in range(9):
+        assert _verdict(check(5, str(path))) == first
+
+
+def test_seed_on_the_command_line(tmp_path):
+    path = tmp_path / "s.py"
+    path.write_text(solution(4))
+    run = lambda *a: subprocess.run([sys.executable, "-m", "app", "check", "4", str(path), *a],  # noqa: E731
+                                    cwd=ROOT, capture_output=True, text=True, timeout=120)  # fmt: skip
+    for bad in ("-1", "x", str(2**63)):
+        out = run("--seed", bad)
+        lines = out.stderr.strip().splitlines()
+        assert out.returncode == 2 and len(lines) == 1 and "--seed" in lines[0], (bad, out.stderr)
+    out = run("--seed", "7", "--json", str(tmp_path / "r.json"))
+    assert out.returncode == 0, out.stderr
+    assert json.loads((tmp_path / "r.json").read_text())["seed"] == 7
