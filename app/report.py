@@ -12,6 +12,7 @@ import html
 import json
 import os
 
+from . import counterexample
 from .report_assets import CSS, SCRIPT
 from .similarity import THRESHOLD, similar_pairs
 
@@ -113,13 +114,14 @@ def scores(entries, weights):
 
 
 def mistakes(entries):
-    """[(item name, example message, [files])] of the failing items grouped by item and cause, largest first."""
+    """[(item name, example message, [files], cause)] of the failing items grouped by item and cause, largest
+    first; the example is the first file's."""
     groups = {}
     for e in entries:
         for t in e["result"]["tests"]:
             if t["status"] != "pass":
                 key = (t["id"], t.get("cause") or t["message"])
-                groups.setdefault(key, (t["name"], t["message"], []))[2].append(e["file"])
+                groups.setdefault(key, (t["name"], t["message"], [], t.get("cause", "")))[2].append(e["file"])
     return sorted(groups.values(), key=lambda g: (-len(g[2]), g[0]))
 
 
@@ -145,6 +147,8 @@ def _data(task, entries, sources, template, lang, weights):
                 "max": score[e["file"]][1],
                 "cells": cells,
                 "motion": m,
+                "counter": counterexample.svg(r.get("counterexample"), lang),
+                "counter_item": "item.behaviour",
             }
         )
     pairs = similar_pairs(sources, template) if len(sources) > 1 else []
@@ -192,10 +196,12 @@ def render(task, entries, sources, template="", lang="en", weights=None, title=N
     groups = mistakes(entries)
     if not groups:
         parts.append(f"<p>{esc(_t(lang, 'no_mistakes'))}</p>")
-    for name, message, files in groups:
+    pictures = {s["file"]: s["counter"] for s in data["students"] if s["counter"]}
+    for name, message, files, cause in groups:
         first = message.splitlines()[0] if message else ""
+        picture = pictures.get(files[0], "") if cause == "behaviour.shrunk" else ""  # the example's own drawing
         parts.append(
-            f"<div class=group data-n={len(files)}><b>{esc(name)}</b>: {esc(first)}"
+            f"<div class=group data-n={len(files)}>{picture}<b>{esc(name)}</b>: {esc(first)}"
             f" <span class=n>{esc(_t(lang, 'students', n=len(files)))}</span>"
             f"<div class=who>{esc(', '.join(files))}</div></div>"
         )
@@ -207,7 +213,7 @@ def render(task, entries, sources, template="", lang="en", weights=None, title=N
     )
     for i, (_, name) in enumerate(data["columns"]):
         parts.append(f"<th data-key=c{i} title='{esc(name)}'>{i + 1}</th>")
-    parts.append("</tr></thead><tbody></tbody></table></div><pre id=detail></pre></section>")
+    parts.append("</tr></thead><tbody></tbody></table></div><pre id=detail></pre><div id=counter></div></section>")
     seconds = next((s["motion"].get("seconds") for s in data["students"] if s["motion"].get("seconds")), 1)
     parts.append(
         f"<section id=motion><h2>{esc(_t(lang, 'motion'))}</h2><p class=hint>{esc(_t(lang, 'motion_hint', s=seconds))}"

@@ -16,7 +16,7 @@ td.cell.pass{background:#dcfce7}td.cell.fail{background:#ffedd5}td.cell.error{ba
 #detail{white-space:pre-wrap;background:#f6f6f6;padding:8px;min-height:1.5em}
 #views{display:flex;flex-wrap:wrap;gap:12px}.view{width:230px}.view canvas{border:1px solid #ddd;cursor:grab}
 .view .err{color:#c62828;font-size:12px;white-space:pre-wrap}
-.side{display:flex;gap:8px}
+.side{display:flex;gap:8px}.group svg{float:right;margin-left:10px}.group{overflow:hidden}
 .side pre{flex:1;overflow:auto;max-height:320px;background:#f6f6f6;padding:6px;font-size:12px}
 """
 
@@ -24,6 +24,7 @@ SCRIPT = r"""
 (function(){
 const D=DATA, cols=D.columns, L=D.labels;
 const tbody=document.querySelector('#grid tbody'), detail=document.getElementById('detail');
+const counter=document.getElementById('counter');  // the shrunk counterexample's SVG, made by app/counterexample.py
 function row(s){
   const tr=document.createElement('tr');
   const td=(t,c)=>{const e=document.createElement('td');e.textContent=t;if(c)e.className=c;tr.appendChild(e);return e;};
@@ -32,7 +33,8 @@ function row(s){
     const c=s.cells[id];const st=c?c[0]:(s.status==='error'?'error':'');
     const e=td(st?(st==='pass'?'\u2713':st==='fail'?'\u2717':'!'):'', 'cell '+st);
     e.dataset.item=id;e.title=name;
-    e.addEventListener('click',()=>{detail.textContent=s.file+' \u2014 '+name+'\n'+(c?c[1]:s.message);});
+    e.addEventListener('click',()=>{detail.textContent=s.file+' \u2014 '+name+'\n'+(c?c[1]:s.message);
+      counter.innerHTML=(id===s.counter_item&&s.counter)?s.counter:'';});
   });
   tr.dataset.file=s.file;tr.dataset.time=s.time;tr.dataset.status=s.status;tr.dataset.score=s.score;
   cols.forEach(([id],i)=>{const c=s.cells[id];tr.dataset['c'+i]=c?c[0]:'';});

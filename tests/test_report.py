@@ -100,6 +100,23 @@ def test_one_file_gets_its_own_page(tmp_path, task):
     assert "模範解答と並べた動き" in page
 
 
+def test_a_failing_file_shows_its_counterexample(tmp_path):
+    """The shrunk counterexample drawn beside its message: the knots, the knot that differs ringed, and the answer
+    key's and the file's acceleration there as arrows of two colours (app/counterexample.py)."""
+    path = tmp_path / "mine.py"
+    solution = read(os.path.join(ROOT, "exercises", "solutions", "task4.py"))
+    path.write_text(solution.replace("-k * (l - l0) * e", "-k * ti.max(l - l0, 0.0) * e"))  # pulls, never pushes
+    r = biyon("check", "4", str(path), "--html", "--lang", "en")
+    assert r.returncode == 1, r.stderr
+    page = read(tmp_path / "mine.report.html")
+    student = data_of(page)["students"][0]
+    svg = student["counter"]
+    assert svg.startswith("<svg") and svg.count("class=ring") == 1, svg[:200]
+    assert "class=arrow-key" in svg and "class=arrow-file" not in svg  # the file's force is zero there
+    group = re.search(r"<div class=group[^>]*>(<svg.*?</svg>)<b>[^<]*</b>: the smallest situation found", page)
+    assert group is not None and group.group(1) == svg  # beside the message that it draws
+
+
 def test_bad_weights_are_one_line(tmp_path):
     path = tmp_path / "mine.py"
     path.write_text(read(SOLUTION))
@@ -131,6 +148,11 @@ def test_in_a_real_browser(klass, tmp_path):
         column = page.evaluate("DATA.columns.findIndex(c => c[0] === 'item.gravity')")
         page.locator("#grid tbody tr[data-file='dave.py'] td.cell").nth(column).click()
         assert "(0, -0.98, 0)" in page.locator("#detail").inner_text()
+        assert page.locator("#counter svg").count() == 0  # a term's cell: no counterexample drawn
+        column = page.evaluate("DATA.columns.findIndex(c => c[0] === 'item.behaviour')")
+        page.locator("#grid tbody tr[data-file='dave.py'] td.cell").nth(column).click()
+        assert "smallest situation found" in page.locator("#detail").inner_text()
+        assert page.locator("#counter svg .ring").count() == 1 and page.locator("#counter svg .arrow-key").count() == 1
         # sorting by score puts the error first
         page.locator("#grid th[data-key=score]").click()
         assert page.locator("#grid tbody tr").first.get_attribute("data-file") in ("bob.py", "erin.py")
@@ -138,6 +160,7 @@ def test_in_a_real_browser(klass, tmp_path):
         page.locator("#playpause").click()
         canvas = page.locator("canvas[data-file='alice.py']")
         before = canvas.evaluate("c => c.toDataURL()")
+        canvas.scroll_into_view_if_needed()
         box = canvas.bounding_box()
         page.mouse.move(box["x"] + 60, box["y"] + 90)
         page.mouse.down()
