@@ -311,3 +311,32 @@ def frame_rgb(window):
     img *= 255.0  # strided copy moves bytes, not floats
     img += 0.5
     return np.ascontiguousarray(img.astype(np.uint8)[:, ::-1, :3].transpose(1, 0, 2))
+
+
+RING_PX, RING_SEGMENTS = 11.0, 24
+ORANGE = (0.85, 0.28, 0.06)  # the checker's "your file" colour (app/counterexample.py)
+
+
+class Ring:
+    """An orange ring around one knot: where the checker's shrunk counterexample says the file differs."""
+
+    def __init__(self):
+        self.fields = runtime.FieldSet()
+        self.verts = self.fields.vector(2, ti.f32, 2 * RING_SEGMENTS)  # segment pairs, canvas coordinates
+        self.fields.finalize()
+        a = np.linspace(0.0, 2 * np.pi, RING_SEGMENTS + 1)
+        circle = np.stack([np.cos(a), np.sin(a)], axis=1)
+        self.unit = np.stack([circle[:-1], circle[1:]], axis=1).reshape(-1, 2)
+
+    def add(self, canvas, view, point):
+        """Queue the ring around world `point` (the window's view projects it, as it does the knots)."""
+        px = view.project(np.asarray(point, float)[None])[0]
+        if not np.all(np.isfinite(px)):
+            return None
+        ring = (px + RING_PX * self.unit) / [view.width, view.height]
+        self.verts.from_numpy(ring.astype(np.float32))
+        canvas.lines(self.verts, width=2.0 / view.height, color=ORANGE)
+        return px
+
+    def destroy(self):
+        self.fields.destroy()

@@ -32,6 +32,11 @@ class Verdict:
         )
         self.status = "running"
 
+    @property
+    def knot(self):
+        """The knot where the shrunk counterexample differs (the window rings it), or None."""
+        return next((i["knot"] for i in self.items if i.get("status") == "fail" and "knot" in i), None)
+
     def poll(self):
         """The terminal's text once the run has ended (None before, and after)."""
         if self.proc is None or self.proc.poll() is None:

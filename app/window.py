@@ -106,6 +106,22 @@ class Window:
             self._drawings_for = key
         return self._drawings
 
+    def ring(self):
+        """Ring the knot where the checker's shrunk counterexample says a student's file differs (a failed
+        verdict that found one), at the knot's place now."""
+        from .draw import Ring
+
+        student, scene = self.ctl.student, self.ctl.scenes[0]
+        knot = student.verdict.knot if student else None
+        if knot is None or knot >= scene.n:
+            return
+        if getattr(self, "_ring", None) is None:
+            self._ring = Ring()
+        px = self._ring.add(self.window.get_canvas(), self.ctl.view, scene.x.to_numpy()[knot])
+        if px is not None:
+            ring = self.stats.setdefault("ring", {"frames": 0})
+            ring.update(knot=int(knot), px=[float(c) for c in px], frames=ring["frames"] + 1)
+
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
         from .draw import draw_all, frame_rgb
 
@@ -123,6 +139,7 @@ class Window:
             self.ti.sync()  # so that the simulation's time is not billed to drawing
             marks.append(time.perf_counter())
             draw_all(self.window, self.drawings())
+            self.ring()
             marks.append(time.perf_counter())
             self.panel.draw(self.fps)
             marks.append(time.perf_counter())

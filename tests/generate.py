@@ -252,7 +252,16 @@ def judged(task, count=None, seed=0):
     return out
 
 
-GENERIC = {"behaviour.off", "forces.unexplained", "probe.unusable", "measure.failed"}  # say where, not why
+GENERIC = {
+    "behaviour.off",
+    "behaviour.shrunk",
+    "forces.unexplained",
+    "forces.unexplained.shrunk",
+    "probe.unusable",
+    "measure.failed",
+    "shrunk.unsupported",
+}  # they say where, not why
+LOCATED = "behaviour.shrunk"  # the smallest situation where the file differs: it locates the mistake
 RAISED = "probe.raised"  # a file that raises: named by its exception and line, counted apart too
 
 
@@ -268,7 +277,7 @@ def verdicts(task, count=None, seed=0):
                 fh.write(source)
             result = check(task, path)
             failed = [t["cause"] for t in result["tests"] if t["status"] != "pass"]
-            rows.append((name, equivalent, result["status"], failed[0] if failed else "", len(failed)))
+            rows.append((name, equivalent, result["status"], failed[0] if failed else "", len(failed), failed))
     return rows
 
 
@@ -284,6 +293,8 @@ def counts(rows):
         named=sum(r[2] != "pass" and r[3] not in GENERIC for r in wrong),
         raised=sum(r[3] == RAISED for r in wrong),
         several=sum(r[4] > 1 for r in wrong),  # more than one item failed: a cascade, or two mistakes
+        located=sum(r[2] != "pass" and LOCATED in r[5] for r in wrong),
+        named_or_located=sum(r[2] != "pass" and (r[3] not in GENERIC or LOCATED in r[5]) for r in wrong),
     )
 
 
@@ -295,6 +306,6 @@ if __name__ == "__main__":  # docs/checker.md's table
     for task in tasks:
         rows = verdicts(task, count)
         print(f"task {task}: {counts(rows)}", flush=True)
-        for name, equivalent, status, cause, _ in rows:
+        for name, equivalent, status, cause, *_ in rows:
             if (status == "pass") != equivalent:
                 print(f"  {'FALSE PASS' if status == 'pass' else 'FALSE FAIL'}: {name} ({status} {cause})", flush=True)

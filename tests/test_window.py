@@ -236,3 +236,31 @@ def test_a_students_file_is_live_in_the_window(display, tmp_path):
     assert all(abs(x[1] - 7.0) < 1e-6 for x in data["x_at_exit"])  # FLAT's frames, kept when STUCK stopped
     assert live["sandbox"] in ("bwrap", "none") and live["exchange_ms"] < 50
     assert live["verdict"] != "not run"  # the checker started after the good loads
+
+
+def test_the_verdict_rings_the_knot_where_the_file_differs(display, tmp_path):
+    """A student's file that fails: once its verdict is in, the window rings the knot that the shrunk
+    counterexample names, where that knot is now (the screenshot's orange ring around its pixel)."""
+    import imageio.v3 as iio
+    import numpy as np
+
+    mine = tmp_path / "mine4.py"
+    solution = open(os.path.join(ROOT, "exercises", "solutions", "task4.py")).read()
+    # a middle knot's two springs averaged: the chain hangs lower, and stays in the view
+    mine.write_text(solution.replace("acc[i] = f / m", "acc[i] = f / m / ti.select((i > 0) & (i < n - 1), 2.0, 1.0)"))
+    shot = tmp_path / "ring.png"
+    proc, env, wid, stats = start_demo(
+        display, tmp_path, "--task", "4", "--solution", str(mine), "--frames", "1500", "--screenshot", str(shot)
+    )
+    out, err = proc.communicate(timeout=240)
+    assert proc.returncode == 0, err
+    data = json.loads(stats.read_text())
+    ring = data.get("ring")
+    assert ring and ring["frames"] > 0, (data["live"].get("verdict"), err[-2000:])
+    img = iio.imread(shot)[..., :3].astype(int)
+    x, y = ring["px"]
+    row, col = img.shape[0] - y, x  # the window's pixels count up from the bottom
+    a = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+    on = [img[int(round(row - 11 * np.sin(t))), int(round(col + 11 * np.cos(t)))] for t in a]
+    orange = [p for p in on if p[0] > 150 and 30 < p[1] < 140 and p[2] < 90]
+    assert len(orange) >= 10, on  # most of the circle is drawn (a spring or a knot may cross it)
