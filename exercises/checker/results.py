@@ -6,6 +6,8 @@ Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does no
 import hashlib
 import os
 
+import numpy as np
+
 from . import explain, job, shrink
 from .context import Ctx
 from .items_physics import check_physics
@@ -171,7 +173,8 @@ def _shrink(ctx, ask):
     miss = ctx.mismatch
     fit = ctx.measured["fit0"] if ctx.measured else None
     try:
-        counter = shrink.shrink(ctx, ask, miss.method, miss.damper, fit)
+        with np.errstate(all="ignore"):  # a state that overflows is a difference, said as one, not a warning
+            counter = shrink.shrink(ctx, ask, miss.method, miss.damper, fit)
     except Exception:  # a state the shrink cannot read: the first difference stands
         return
     if counter is None:

@@ -83,7 +83,14 @@ def _key_runs(model, method, k, sits, moving):
 
 
 def _errors(k, sit, key_run, got, measuring):
-    """(frames, knots) relative errors of the file's trajectory against the key's, and which quantity shows it."""
+    """(frames, knots) relative errors of the file's trajectory against the key's, and which quantity shows it
+    (a knot that is not finite on either side errs infinitely)."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        ev, ex = _relative(k, sit, key_run, got, measuring)
+    return np.nan_to_num(ev, nan=np.inf), np.nan_to_num(ex, nan=np.inf)
+
+
+def _relative(k, sit, key_run, got, measuring):
     (kx, kv), (fx, fv) = key_run, got
     x0, v0 = sit.probe.x0, sit.probe.v0
     floor = 1e-3 * k.k * k.rest / k.m * k.dt  # a 0.1 % stretch's Δv: the scale where nothing should move
