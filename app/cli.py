@@ -37,9 +37,13 @@ def main(argv=None):
     files.GUI_PRIVATE_CWD = True
     warnings.simplefilter("ignore", RuntimeWarning)  # overflow is judged (exit 3), not printed
     try:
+        files.private_temp()  # TMPDIR/biyon.PID.*: everything of ours in TMPDIR, removed on the way out
         return _run(args)
     finally:
         files.GUI_PRIVATE_CWD = False
+        files.restore_temp()
+        if not files.in_temp(os.getcwd()):  # a window's process works inside it until _settle (imgui.ini)
+            files.end_temp()
 
 
 def entry():
@@ -55,6 +59,9 @@ def entry():
 
 def _late(signum, frame):
     os.write(2, b"biyon: interrupted while shutting down; what was written stays\n")
+    from . import files
+
+    files.end_temp()
     os._exit(143 if signum == signal.SIGTERM else EXIT_INTERRUPTED)
 
 
@@ -69,7 +76,7 @@ def _settle(code):
         from sim import runtime
 
         runtime.shutdown()
-    atexit._run_exitfuncs()
+    atexit._run_exitfuncs()  # files.end_temp among them
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(code)
@@ -91,11 +98,21 @@ def _run(args):
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     except OSError as exc:  # the disk filled, a folder vanished mid-run: still one line, and nothing partial
-        where = f" {exc.filename!r}"[:82] if exc.filename else ""
-        print(
-            f"biyon {args.command}: error: cannot write{where}: {exc.strerror or exc}; nothing written", file=sys.stderr
-        )
+        print(f"biyon {args.command}: error: {_cannot_write(exc)}; nothing written", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt as exc:
         print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
         return 143 if isinstance(exc, Terminated) else EXIT_INTERRUPTED
+
+
+def _cannot_write(exc):
+    """`cannot write 'PATH': why`; a full disk (or quota) names the disk's mount point."""
+    import errno
+
+    from .files import _show, mount_of
+
+    where = f" {_show(exc.filename)}" if exc.filename else ""
+    why = exc.strerror or (str(exc.args[0]) if exc.args else "") or type(exc).__name__
+    if exc.errno in (errno.ENOSPC, errno.EDQUOT) and exc.filename:
+        why += f" (the disk mounted at {_show(mount_of(exc.filename))} is full)"
+    return f"cannot write{where}: {why}"
