@@ -142,13 +142,58 @@ def write_mp4(path, images, fps):
         quality=None,
         # veryfast: faster than the default preset, at little cost in size on flat colours (docs/performance.md)
         output_params=["-crf", "20", "-preset", "veryfast", "-movflags", "+faststart", "-f", "mp4"],
+        ffmpeg_log_level="quiet",  # its failure is said in one line of ours (_ffmpeg_failed)
     )
-    writer.send(None)  # start ffmpeg
     try:
-        for img in images:
-            writer.send(np.ascontiguousarray(np.pad(img[..., :3], pad, mode="edge")))
-    finally:
-        writer.close()
+        writer.send(None)  # start ffmpeg
+        try:
+            for img in images:
+                writer.send(np.ascontiguousarray(np.pad(img[..., :3], pad, mode="edge")))
+        finally:
+            writer.close()
+    except (OSError, ValueError) as exc:  # ffmpeg ended early: its pipe broke
+        raise _ffmpeg_failed(path) from exc
+    if not mp4_whole(path):  # imageio_ffmpeg does not look at ffmpeg's exit: a failed trailer goes unsaid
+        raise _ffmpeg_failed(path)
+
+
+def _ffmpeg_failed(path):
+    """Why ffmpeg could not write `path`: a full disk (where little is free now), else ffmpeg itself."""
+    import errno
+
+    from .files import free_bytes
+
+    free = free_bytes(os.path.dirname(path))
+    if free is not None and free < 1 << 20:
+        return OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), path)
+    return OSError(errno.EIO, "ffmpeg could not write the video", path)
+
+
+def mp4_whole(path):
+    """Whether `path` is an MP4 whose top-level boxes are whole (ftyp, moov and mdat, ending at its end)."""
+    import struct
+
+    try:
+        size = os.path.getsize(path)
+        seen, at = set(), 0
+        with open(path, "rb") as fh:
+            while at < size:
+                fh.seek(at)
+                head = fh.read(16)
+                if len(head) < 8:
+                    return False
+                length, kind = struct.unpack(">I4s", head[:8])
+                if length == 1 and len(head) == 16:
+                    length = struct.unpack(">Q", head[8:16])[0]
+                elif length == 0:
+                    length = size - at
+                if length < 8:
+                    return False
+                seen.add(kind)
+                at += length
+    except OSError:
+        return False
+    return at == size and {b"ftyp", b"moov", b"mdat"} <= seen
 
 
 def write_gif(path, images, duration):
