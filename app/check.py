@@ -17,7 +17,7 @@ import time
 
 from sim.settings import ConfigError
 
-from .files import Staged, atomic_path, check_file, check_folder
+from .files import Staged, atomic_path, check_file, check_folder, check_input
 
 TIMEOUT_MAX = 600.0
 
@@ -102,8 +102,7 @@ def run(args):
         if args.json:
             raise ConfigError("--json: takes one file's results; allowed for a folder: --out DIR")
         return _folder(task, args, timeout, lang)
-    if not os.path.isfile(args.file):
-        raise ConfigError(f"file: {args.file[:80]!r} does not exist; allowed: a .py file or a folder of them")
+    check_input(args.file, "file", "a .py file or a folder of them")  # missing, a device, a link to nothing
     if not args.file.endswith(".py"):
         raise ConfigError(f"file: {args.file[:80]!r} is not a .py file; allowed: a .py file or a folder of them")
     if args.out:

@@ -66,6 +66,10 @@ def run(args):
         if not args.frames:
             raise UsageError("--screenshot: needs --frames N (the frame it saves is the last one)")
         shot = check_file(args.screenshot, "--screenshot", (".png",))
+    if args.solution is not None:  # a folder or a missing file is said before a window opens
+        from .files import check_input
+
+        args.solution = check_input(args.solution, "--solution", "a student's .py file")
     task = args.task or "1"
     if task not in TASKS:
         raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")

@@ -248,6 +248,10 @@ def run(args):
         raise UsageError("--task/--all: give exactly one; allowed: --task N (1..8, drape) or --all")
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
+    if args.solution is not None:
+        from .files import check_input
+
+        args.solution = check_input(args.solution, "--solution", "a student's .py file")
     tasks = list(HANDOUT) if args.all else [args.task]
     configs = [scene_config(args, task=task) for task in tasks]
     return render(configs, args.out, args.frames, args.fps, size, formats, args.solution)

@@ -70,17 +70,22 @@ class Student:
     def open(cls, path, task, arch="auto", precision="f32", lang="en", verdicts=True):
         """Start Taichi here (the scene's fields), the file's child, and load it (blocking); one-line ConfigError
         if it cannot. verdicts: each good save starts the checker in the background (the window's panel)."""
-        if not os.path.isfile(path):
-            raise ConfigError(f"--solution: {path!r} does not exist")
+        from .files import check_input
+
+        path = check_input(path, "--solution", "a student's .py file")
         runtime.init(arch, precision)
         student = cls(path, task, lang)
         student.verdicts = verdicts
         if not student.sandboxed:
             student.say("no sandbox here (bubblewrap does not run): the file runs as a plain child process")
         began = time.perf_counter()
-        student._begin()
-        while student.candidate is not None:  # the same load as a save's, waited for
-            student._advance(wait=0.05)
+        try:
+            student._begin()
+            while student.candidate is not None:  # the same load as a save's, waited for
+                student._advance(wait=0.05)
+        except BaseException:  # Ctrl-C or SIGTERM during the load: its child ends with us
+            student.close()
+            raise
         if student.link.child is None:
             student.close()
             why = student.reloads[-1]["error"] if student.reloads else student.line
