@@ -114,7 +114,7 @@ class _Child:
 
     def __init__(self, impl, scene, n, arch):
         self.row = dict(impl=impl, scene=scene, n=n, arch=arch)
-        code = f"from app.bench_worker import worker; worker({impl!r}, {scene!r}, {n}, {arch!r})"
+        code = f"from app.bench_worker import worker; worker({impl!r}, {scene!r}, {n}, {arch!r}, {os.getpid()})"
         env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
         self.log = tempfile.TemporaryFile("w+")  # a file, not a pipe: a chatty child never blocks on it
         self.proc = subprocess.Popen(
@@ -127,7 +127,16 @@ class _Child:
         )
         self.rates = []
         self.error = None
-        self.row.update(self._ask(None))  # ready: compile_s
+
+    def ready(self):
+        self.row.update(self._ask(None))  # compile_s
+
+    def end(self):
+        """Stop it now if it is still running (an interrupt, a failure): no worker outlives the bench."""
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait()
+        self.log.close()
 
     def _ask(self, command, timeout=900):
         """Send a command (None: just read), return the next JSON line; on failure, remember why."""
@@ -171,11 +180,18 @@ class _Child:
 
 
 def _measure_group(scene, n, arch, impls):
-    children = [_Child(impl, scene, n, arch) for impl in impls]  # started one by one: compiles do not overlap
-    for _ in range(RUNS):
+    children = []
+    try:
+        for impl in impls:  # started one by one: compiles do not overlap
+            children.append(_Child(impl, scene, n, arch))
+            children[-1].ready()
+        for _ in range(RUNS):
+            for child in children:
+                child.batch()
+        rows = [child.finish() for child in children]
+    finally:  # also on Ctrl-C or SIGTERM: the workers end with the bench
         for child in children:
-            child.batch()
-    rows = [child.finish() for child in children]
+            child.end()
     mine = [c for c in children if c.row["impl"].startswith("biyon") and not c.error]
     ours = max(mine, key=lambda c: statistics.median(c.rates), default=None)  # the way a scene here runs it
     if ours:
