@@ -153,6 +153,8 @@ def test_broken_solution_is_one_line(tmp_path):
         Student.open(str(path), "4", "cpu", "f64")
     with pytest.raises(ConfigError, match="does not exist"):
         Student.open(str(tmp_path / "none.py"), "4", "cpu", "f64")
+    with pytest.raises(ConfigError, match="is a folder, not a file"):
+        Student.open(str(tmp_path), "4", "cpu", "f64")
     assert leftover_checks() == []
 
 

@@ -1,0 +1,386 @@
+"""Every writer as a user meets it (`biyon` in a child process): into a mount point, onto a full disk, killed with
+SIGKILL at a random moment, interrupted with SIGTERM or SIGINT (app/files.py, docs/files.md).
+
+The mount points are tmpfs, which needs root (or sudo without a password, as on CI's runners); where mounting is
+refused those tests are skipped, saying so. The random moments come from one seed a test, printed on failure."""
+
+import contextlib
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import uuid
+import zipfile
+
+import pytest
+from conftest import CHECK_GROUP, ROOT, folder_flags, tier
+
+from app.files import STAGING
+
+SOLUTION = os.path.join(ROOT, "exercises", "solutions", "task4.py")
+TAG = "BIYON_TEST_OURS"  # every process a command here starts inherits it (the sandboxed ones carry CHECK_GROUP)
+
+
+@contextlib.contextmanager
+def tmpfs(path, size):
+    """A tmpfs of `size` mounted on `path` for the block; skips the test where mounting is refused."""
+    os.makedirs(path, exist_ok=True)
+    sudo = [] if os.geteuid() == 0 else ["sudo", "-n"]
+    r = subprocess.run([*sudo, "mount", "-t", "tmpfs", "-o", f"size={size},mode=1777", "tmpfs", str(path)],
+                       capture_output=True, text=True)  # fmt: skip
+    if r.returncode != 0:
+        pytest.skip(f"mounting a tmpfs was refused ({(r.stderr or r.stdout).strip()[:120]}): needs root or sudo -n")
+    try:
+        yield str(path)
+    finally:
+        if subprocess.run([*sudo, "umount", str(path)], capture_output=True).returncode != 0:
+            subprocess.run([*sudo, "umount", "-l", str(path)], capture_output=True)
+
+
+def fill(mount, leave=0):
+    """Fill the filesystem at `mount` until `leave` bytes are free (0: until the first ENOSPC)."""
+    st = os.statvfs(mount)
+    want = max(st.f_bavail * st.f_frsize - leave, 0)
+    with open(os.path.join(mount, "fill"), "wb") as fh:
+        block = b"\0" * 4096
+        try:
+            while want > 0:
+                want -= fh.write(block[: min(len(block), want)] if leave else block)
+                fh.flush()
+        except OSError:
+            pass  # the disk is full
+
+
+def command(tmp, *args, temp=None, tag=None):
+    """Start `biyon ARGS` in `tmp` with TMPDIR=`temp` and this test's tag; returns the Popen."""
+    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0", PYTHONPATH=ROOT)
+    if temp:
+        env["TMPDIR"] = str(temp)
+    if tag:
+        env[TAG] = tag
+    return subprocess.Popen([sys.executable, "-m", "app", *map(str, args)], cwd=tmp, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+
+
+def run(tmp, *args, temp=None, timeout=300):
+    proc = command(tmp, *args, temp=temp)
+    out, err = proc.communicate(timeout=timeout)
+    return proc.returncode, out, err
+
+
+def a_class(tmp, stuck=False):
+    """A class folder: a correct task-4 file, and with `stuck` a second that loops until it is killed."""
+    folder = os.path.join(tmp, "class")
+    os.makedirs(folder, exist_ok=True)
+    shutil.copy(SOLUTION, os.path.join(folder, "a.py"))
+    if stuck:
+        with open(os.path.join(folder, "b.py"), "w") as fh:
+            fh.write("while True:\n    pass\n")
+    return folder
+
+
+# name: (argv with OUT for the output folder, the names it writes there)
+WRITERS = {
+    "render --all": (["render", "--all", "--frames", "3", "--out", "OUT"], [f"task{t}.gif" for t in range(1, 9)]),
+    "render --format mp4,png": (
+        ["render", "--task", "3", "--frames", "10", "--format", "mp4,png", "--out", "OUT"],
+        ["task3", "task3.mp4"],
+    ),
+    "trace": (["trace", "--task", "6", "--frames", "10", "--out", "OUT/t.npz"], ["t.npz"]),
+    "check DIR --html": (
+        ["check", "4", "CLASS", "--out", "OUT", "--html", "--lang", "en"],
+        ["a.json", "grades.csv", "report.html", "summary.csv"],
+    ),
+    "bench --json": (["bench", "--scene", "net", "--sizes", "2", "--json", "OUT/b.json"], ["b.json"]),
+}
+
+
+def argv_for(name, tmp, out):
+    args, names = WRITERS[name]
+    args = [a.replace("OUT", str(out)) for a in args]
+    if name.startswith("check"):
+        args = [a_class(tmp) if a == "CLASS" else a for a in args] + folder_flags()
+    return args, names
+
+
+def visible(folder):
+    return sorted(os.listdir(folder))
+
+
+def stagings(folder):
+    return sorted(n for n in os.listdir(folder) if n.startswith(STAGING)) if os.path.isdir(folder) else []
+
+
+@pytest.mark.parametrize("name", tier(list(WRITERS), fast=["trace"]))
+def test_a_writer_writes_into_a_mount_point_itself(tmp_path, name):
+    """A container volume, a USB drive's root: the output folder is the mount point, its parent another disk."""
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    with tmpfs(tmp_path / "mnt", "32m") as mnt:
+        args, names = argv_for(name, tmp_path, mnt)
+        code, _, err = run(tmp_path, *args, temp=temp)
+        assert code == 0, err
+        assert visible(mnt) == names, err  # nothing else there: no staging left
+        assert os.listdir(temp) == [], "nothing of ours stays in TMPDIR"
+
+
+@pytest.mark.parametrize("name", tier(list(WRITERS), fast=["trace"]))
+def test_a_full_disk_is_named_and_nothing_is_written(tmp_path, name):
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    with tmpfs(tmp_path / "mnt", "1m") as mnt:
+        fill(mnt)
+        args, _ = argv_for(name, tmp_path, mnt)
+        code, _, err = run(tmp_path, *args, temp=temp)
+        assert code == 2, err
+        assert len(err.strip().splitlines()) == 1 and "Traceback" not in err, err
+        assert f"the disk mounted at {mnt!r} is full" in err and "allowed" in err, err
+        assert visible(mnt) == ["fill"]
+        assert os.listdir(temp) == []
+
+
+@pytest.mark.parametrize(
+    "args", tier([("render", "--task", "6", "--frames", "60", "--format", "mp4,png"), ("trace", "--task", "8",
+                  "--frames", "60")], fast=[], spread=False)
+)  # fmt: skip
+def test_a_disk_that_fills_during_the_write_is_named_and_nothing_is_written(tmp_path, args):
+    """96 KB free: past the check before the work, and too little for the output (PNG frames, a task-8 trace)."""
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    with tmpfs(tmp_path / "mnt", "1m") as mnt:
+        fill(mnt, leave=96 * 1024)
+        out = ["--out", mnt] if args[0] == "render" else ["--out", os.path.join(mnt, "t.npz")]
+        code, _, err = run(tmp_path, *args, *out, temp=temp)
+        assert code == 2, err
+        assert "No space left on device" in err and f"the disk mounted at {mnt!r} is full" in err, err
+        assert "nothing written" in err and len(err.strip().splitlines()) == 1, err
+        assert visible(mnt) == ["fill"]
+        assert os.listdir(temp) == []
+
+
+def whole(path):
+    """Whether an output file is whole: it opens as its kind and ends where that kind ends."""
+    ext = os.path.splitext(path)[1]
+    with open(path, "rb") as fh:
+        data = fh.read()
+    if ext == ".gif":
+        return data.startswith(b"GIF8") and data.endswith(b"\x3b")
+    if ext == ".png":
+        return data.startswith(b"\x89PNG") and data.endswith(b"IEND\xaeB`\x82")
+    if ext == ".npz":
+        with zipfile.ZipFile(path) as zf:
+            return zf.testzip() is None
+    if ext == ".json":
+        import json
+
+        json.loads(data)
+        return True
+    if ext == ".csv":
+        return data.endswith(b"\n") and data.count(b"\n") >= 2
+    if ext == ".html":
+        return data.rstrip().endswith(b"</html>")
+    raise AssertionError(path)
+
+
+def snapshot(folder):
+    out = {}
+    for base, _, names in os.walk(folder):
+        for name in names:
+            path = os.path.join(base, name)
+            with open(path, "rb") as fh:
+                out[os.path.relpath(path, folder)] = fh.read()
+    return out
+
+
+KILLED = {  # a first run; the killed runs' settings (the same names, other contents); how long the write may last
+    "render": (
+        ["render", "--task", "3", "--frames", "20", "--format", "gif,png", "--out", "OUT"],
+        ["--size", "320x240"],
+        0.5,
+    ),
+    "trace": (["trace", "--task", "8", "--frames", "20", "--out", "OUT/t.npz"], ["--frames", "30"], 0.05),
+    "check DIR": (["check", "4", "CLASS", "--out", "OUT", "--html", "--lang", "en"], [], 3.0),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(KILLED))
+def test_kill_9_at_a_random_moment_leaves_old_or_new_and_the_next_run_sweeps(tmp_path, name):
+    """Three kill -9s, each at a random moment of the write (once its staging is there, or at a random time where it
+    is not seen in time): every output the old one or a whole new one, never half; then a run that ends sweeps what
+    the killed ones left, in one line."""
+    seed = random.randrange(1 << 30)
+    rnd = random.Random(seed)
+    out, temp = tmp_path / "out", tmp_path / "tmp"
+    temp.mkdir()
+    first, more, span = KILLED[name]
+    args = [a.replace("OUT", str(out)) for a in first]
+    if name.startswith("check"):
+        folder = a_class(tmp_path)
+        shutil.copy(SOLUTION, os.path.join(folder, "c.py"))  # two checks: the write comes a second or two in
+        args = [folder if a == "CLASS" else a for a in args] + folder_flags()
+    code, _, err = run(tmp_path, *args, temp=temp)
+    assert code == 0, err
+    old = snapshot(out)
+    left = []
+    for attempt in range(3):
+        proc = command(tmp_path, *args, *more, temp=temp)
+        start, delay = time.perf_counter(), rnd.uniform(0.0, span)
+        seen = None
+        while proc.poll() is None and time.perf_counter() - start < 120:
+            if seen is None and stagings(out):
+                seen = time.perf_counter()
+            if seen is not None and time.perf_counter() - seen >= delay:
+                break
+            time.sleep(0.002)
+        proc.kill()
+        proc.communicate()
+        now = snapshot(out)
+        names = {k for k in now if not k.startswith(STAGING)}
+        assert names == set(old), (seed, attempt, sorted(names ^ set(old)))
+        for rel in names:
+            assert now[rel] == old[rel] or whole(os.path.join(out, rel)), (seed, attempt, rel)
+        left += stagings(out)
+    code, _, err = run(tmp_path, *args, temp=temp)
+    assert code == 0, err
+    assert stagings(out) == []
+    assert os.listdir(temp) == [], "the killed runs' temporary folders are swept too"
+    if left:
+        sweeps = [line for line in err.splitlines() if "removed what a run that ended left in" in line]
+        assert len(sweeps) == 1 and STAGING in sweeps[0], (seed, err)
+    if name != "trace":  # its write lasts milliseconds: a kill often comes after it
+        assert left, f"seed {seed}: no kill came during the write"
+
+
+@pytest.mark.slow
+def test_a_live_runs_staging_is_never_swept(tmp_path):
+    """A class check still running keeps its staging while another command writes into the same folder."""
+    out = tmp_path / "out"
+    folder = a_class(tmp_path, stuck=True)
+    proc = command(tmp_path, "check", "4", folder, "--out", out, "--lang", "en", *folder_flags())
+    try:
+        deadline = time.time() + 60
+        while not stagings(out):
+            assert proc.poll() is None and time.time() < deadline, proc.communicate()
+            time.sleep(0.05)
+        live = stagings(out)
+        code, _, err = run(tmp_path, "trace", "--task", "1", "--frames", "2", "--out", out / "t.npz")
+        assert code == 0 and "removed" not in err, err
+        assert stagings(out) == live
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=60)
+    assert proc.returncode == 143
+    assert stagings(out) == [] and not (out / "summary.csv").exists()
+
+
+def ours(tag):
+    """PIDs of live processes that carry `tag` (or a check of this test process, sandboxed) in their environment."""
+    found = []
+    for pid in os.listdir("/proc"):
+        if pid.isdigit():
+            try:
+                with open(f"/proc/{pid}/environ", "rb") as fh:
+                    env = fh.read()
+            except OSError:
+                continue
+            if f"{TAG}={tag}".encode() in env or f"BIYON_CHECK_RUN={CHECK_GROUP}".encode() in env:
+                found.append(int(pid))
+    return found
+
+
+INTERRUPTED = {  # each starts children of some kind, or a window, or both
+    "render --all": ["render", "--all", "--frames", "30", "--format", "gif,png", "--out", "OUT"],
+    "render --solution": ["render", "--task", "4", "--solution", SOLUTION, "--frames", "120", "--out", "OUT"],
+    "trace": ["trace", "--task", "8", "--frames", "120", "--out", "OUT/t.npz"],
+    "check DIR": ["check", "4", "CLASS", "--out", "OUT", "--html", "--lang", "en"],
+    "bench": ["bench", "--scene", "net", "--sizes", "2,4", "--json", "OUT/b.json"],
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+@pytest.mark.parametrize("name", list(INTERRUPTED))
+def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process(tmp_path, name, sig):
+    """The signal to the parent alone (not its group, as a terminal's Ctrl-C would be): within 1 s of the parent's
+    exit no process of ours is alive, and TMPDIR holds nothing of ours."""
+    seed = random.randrange(1 << 30)
+    wait = random.Random(seed).uniform(0.2, 4.0)  # from Python's start and the imports to the work's middle
+    temp, out, tag = tmp_path / "tmp", tmp_path / "out", uuid.uuid4().hex
+    temp.mkdir()
+    args = [a.replace("OUT", str(out)) for a in INTERRUPTED[name]]
+    if name.startswith("check"):
+        args = [a_class(tmp_path, stuck=True) if a == "CLASS" else a for a in args] + folder_flags()
+    proc = command(tmp_path, *args, temp=temp, tag=tag)
+    time.sleep(wait)
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=120)
+    gone = time.perf_counter()
+    while ours(tag) and time.perf_counter() - gone < 1.0:
+        time.sleep(0.01)
+    assert ours(tag) == [], (seed, wait, err)
+    assert proc.returncode in (0, 130 if sig == signal.SIGINT else 143), (seed, wait, err)
+    assert "Traceback" not in err, (seed, wait, err)
+    assert os.listdir(temp) == [], (seed, wait, os.listdir(temp))
+    assert stagings(out) == []
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_the_live_window_and_its_children_end_with_an_interrupt(tmp_path, display, sig):
+    """`biyon demo --solution` on a private screen: the file's live child and its background verdict are gone
+    within 1 s of the window's exit, and TMPDIR (imgui.ini's folder among them) holds nothing of ours."""
+    seed = random.randrange(1 << 30)
+    wait = random.Random(seed).uniform(3.0, 8.0)  # the window is up, the child loaded, the verdict running
+    temp, tag = tmp_path / "tmp", uuid.uuid4().hex
+    temp.mkdir()
+    env = dict(os.environ, DISPLAY=display, TMPDIR=str(temp), ENABLE_TAICHI_HEADER_PRINT="0", PYTHONPATH=ROOT)
+    env[TAG] = tag
+    argv = [sys.executable, "-m", "app", "demo", "--task", "4", "--solution", SOLUTION]
+    proc = subprocess.Popen(argv, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    time.sleep(wait)
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=120)
+    gone = time.perf_counter()
+    while ours(tag) and time.perf_counter() - gone < 1.0:
+        time.sleep(0.01)
+    assert ours(tag) == [], (seed, wait, err)
+    assert proc.returncode == (130 if sig == signal.SIGINT else 143), (seed, wait, err)
+    assert os.listdir(temp) == [] and not (tmp_path / "imgui.ini").exists(), os.listdir(temp)
+
+
+@pytest.mark.parametrize(
+    "args,code",
+    [
+        (("trace", "--task", "8", "--set", "k=1e6", "--frames", "60", "--out", "o.npz"), 3),  # a divergence
+        (("trace", "--task", "8", "--set", "k=abc", "--out", "o.npz"), 2),  # bad input
+    ],
+)
+def test_a_divergence_or_bad_input_leaves_nothing_in_tmpdir(tmp_path, args, code):
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    got, _, err = run(tmp_path, *args, temp=temp)
+    assert got == code, err
+    assert os.listdir(temp) == [] and visible(tmp_path) == ["tmp"]
+
+
+@pytest.mark.parametrize(
+    "args,says",
+    [
+        (("demo", "--solution", "d"), "--solution: '{tmp}/d' is a folder, not a file; allowed: a student's .py file"),
+        (("render", "--task", "4", "--solution", "no.py"), "--solution: '{tmp}/no.py' does not exist; allowed"),
+        (("render", "--task", "4", "--out", "f.txt"), "--out: 'f.txt' is a file, not a folder; allowed: a folder"),
+        (("trace", "--task", "4", "--out", "d.npz"), "--out: 'd.npz' is a folder; allowed: a file name"),
+        (("check", "4", "/dev/null"), "file: '/dev/null' is a device or pipe, not a file; allowed: a .py file"),
+    ],
+)
+def test_a_message_names_what_is_there(tmp_path, args, says):
+    """A folder where a file was asked for, a file where a folder was, a missing file, a device: one line each."""
+    (tmp_path / "d").mkdir()
+    (tmp_path / "d.npz").mkdir()
+    (tmp_path / "f.txt").write_text("notes\n")
+    code, _, err = run(tmp_path, *args)
+    assert code == 2 and says.format(tmp=tmp_path) in err and len(err.strip().splitlines()) == 1, err
