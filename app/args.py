@@ -3,6 +3,7 @@ The subcommands import this, and app/cli.py imports them: no import circle."""
 
 import argparse
 import os
+import signal
 import sys
 
 from sim.config import help_table
@@ -20,6 +21,21 @@ class Terminated(KeyboardInterrupt):
 
 def on_sigterm(signum, frame):
     raise Terminated()
+
+
+def die_with_parent(parent, sig=signal.SIGKILL):
+    """Linux: this process gets `sig` when the process that started it ends, however it ends (a kill -9 too);
+    a parent gone already (`parent`, its pid, is no longer ours) ends it now. Elsewhere: nothing."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        pr_set_pdeathsig = 1
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, int(sig))
+        except (OSError, AttributeError):
+            pass
+    if parent is not None and os.getppid() != parent:
+        os._exit(1)
 
 
 class UsageError(ConfigError):

@@ -44,24 +44,10 @@ def _serve(step, substeps_per_call, sync, compile_s, **ready):
     print(json.dumps(dict(peak_mem_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)), flush=True)
 
 
-def die_with_parent(parent):
-    """Linux: this process gets SIGKILL when the bench that started it ends, however it ends (a kill -9 too);
-    a parent gone already ends it now."""
-    if sys.platform.startswith("linux"):
-        import ctypes
-        import signal
-
-        PR_SET_PDEATHSIG = 1
-        try:
-            ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL))
-        except (OSError, AttributeError):
-            pass
-    if parent is not None and os.getppid() != parent:
-        os._exit(1)
-
-
 def worker(impl, scene, n, arch, parent=None):
     """One implementation of one workload, in this (child) process: see _serve."""
+    from .args import die_with_parent
+
     die_with_parent(parent)
     from sim import build
 

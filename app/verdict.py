@@ -22,7 +22,7 @@ class Verdict:
         fd, self.out = tempfile.mkstemp(prefix="biyon-verdict-", suffix=".json")
         os.close(fd)
         os.unlink(self.out)  # verdict.py writes it whole, at the end
-        argv = [sys.executable, "-m", "app.verdict", str(self.task), self.path, self.out, self.lang]
+        argv = [sys.executable, "-m", "app.verdict", str(self.task), self.path, self.out, self.lang, str(os.getpid())]
         root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # the app, however it was installed
         env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0")
         env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
@@ -90,4 +90,8 @@ if __name__ == "__main__":
     import signal
 
     signal.signal(signal.SIGTERM, _stopped)
+    if len(sys.argv) > 5:  # the window's pid: a window killed with kill -9 stops this check too (as SIGTERM)
+        from .args import die_with_parent
+
+        die_with_parent(int(sys.argv[5]), signal.SIGTERM)
     main(*sys.argv[1:5])
