@@ -44,8 +44,11 @@ def _serve(step, substeps_per_call, sync, compile_s, **ready):
     print(json.dumps(dict(peak_mem_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)), flush=True)
 
 
-def worker(impl, scene, n, arch):
+def worker(impl, scene, n, arch, parent=None):
     """One implementation of one workload, in this (child) process: see _serve."""
+    from .args import die_with_parent
+
+    die_with_parent(parent)
     from sim import build
 
     # substeps fixed, not auto: the meter's planning (its Lanczos basis, 300 MB at 512²) is not the physics
