@@ -362,6 +362,8 @@ def judge(mutant, result):
         return "passed"
     if result["status"] == "error":
         return f"error: {result.get('message', '')[:200]}"
+    if result.get("shrink_error"):
+        return f"the shrink raised: {result['shrink_error']}"
     wrong = {i for i in failing if not own(i) and not i.startswith(WHOLE_RUN)}
     if wrong:
         return f"failed other items: {sorted(wrong)}"

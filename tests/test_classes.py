@@ -173,6 +173,7 @@ def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
     result = check(task, str(path))
     got = failing(result, item)
     assert result["status"] == "fail" and got == {(item, cause)}, (result["status"], got)
+    assert "shrink_error" not in result, result["shrink_error"]
 
 
 def test_a_resized_net_is_named_in_the_message(tmp_path):

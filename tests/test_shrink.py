@@ -99,6 +99,7 @@ def failing(result):
 
 
 def shrunk(result):
+    assert "shrink_error" not in result, result["shrink_error"]
     said = failing(result).get("item.behaviour")
     assert said is not None and said["cause"] == "behaviour.shrunk", failing(result)
     return said["message"]
@@ -244,3 +245,91 @@ def test_seed_on_the_command_line(tmp_path):
     out = run("--seed", "7", "--json", str(tmp_path / "r.json"))
     assert out.returncode == 0, out.stderr
     assert json.loads((tmp_path / "r.json").read_text())["seed"] == 7
+
+
+def wrong_pin_index(task):
+    """The pin test reads another point's fixed: p0's, which the start fixes, so nothing moves."""
+    return re.sub(r"if fixed\[(\w+)\] == 0:", "if fixed[0] == 0:", solution(task))
+
+
+def last_without_acc(task):
+    """acc's line indented under the last neighbour's if: the last point gets no acceleration at all."""
+    text = solution(task)
+    line = re.search(r"\n        acc\[i\] = f / m[^\n]*", text).group(0)
+    call = re.search(r"\n            f \+= force\(position\[i \+ 1\][^\n]*", text).group(0)
+    return text.replace(line, "").replace(call, call + line.replace("\n        ", "\n            "))
+
+
+def damper_after_mass(task):
+    """The damper's force added to the acceleration after the springs' division by m."""
+    text = changed(solution(task), "return -k * (l - l0) * e - c * (v1 - v0)", "return -k * (l - l0) * e")
+    for side in ("i - 1", "i + 1"):
+        call = f"            f += force(position[{side}], position[i], velocity[{side}], velocity[i])"
+        text = changed(text, call, call + f"\n            fd -= c * (velocity[i] - velocity[{side}])")
+    text = changed(
+        text, "        f = ti.Vector([0.0, 0.0])\n", "        f = ti.Vector([0.0, 0.0])\n        fd = f * 0\n"
+    )
+    return changed(text, "acc[i] = f / m + ti.Vector(g)", "acc[i] = f / m + ti.Vector(g) + fd")
+
+
+def position_dt_twice(task):
+    return re.sub(r"(position\[\w+\] \+?= ?(?:position\[\w+\] \+ )?velocity\[\w+\] \* dt)", r"\1 * dt", solution(task))
+
+
+@pytest.mark.parametrize("task", tier((3, 4), {3}))
+def test_a_pin_test_on_another_point_is_not_called_not_done(tmp_path, task):
+    path = tmp_path / "pin0.py"
+    path.write_text(wrong_pin_index(task))
+    said = failing(check(task, str(path)))
+    (only,) = said.values()
+    assert only["cause"] == "moved_nothing" and "not done" not in only["message"], only
+
+
+@pytest.mark.parametrize("task", tier((4, 5, 6), {4}))
+def test_one_end_without_a_spring_names_that_end(tmp_path, task):
+    path = tmp_path / "end.py"
+    path.write_text(last_without_acc(task))
+    said = failing(check(task, str(path)))
+    assert said["item.spring.segments"]["cause"] == "spring.end", said
+    assert said["item.spring.segments"]["message"].startswith("p5, an end point, feels no spring")
+
+
+@pytest.mark.parametrize("task", tier((6, 7), {6}))
+def test_a_damper_not_divided_by_m_is_not_called_the_springs(tmp_path, task):
+    path = tmp_path / "fd.py"
+    path.write_text(damper_after_mass(task))
+    said = failing(check(task, str(path)))
+    assert said["item.mass"]["cause"] == "mass.unused.damper", said["item.mass"]
+
+
+@pytest.mark.parametrize("task", tier((3, 4), {3}))
+def test_a_file_that_follows_no_method_is_shown_the_handouts_answer(tmp_path, task):
+    """p += v·dt·dt: at the handout's dt the shrink compares with the handout's own method, whose position moves
+    in a frame from rest (forward Euler's would not, and "should not change" would be false)."""
+    path = tmp_path / "dt2.py"
+    path.write_text(position_dt_twice(task))
+    line = shrunk(check(task, str(path)))
+    assert "should not" not in line and "0.0167 times as much" in line, line
+
+
+def rest_on_first_call(task):
+    """Each segment's rest length measured from the state of the first call (right when the window starts the
+    task, wrong when it loads the file in the middle of a run)."""
+    text = changed(solution(task), "@ti.func", "rest = ti.field(float, shape=len(position))\n"
+                   "measured = ti.field(int, shape=())\n\n\n@ti.func")  # fmt: skip
+    first = "    if measured[None] == 0:\n        for i in range(n - 1):\n"
+    first += "            rest[i] = (position[i + 1] - position[i]).norm()\n        measured[None] = 1\n"
+    text = changed(text, "    n = position.shape[0]\n", "    n = position.shape[0]\n" + first)
+    text = changed(changed(text, "def force(p0, p1", "def force(r, p0, p1"), "(l - l0)", "(l - r)")
+    text = changed(text, "force(position[i - 1]", "force(rest[i - 1], position[i - 1]")
+    return changed(text, "force(position[i + 1]", "force(rest[i], position[i + 1]")
+
+
+@pytest.mark.parametrize("task", tier((4, 5, 6, 7), {6}))
+def test_a_rest_length_measured_on_the_first_call_is_named(tmp_path, task):
+    """Item 5: a file loaded in the middle of a run. Its first call is from a moved state, so the rest length it
+    measures there is wrong; the shrink finds that the file takes the first state for the rest state."""
+    path = tmp_path / "first.py"
+    path.write_text(rest_on_first_call(task))
+    line = shrunk(check(task, str(path)))
+    assert "first called with as the rest state" in line, line

@@ -35,6 +35,7 @@ class Ctx:
     measured: dict | None = None  # tasks 3–8: the term fit and the update's numbers (items_physics.measure)
     mismatch: object = None  # where the file parts from the answer key (behaviour.Mismatch), to be shrunk
     counter: object = None  # the shrunk counterexample (shrink.Counter)
+    shrink_error: str = ""  # the shrink raised: the checker's own fault, recorded in the JSON
     source: str = ""  # the file's text: a hint about a line is given only where the file has that line
 
     @property
@@ -81,6 +82,13 @@ class Ctx:
         """True (and a failing check) when one frame of update() leaves every knot where it was."""
         x, _ = self.traj(probe)
         if len(x) > 1 and np.array_equal(x[1], x[0]):
-            self.add(name, "fail", "not_done")
+            free = [f"p{i}" for i in np.flatnonzero(self.probes[probe].fixed == 0)]
+            if self.task == 3:
+                free = [f for f in free if f == "p1"]
+            untouched = "TODO" in self.source or not self.source  # the template says TODO where work is left
+            if untouched or not free:
+                self.add(name, "fail", "not_done")
+            else:  # written, but it moved nothing where points were free: not "not done"
+                self.add(name, "fail", "moved_nothing", free=", ".join(free))
             return True
         return False

@@ -42,13 +42,16 @@ def follow_ratios(fit0, fit1, key, key1):
 
 
 def mass_verdict(ratios):
-    """(status, key, params) for a = f/m, from how k, c and g followed m = 1 → 1.61."""
+    """(status, key, params) for a = f/m, from how k, c and g followed m = 1 → 1.61; a term that followed m
+    while another did not is named (the damper added after the division, say)."""
+    right = {t for t in ("k", "c") if ratios.get(t) is not None and abs(ratios[t] - 1) < TOL}
     for term in ("k", "c"):
         r = ratios.get(term)
+        which = "" if not right else (".damper" if term == "c" else ".springs")
         if r is not None and abs(r - M1 * M1) < TOL * M1 * M1:
             return "fail", "mass.times", {"m": fmt(M1)}
         if r is not None and abs(r - M1) < TOL * M1:
-            return "fail", "mass.unused", {"m": fmt(M1)}
+            return "fail", f"mass.unused{which}", {"m": fmt(M1)}
     r = ratios.get("g")
     if r is not None and abs(r - 1 / M1) < TOL:
         return "fail", "mass.gravity_divided", {"m": fmt(M1)}

@@ -106,8 +106,13 @@ def _presence(presence, fit, key, cls):
     if gone and len(gone) < len(by_dir):  # both ends of these springs feel nothing: the springs are not there
         return f"spring.missing_axis.{cls}", {"dirs": ", ".join(map(_dir, gone))}
     ends = {0, st.n - 1}
-    if not key.net and {i for i, _ in missing} <= ends:
+    lacking = {i for i, _ in missing}
+    if not key.net and lacking == ends:
         return "spring.ends", {}
+    if not key.net and lacking <= ends:  # one end only: say which, and that the other one is right
+        (i,) = lacking
+        return "spring.end", {"a": st.knot_name(i), "b": st.knot_name(st.partner[i][st.partner[i] >= 0][0]),
+                              "other": st.knot_name(st.n - 1 - i)}  # fmt: skip
     i, s = sorted(missing)[0]
     return "spring.missing_one", {"a": st.knot_name(i), "b": st.knot_name(st.partner[i, s])}
 

@@ -154,6 +154,8 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
     statuses = {t["status"] for t in tests}
     status = "error" if "error" in statuses else "fail" if "fail" in statuses else "pass"
     result = {"version": 3, "status": status, "tests": tests, **extra}
+    if ctx.shrink_error:
+        result["shrink_error"] = ctx.shrink_error
     if ctx.counter is not None:
         line = next((t["message"] for t in tests if t["cause"] == "behaviour.shrunk"), "")
         result["counterexample"] = {**shrink.picture(ctx.counter), "message": line}
@@ -175,7 +177,8 @@ def _shrink(ctx, ask):
     try:
         with np.errstate(all="ignore"):  # a state that overflows is a difference, said as one, not a warning
             counter = shrink.shrink(ctx, ask, miss.method, miss.damper, fit)
-    except Exception:  # a state the shrink cannot read: the first difference stands
+    except Exception as exc:  # a state the shrink cannot read: the first difference stands, and the JSON says so
+        ctx.shrink_error = f"{type(exc).__name__}: {exc}"[:300]
         return
     if counter is None:
         return

@@ -13,11 +13,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sim import build
 from sim.methods import REGISTRY
 
 from .answer_key import DT0, RESIZED, key_for, springs_of
 from .behaviour import ACCEPTED, TOL, model_of
-from .situations import ladder
+from .job import Probe
+from .situations import Situation, ladder
 
 SAME = 1e-3  # relative: two responses read as equal, or as a plain ratio, within this
 RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"), (1.0, "slightly"))
@@ -215,12 +217,16 @@ def _fit_holds(fit, k, sits, gots):
 
 
 def _candidates(ctx, key, method, damper):
-    """The accepted (method, damper) pairs, the behaviour item's closest first: the shrink keeps the one whose
-    first difference comes latest, so that a file right in one method is not shown another's difference."""
+    """The accepted (method, damper) pairs: the handout's method, then the behaviour item's closest, then the
+    rest. The shrink keeps the one whose first difference comes in the latest variant (the earlier on a tie), so
+    that a file right in one method at the tiny dt is not shown another method's difference there, and a file
+    that follows no method is shown the handout's answer."""
     dampers = ("relative", "axial") if key.net else ("relative",)
     accepted = ACCEPTED.get(ctx.task, ACCEPTED["default"])
     pairs = [(m.name, d) for m in REGISTRY if m.name in accepted for d in dampers]
-    return [(method, damper)] + [q for q in pairs if q != (method, damper)]
+    first = [(build(str(ctx.task)).integrator, "relative"), (method, damper)]  # the handout's own method first
+    first = [q for n, q in enumerate(first) if q in pairs and q not in first[:n]]
+    return first + [q for q in pairs if q not in first]
 
 
 def shrink(ctx, ask, method, damper, fit=None):
@@ -234,6 +240,7 @@ def shrink(ctx, ask, method, damper, fit=None):
     for rank, (name, overrides, k, shape, measuring) in enumerate(_variants(ctx, key)):
         st = key.stencil(shape)
         sits = ladder(k, st, not measuring)
+        sits[-1:-1] = _first_state(ctx, name, st)  # before "again", which stays last
         gots = ask(overrides, [s.probe for s in sits])
         if gots is None:
             return None
@@ -247,8 +254,8 @@ def shrink(ctx, ask, method, damper, fit=None):
             found = _first(k, sits, keys, gots, measuring)
             if found is None:
                 still.append(cand)
-            elif best is None or (rank, found[0]) > best[0]:
-                best = ((rank, found[0]), (name, k, st, sits, keys, gots, measuring, found))
+            elif best is None or rank > best[0]:  # a later variant; in the same one, the closest method first
+                best = (rank, (name, k, st, sits, keys, gots, measuring, found))
         left = still
         if not left:  # every candidate has differed: the latest first difference is the counterexample
             break
@@ -266,7 +273,32 @@ def shrink(ctx, ask, method, damper, fit=None):
     why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
     if _remembers(k, sits, gots, measuring):
         why = ("shrunk.why.memory", {})
+    elif _rest_at_first(k, sits, keys, gots):
+        why = ("shrunk.why.first_call", {})
     return Counter(name, k, st, s, i, frame, quantity, want, got, why, spring, measuring, holds)
+
+
+def _first_state(ctx, name, st):
+    """[the situation of the state that this variant's module was first called with, at rest], or []: a file
+    that measures its springs on its first call takes that state for the rest state (the window's reload)."""
+    first = next((v.probes[0] for v in ctx.variants if v.name == name and v.probes), None)
+    if first is None or len(first.x0) != st.n:
+        return []
+    zero = np.zeros_like(first.x0)
+    return [Situation("first", Probe("first", first.x0, zero, np.zeros(st.n, int), 1))]
+
+
+def _rest_at_first(k, sits, keys, gots):
+    """True when the file answers the first-call state as it answers the rest state (gravity only: its springs
+    at their rest length there), where the answer key's springs are not."""
+    n = next((q for q, s in enumerate(sits) if s.level == "first"), None)
+    if n is None or gots[n] is None or gots[0] is None:
+        return False
+    dv = lambda run: run[1][1] - run[1][0]  # noqa: E731
+    scale = max(np.abs(dv(keys[n])).max(), 1e-300)
+    same_as_rest = np.abs(dv(gots[n]) - dv(keys[0])).max() <= TOL * scale  # the key at rest: gravity alone
+    key_differs = np.abs(dv(keys[n]) - dv(keys[0])).max() > SAME * scale
+    return bool(same_as_rest and key_differs)
 
 
 def _remembers(k, sits, gots, measuring):

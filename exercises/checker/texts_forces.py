@@ -32,6 +32,10 @@ FORCES = {
         "ばねが片方向にしか働いていません：{b} は {dirs} 方向（{a} とのばね）の力を受けていませんが、{a} は同じばねの"
         "力を受けています。ばねは両端を引きます（作用・反作用の法則）",
     ),
+    "spring.end": (
+        "{a}, an end point, feels no spring (the one to {b}), while {other}, the other end, feels its own",
+        "端の点 {a} にばね（{b} とのばね）の力がかかっていません。もう一方の端 {other} は受けています",
+    ),
     "spring.ends": (
         "the end points feel no spring: position[0] feels the spring to position[1], and position[points − 1] "
         "the one to position[points − 2]",

@@ -91,6 +91,12 @@ ITEMS = {
         "not done yet: nothing moved in one frame; fill in update() (see the TODOs)",
         "まだ手つかず：1フレームで何も動いていません。update() を書いてください（TODO を参照）",
     ),
+    "moved_nothing": (
+        "one frame moved nothing, from a state with {free} free (fixed = 0): does update() write position, and "
+        "test the fixed[...] of the point that it moves?",
+        "{free} が自由（fixed = 0）な状態から、1フレームで何も動きませんでした：update() は position に書いていますか。"
+        "動かす点自身の fixed[...] を調べていますか",
+    ),
     "probe.raised": ("update() raised an error: {error}", "update() でエラーが起きました：{error}"),
     "probe.unusable": (
         "update() gave no usable positions (wrong field shapes or types?)",

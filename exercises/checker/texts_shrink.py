@@ -68,6 +68,18 @@ SHRINK = {
         "同じ状態をもう一度与えると結果が変わりました：update() が前の呼び出しの何かを残しています（リセットしない"
         "フィールドや変数、一度だけ測った状態）",
     ),
+    "shrunk.why.first_call": (
+        "the file treats the state it was first called with as the rest state: its springs' rest lengths come from "
+        "that first call (the window loads a saved file in the middle of a run, from wherever the knots are); use "
+        "l0 (or h and its multiples)",
+        "最初に呼ばれたときの状態を自然長の状態として扱っています：ばねの自然長を最初の呼び出しで測っています（ウィンドウは"
+        "保存したファイルを実行の途中、質点がどこにあってもそこから読み込みます）。l0（または h とその倍数）を使って"
+        "ください",
+    ),
+    "shrunk.where.first": (
+        "the state update() was first called with, at rest",
+        "update() が最初に呼ばれたときの状態（静止）",
+    ),
     "shrunk.why.slightly": (
         "{a}'s {quantity} changes about as it should {when}, but not exactly: a term is off by a little",
         "{when}、{a} の{quantity}はほぼ正しく変わりますが、正確ではありません：どこかの項が少しずれています",

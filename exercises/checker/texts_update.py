@@ -14,6 +14,18 @@ UPDATE = {
         "力が m で割られていません：a = f/m（m = {m} にしてもばねが弱まりませんでした。m のところに 1 と書いて"
         "いませんか？）",
     ),
+    "mass.unused.damper": (
+        "the damper's force is not divided by m, though the springs' is: a = (fs + fd)/m + g (with m = {m} the "
+        "damper did not weaken)",
+        "ばねの力は m で割られていますが、ダンパーの力が割られていません：a = (fs + fd)/m + g（m = {m} にしても"
+        "ダンパーが弱まりませんでした）",
+    ),
+    "mass.unused.springs": (
+        "the springs' force is not divided by m, though the damper's is: a = (fs + fd)/m + g (with m = {m} the "
+        "springs did not weaken)",
+        "ダンパーの力は m で割られていますが、ばねの力が割られていません：a = (fs + fd)/m + g（m = {m} にしても"
+        "ばねが弱まりませんでした）",
+    ),
     "mass.gravity_divided": (
         "gravity is divided by m: g is already an acceleration, a = f/m + g (seen with m = {m})",
         "重力を m で割っています：g はもともと加速度です。a = f/m + g（m = {m} で確認）",
