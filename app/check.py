@@ -183,7 +183,9 @@ def _folder(task, args, timeout, lang):
         try:
             for name in files:
                 motion = {} if page else None
-                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion, seed=args.seed)
+                # the class report's hint for the teacher: the smallest repair (exercises/checker/repair.py)
+                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion, seed=args.seed,
+                               repair=bool(page))  # fmt: skip
                 _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
                 entries.append({"file": name, "time": _now(), "result": result, "motion": motion})
                 rows.append(_row(name, result))

@@ -28,6 +28,8 @@ TEXT = {
         "students": "{n} student(s)",
         "table": "Student × item",
         "table_hint": "Click a cell for its message, a heading to sort.",
+        "repair": "a hint for the teacher: line {line}: with `{now}` in place of `{was}` the file matches the answer "
+        "key in every situation tried",
         "file": "file",
         "time": "checked",
         "status": "status",
@@ -60,6 +62,7 @@ TEXT = {
         "students": "{n} 人",
         "table": "学生 × 項目",
         "table_hint": "セルをクリックするとメッセージが出ます。見出しをクリックすると並べ替えます。",
+        "repair": "教員向けのヒント：{line}行目の `{was}` を `{now}` にすると、試したすべての状況で正解と一致します",
         "file": "ファイル",
         "time": "チェック日時",
         "status": "結果",
@@ -148,6 +151,7 @@ def _data(task, entries, sources, template, lang, weights):
                 "cells": cells,
                 "motion": m,
                 "counter": counterexample.svg(r.get("counterexample"), lang),
+                "repair": _repair_line(r.get("repair"), lang),
                 "counter_item": "item.behaviour",
             }
         )
@@ -160,6 +164,13 @@ def _data(task, entries, sources, template, lang, weights):
         "reference": reference,
         "pairs": [{"score": s, "a": a, "b": b} for s, a, b in pairs],
     }
+
+
+def _repair_line(found, lang):
+    """The smallest repair as the teacher reads it: "line 14: with `>=` in place of `>` it matches", or ""."""
+    if not found or "line" not in found:
+        return ""
+    return _t(lang, "repair", line=found["line"], now=found["now"], was=found["was"])
 
 
 def render(task, entries, sources, template="", lang="en", weights=None, title=None):
@@ -197,13 +208,16 @@ def render(task, entries, sources, template="", lang="en", weights=None, title=N
     if not groups:
         parts.append(f"<p>{esc(_t(lang, 'no_mistakes'))}</p>")
     pictures = {s["file"]: s["counter"] for s in data["students"] if s["counter"]}
+    repairs = {s["file"]: s["repair"] for s in data["students"] if s["repair"]}
     for name, message, files, cause in groups:
         first = message.splitlines()[0] if message else ""
         picture = pictures.get(files[0], "") if cause == "behaviour.shrunk" else ""  # the example's own drawing
         parts.append(
             f"<div class=group data-n={len(files)}>{picture}<b>{esc(name)}</b>: {esc(first)}"
             f" <span class=n>{esc(_t(lang, 'students', n=len(files)))}</span>"
-            f"<div class=who>{esc(', '.join(files))}</div></div>"
+            f"<div class=who>{esc(', '.join(files))}</div>"
+            + "".join(f"<div class=repair>{esc(f)}: {esc(repairs[f])}</div>" for f in files if f in repairs)
+            + "</div>"
         )
     parts.append(
         f"</section><section id=table><h2>{esc(_t(lang, 'table'))}</h2><p class=hint>{esc(_t(lang, 'table_hint'))}"

@@ -17,6 +17,7 @@ td.cell.pass{background:#dcfce7}td.cell.fail{background:#ffedd5}td.cell.error{ba
 #views{display:flex;flex-wrap:wrap;gap:12px}.view{width:230px}.view canvas{border:1px solid #ddd;cursor:grab}
 .view .err{color:#c62828;font-size:12px;white-space:pre-wrap}
 .side{display:flex;gap:8px}.group svg{float:right;margin-left:10px}.group{overflow:hidden}
+.repair{color:#5b21b6;font-size:13px}
 .side pre{flex:1;overflow:auto;max-height:320px;background:#f6f6f6;padding:6px;font-size:12px}
 """
 
@@ -33,7 +34,8 @@ function row(s){
     const c=s.cells[id];const st=c?c[0]:(s.status==='error'?'error':'');
     const e=td(st?(st==='pass'?'\u2713':st==='fail'?'\u2717':'!'):'', 'cell '+st);
     e.dataset.item=id;e.title=name;
-    e.addEventListener('click',()=>{detail.textContent=s.file+' \u2014 '+name+'\n'+(c?c[1]:s.message);
+    e.addEventListener('click',()=>{detail.textContent=s.file+' \u2014 '+name+'\n'+(c?c[1]:s.message)+
+      ((id===s.counter_item&&s.repair)?'\n\n'+s.repair:'');
       counter.innerHTML=(id===s.counter_item&&s.counter)?s.counter:'';});
   });
   tr.dataset.file=s.file;tr.dataset.time=s.time;tr.dataset.status=s.status;tr.dataset.score=s.score;

@@ -207,9 +207,11 @@ def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):
     )
     path = tmp_path / "copy.py"
     path.write_text(text)
-    # it also turns the pinned points (its loop has no fixed[i] == 0): the pins item says so
-    want = {("item.turn.state", "turn.snaps_back"), ("item.turn.pins", "turn.pin_moved")}
-    assert failing(check(2, str(path))) == want
+    # it also turns the pinned points (its loop has no fixed[i] == 0): the pins item says so, at the point that
+    # differs most (a pinned one that moved, or a free one turned from the copy, as the draw has it)
+    got = failing(check(2, str(path)))
+    assert ("item.turn.state", "turn.snaps_back") in got and len(got) == 2, got
+    assert {c for i, c in got if i == "item.turn.pins"} <= {"turn.pin_moved", "turn.pin_free"}, got
 
 
 def test_velocities_in_the_force_loop_without_a_damper_are_no_mistake(tmp_path):

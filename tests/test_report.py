@@ -174,3 +174,26 @@ def test_in_a_real_browser(klass, tmp_path):
         browser.close()
     assert errors == []
     assert all(u.startswith(("file:", "data:")) for u in requests), requests
+
+
+def test_the_class_report_gives_the_teacher_a_repair_and_the_student_none(tmp_path):
+    """Issue 36's smallest repair: one edit of the student's own line that makes the file match the answer key
+    everywhere, in the class report only; a student's own check (--html included) never shows it."""
+    solution = read(os.path.join(ROOT, "exercises", "solutions", "task4.py"))
+    klass = tmp_path / "class"
+    klass.mkdir()
+    (klass / "twice.py").write_text(solution.replace("acc[i] = f / m", "acc[i] = 2 * f / m"))
+    (klass / "literal.py").write_text(solution.replace("-k * (l - l0)", "-300.0 * (l - l0)"))
+    r = biyon("check", "4", str(klass), "--html", "--lang", "en", *folder_flags(), timeout=600)
+    assert r.returncode == 1, r.stdout + r.stderr
+    page = read(klass / "results" / "report.html")
+    students = {s["file"]: s for s in data_of(page)["students"]}
+    assert "with `1` in place of `2`" in students["twice.py"]["repair"], students["twice.py"]["repair"]
+    assert "with `k` in place of `300.0`" in students["literal.py"]["repair"], students["literal.py"]["repair"]
+    assert "<div class=repair>twice.py: a hint for the teacher: line" in page
+    assert "in place of" not in r.stdout  # the terminal's lines do not give it away
+    one = tmp_path / "mine.py"
+    one.write_text((klass / "twice.py").read_text())
+    r = biyon("check", "4", str(one), "--html", "--json", str(tmp_path / "mine.json"))
+    assert r.returncode == 1 and "repair" not in json.loads((tmp_path / "mine.json").read_text())
+    assert "in place of" not in read(tmp_path / "mine.report.html")

@@ -22,6 +22,11 @@ Why it differs (each item judges its own term):
 - items_star.py, items_physics.py  the items of tasks 1–2 and of tasks 3–8, in the handout's order
 - context.py    what one check carries (its run, variants, items said)
 
+Where it differs (the shrunk counterexample, run in the same child while it waits):
+- situations.py the simplest states of a task, rest first: one knot moved, moving, pinned, a few frames
+- shrink.py     the first of them where the file differs, and what that difference follows
+- explain.py    that counterexample as one message in the handout's terms (texts_shrink.py holds its words)
+
 What it says:
 - texts.py      say(key, lang): every message in English and Japanese, merged from texts_*.py; number formats
 - motion.py     the file's motion beside the answer key's, for the class report

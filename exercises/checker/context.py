@@ -35,6 +35,7 @@ class Ctx:
     measured: dict | None = None  # tasks 3–8: the term fit and the update's numbers (items_physics.measure)
     mismatch: object = None  # where the file parts from the answer key (behaviour.Mismatch), to be shrunk
     counter: object = None  # the shrunk counterexample (shrink.Counter)
+    repair: dict | None = None  # the teacher's hint (repair.find), asked for by a class check
     shrink_error: str = ""  # the shrink raised: the checker's own fault, recorded in the JSON
     source: str = ""  # the file's text: a hint about a line is given only where the file has that line
 

@@ -97,9 +97,15 @@ def run(path, variants, timeout=TIMEOUT_S, memory_mb=4096, pause_after=None, go_
             try:
                 if pause is not None:
                     ran, judged = _pause(proc, work, variants, pause, go_on, log_path, start + timeout, serve is None)
+                spoiled = False
                 if serve is not None:
-                    judged += _serve(proc, work, ran, serve, log_path, start + timeout + judged)
-                code = proc.wait(timeout=max(start + timeout + judged - time.perf_counter(), 0.01))
+                    extra, spoiled = _serve(proc, work, ran, serve, log_path, start + timeout + judged)
+                    judged += extra
+                if spoiled:  # a candidate repair crashed or hung the child, after the file's own runs: no fault
+                    stop(proc, token)
+                    code = 0
+                else:
+                    code = proc.wait(timeout=max(start + timeout + judged - time.perf_counter(), 0.01))
             except subprocess.TimeoutExpired:
                 code = None
                 out.problem = ("problem.timeout", {"s": f"{timeout:g}"})
@@ -146,6 +152,9 @@ def _pause(proc, work, variants, k, go_on, log_path, deadline, close=True):
     return (variants if more else variants[:k]), judged
 
 
+CANDIDATE_S = 2.0  # s: a candidate repair's round at the most (an edit can make a loop endless)
+
+
 class Ask:
     """ask(overrides, probes): more probes in the waiting child, on the file with `overrides` (a module loaded
     already is reused, so no compile). Returns [(x, v) or None] per probe, or None when the child did not answer
@@ -154,8 +163,10 @@ class Ask:
     def __init__(self, proc, work, budget):
         self.proc, self.work, self.budget, self.round, self.waited = proc, work, budget, 0, 0.0
         self.dead = False
+        self.spoiled = False  # a candidate repair crashed the child or ran past CANDIDATE_S: not the file's fault
 
-    def __call__(self, overrides, probes):
+    def __call__(self, overrides, probes, source=None):
+        """source: another text of the file (a candidate repair), loaded afresh for this round."""
         if self.dead or not probes:
             return None if self.dead else []
         r, self.round = self.round, self.round + 1
@@ -164,17 +175,21 @@ class Ask:
             arrays.update({f"xm{r}_{n}": p.x0, f"vm{r}_{n}": p.v0, f"fixedm{r}_{n}": p.fixed})
         np.savez(os.path.join(self.work, f"more{r}.npz"), **arrays)
         line = {"round": r, "overrides": overrides, "probes": [{"frames": p.frames} for p in probes]}
+        if source is not None:
+            line["source"] = source
         asked = time.perf_counter()
+        limit = self.budget - self.waited if source is None else min(self.budget - self.waited, CANDIDATE_S)
         try:
             self.proc.stdin.write((json.dumps(line) + "\n").encode())
             self.proc.stdin.flush()
-            ok = _wait_for(self.proc, os.path.join(self.work, f"done{r}.json"), asked + self.budget - self.waited)
+            ok = _wait_for(self.proc, os.path.join(self.work, f"done{r}.json"), asked + limit)
         except (OSError, subprocess.TimeoutExpired):
             ok = False
         self.waited += time.perf_counter() - asked
         done = _read_json(os.path.join(self.work, f"done{r}.json")) if ok else None
         if done is None or "error" in done:
             self.dead = done is None
+            self.spoiled = self.dead and source is not None
             return None
         out = []
         for n, p in enumerate(probes):
@@ -185,10 +200,10 @@ class Ask:
 
 
 def _serve(proc, work, variants, serve, log_path, deadline):
-    """Wait for the child to finish the variants, then serve(Run of them, Ask); the seconds that were not the
-    child's (the parent's judging). The child is told to end either way."""
+    """Wait for the child to finish the variants, then serve(Run of them, Ask); (the seconds that were not the
+    child's (the parent's judging), whether a candidate repair spoiled the child). It is told to end either way."""
     if not _wait_for(proc, os.path.join(work, "ready.json"), deadline):
-        return 0.0
+        return 0.0, False
     began = time.perf_counter()
     first = Run(sandbox=sandbox_kind(), variants=list(variants))
     _collect(first, work, variants, 0, log_path)
@@ -201,7 +216,7 @@ def _serve(proc, work, variants, serve, log_path, deadline):
             proc.stdin.close()
         except OSError:
             pass
-    return time.perf_counter() - began - ask.waited
+    return time.perf_counter() - began - ask.waited, ask.spoiled
 
 
 SIGNALS = {int(s) for s in signal.Signals}

@@ -5,10 +5,13 @@ Exit codes: 0 every check passed; 1 a check failed; 2 an error (the file does no
 
 import hashlib
 import os
+import time
 
 import numpy as np
 
 from . import explain, job, shrink
+from . import repair as repairs
+from .answer_key import key_for
 from .context import Ctx
 from .items_physics import check_physics
 from .items_star import check_task1, check_task2
@@ -54,7 +57,7 @@ def seed_of(path):
     return int.from_bytes(digest[:8], "little") & SEED_MAX
 
 
-def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None, seed=None):
+def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None, seed=None, repair=False):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
     dict, is filled with the submission's motion beside the answer key's (motion.py) for a report; `english`, a
     list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is).
@@ -86,6 +89,8 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         judged["final"] = ctx
         if ctx.mismatch is not None:
             _shrink(ctx, ask)
+            if repair and ctx.source and ctx.counter is not None:  # the teacher's hint: one edit that fixes it
+                _repair(ctx, ask)
 
     run = job.run(path, plan, timeout=timeout, pause_after=len(first), go_on=go_on, serve=serve)
     plan = run.variants or plan
@@ -156,6 +161,8 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
     result = {"version": 3, "status": status, "tests": tests, **extra}
     if ctx.shrink_error:
         result["shrink_error"] = ctx.shrink_error
+    if ctx.repair is not None:
+        result["repair"] = ctx.repair
     if ctx.counter is not None:
         line = next((t["message"] for t in tests if t["cause"] == "behaviour.shrunk"), "")
         result["counterexample"] = {**shrink.picture(ctx.counter), "message": line}
@@ -190,6 +197,20 @@ def _shrink(ctx, ask):
             ctx.restate(c, "shrunk.unsupported", {})
         elif c.cause == "forces.unexplained":  # it gave up: the counterexample says where
             ctx.restate(c, "forces.unexplained.shrunk", c.params)
+
+
+def _repair(ctx, ask):
+    miss = ctx.mismatch
+    methods = shrink._candidates(ctx, key_for(ctx.task), miss.method, miss.damper)
+    started = time.perf_counter()
+    try:
+        with np.errstate(all="ignore"):
+            found = repairs.find(ctx, ask, methods, ctx.counter)
+    except Exception as exc:  # the hint is lost, the verdict is not
+        ctx.shrink_error = f"repair: {type(exc).__name__}: {exc}"[:300]
+        return
+    ctx.repair = {**found, "seconds": round(time.perf_counter() - started, 2)} if found else {
+        "seconds": round(time.perf_counter() - started, 2)}  # fmt: skip
 
 
 def _english(ctx, c):

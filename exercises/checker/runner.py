@@ -67,12 +67,18 @@ def rewrite(source, overrides):
     return tree, sorted(done)
 
 
-def load(source, name, overrides):
-    tree, done = rewrite(source, overrides) if overrides else (ast.parse(source, "submission.py"), [])
+def load(source, name, overrides, filename="submission.py"):
+    """The file as a module named `name`. Another text than the file on disk (a candidate repair) gets a
+    filename of its own in linecache, where Taichi reads a kernel's source from."""
+    if filename != "submission.py":
+        import linecache
+
+        linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
+    tree, done = rewrite(source, overrides) if overrides else (ast.parse(source, filename), [])
     module = types.ModuleType(name)
-    module.__file__ = "submission.py"
+    module.__file__ = filename
     sys.modules[name] = module  # Taichi's kernels look their module up for globals
-    exec(compile(tree, "submission.py", "exec"), module.__dict__)
+    exec(compile(tree, filename, "exec"), module.__dict__)
     return module, done
 
 
@@ -177,7 +183,8 @@ def run_probes(update, probes, data, prefix, fields, copy, ti):
 def serve(source, loaded, fields, copy, ti):
     """After the job: the parent asks for more probes (a shrunk counterexample), one round a line on stdin
     ({"round": r, "overrides": {...}, "probes": [{"frames": F}, ...]}, states in more{r}.npz), until "end".
-    A round on constants already loaded reuses that module: its kernels are compiled already."""
+    A round on constants already loaded reuses that module: its kernels are compiled already. A round with
+    "source" runs that text instead (a candidate repair), in a module of its own."""
     import numpy as np
 
     write_json("ready.json", {})
@@ -187,13 +194,17 @@ def serve(source, loaded, fields, copy, ti):
         ask = json.loads(line)
         r, overrides = ask["round"], ask["overrides"]
         name = json.dumps(overrides, sort_keys=True)
-        if name not in loaded:
+        other = ask.get("source")  # a candidate repair: another text, loaded afresh and not kept
+        if other is not None or name not in loaded:
             try:
-                loaded[name] = getattr(load(source, f"submission_more{r}", overrides)[0], "update", None)
+                text, filename = (other, f"candidate{r}.py") if other is not None else (source, "submission.py")
+                update = getattr(load(text, f"submission_more{r}", overrides, filename)[0], "update", None)
             except BaseException as exc:
                 write_json(f"done{r}.json", {"error": _tail(exc)})
                 continue
-        update = loaded[name]
+            if other is None:
+                loaded[name] = update
+        update = update if other is not None else loaded[name]
         if callable(update):
             with np.load(f"more{r}.npz") as data:
                 run_probes(update, ask["probes"], dict(data), f"m{r}_", fields, copy, ti)
