@@ -24,12 +24,13 @@ import tempfile
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+from exercises.checker.repair import COMPARES, SWAPS  # noqa: E402  the repair runs these operators backwards
+
 TASKS = (2, 3, 4, 5, 6, 7, 8)
 EQUAL = 1e-9  # relative to how far the state moved: the same arithmetic up to its order
 CONSTANTS = ("k", "c", "m", "l0", "h", "dt")
 FUNCTIONS = ("update", "force")
-SWAPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult}
-COMPARES = {ast.Eq: ast.NotEq, ast.NotEq: ast.Eq, ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt}
 CHANGE = {"k": 1.3, "c": 1.7, "m": 1.45, "l0": 1.2, "h": 1.25, "dt": 0.6}  # the judge's constants, one at a time
 
 
@@ -52,16 +53,9 @@ def _sites(tree):
 
 def _values(tree):
     """The module's top-level numeric constants, as written."""
-    out = {}
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
-            try:
-                value = ast.literal_eval(node.value)
-            except ValueError:
-                continue
-            if isinstance(value, float):
-                out[node.targets[0].id] = value
-    return out
+    from exercises.checker.repair import constants_of
+
+    return constants_of(tree)
 
 
 def mutants(task):

@@ -333,3 +333,24 @@ def test_a_rest_length_measured_on_the_first_call_is_named(tmp_path, task):
     path.write_text(rest_on_first_call(task))
     line = shrunk(check(task, str(path)))
     assert "first called with as the rest state" in line, line
+
+
+def velocity_not_stored(task):
+    """Task 3: the new velocity computed into a local and used for p, never written back."""
+    text = changed(solution(task), "velocity[1] = velocity[1] + a * dt  # v = v1 + a·dt",
+                   "v = velocity[1] + a * dt  # v = v1 + a·dt")  # fmt: skip
+    return changed(text, "position[1] = position[1] + velocity[1] * dt", "position[1] = position[1] + v * dt")
+
+
+@pytest.mark.parametrize(
+    "make,task",
+    [(velocity_not_stored, 3), (wrong_pin_index, 3), (wrong_pin_index, 4)],
+    ids=["v not stored 3", "pin index 3", "pin index 4"],
+)
+def test_the_first_call_is_named_only_where_the_file_shows_it(tmp_path, make, task):
+    """Shape 4: "its rest lengths come from the first call" is said only of a file that does what the answer key
+    does with those rest lengths, not of every file whose forces vanish somewhere."""
+    path = tmp_path / "f.py"
+    path.write_text(make(task))
+    result = check(task, str(path))
+    assert all("first called with" not in t["message"] for t in result["tests"]), failing(result)

@@ -41,7 +41,8 @@ def _sites(tree):
             yield from ast.walk(node.value)
 
 
-def _constants(tree):
+def constants_of(tree):
+    """{name: value} of the module's top-level float constants, as written (tests/generate.py's too)."""
     out = {}
     for node in tree.body:
         if isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name):
@@ -49,9 +50,14 @@ def _constants(tree):
                 value = ast.literal_eval(node.value)
             except ValueError:
                 continue
-            if isinstance(value, float) and node.targets[0].id in CONSTANTS:
-                out[value] = node.targets[0].id
+            if isinstance(value, float):
+                out[node.targets[0].id] = value
     return out
+
+
+def _constants(tree):
+    """{value: name} of the handout's constants: a literal with one of these values may be given its name."""
+    return {value: name for name, value in constants_of(tree).items() if name in CONSTANTS}
 
 
 def _changes(node, names):

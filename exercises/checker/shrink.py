@@ -15,6 +15,7 @@ import numpy as np
 
 from sim import build
 from sim.methods import REGISTRY
+from sim.reference import SpringModel
 
 from .answer_key import DT0, RESIZED, key_for, springs_of
 from .behaviour import ACCEPTED, TOL, model_of
@@ -255,13 +256,13 @@ def shrink(ctx, ask, method, damper, fit=None):
             if found is None:
                 still.append(cand)
             elif best is None or rank > best[0]:  # a later variant; in the same one, the closest method first
-                best = (rank, (name, k, st, sits, keys, gots, measuring, found))
+                best = (rank, (name, k, st, sits, keys, gots, measuring, found, cand))
         left = still
         if not left:  # every candidate has differed: the latest first difference is the counterexample
             break
     if best is None or left:  # one method reproduces every situation: the shrink has nothing simpler to show
         return None
-    name, k, st, sits, keys, gots, measuring, (n, f, i, quantity) = best[1]
+    name, k, st, sits, keys, gots, measuring, (n, f, i, quantity), (method, damper) = best[1]
     frame = f + 1
     s = sits[n]
     x0, v0 = s.probe.x0, s.probe.v0
@@ -273,7 +274,7 @@ def shrink(ctx, ask, method, damper, fit=None):
     why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
     if _remembers(k, sits, gots, measuring):
         why = ("shrunk.why.memory", {})
-    elif _rest_at_first(k, sits, keys, gots):
+    elif _rest_at_first(k, st, sits, gots, measuring, method, damper, moving):
         why = ("shrunk.why.first_call", {})
     return Counter(name, k, st, s, i, frame, quantity, want, got, why, spring, measuring, holds)
 
@@ -288,17 +289,21 @@ def _first_state(ctx, name, st):
     return [Situation("first", Probe("first", first.x0, zero, np.zeros(st.n, int), 1))]
 
 
-def _rest_at_first(k, sits, keys, gots):
-    """True when the file answers the first-call state as it answers the rest state (gravity only: its springs
-    at their rest length there), where the answer key's springs are not."""
+def _rest_at_first(k, st, sits, gots, measuring, method, damper, moving):
+    """True when the file does, in every situation of the round, what the answer key does with each spring's
+    rest length taken from the state that the module was first called with: it measured them on that call."""
     n = next((q for q, s in enumerate(sits) if s.level == "first"), None)
-    if n is None or gots[n] is None or gots[0] is None:
+    if n is None:
         return False
-    dv = lambda run: run[1][1] - run[1][0]  # noqa: E731
-    scale = max(np.abs(dv(keys[n])).max(), 1e-300)
-    same_as_rest = np.abs(dv(gots[n]) - dv(keys[0])).max() <= TOL * scale  # the key at rest: gravity alone
-    key_differs = np.abs(dv(keys[n]) - dv(keys[0])).max() > SAME * scale
-    return bool(same_as_rest and key_differs)
+    first = sits[n].probe.x0
+    springs = springs_of(k, st, k.rest).astype(float)
+    a, b = springs[:, 0].astype(int), springs[:, 1].astype(int)
+    springs[:, 2] = np.linalg.norm(first[a] - first[b], axis=1)
+    if np.allclose(springs[:, 2], springs_of(k, st, k.rest)[:, 2]):
+        return False  # that state was at rest: nothing to tell apart
+    model = SpringModel(springs, k.k, k.c, k.m, k.g, damper)
+    keys = _key_runs(model, method, k, sits, moving)
+    return _first(k, sits, keys, gots, measuring) is None
 
 
 def _remembers(k, sits, gots, measuring):

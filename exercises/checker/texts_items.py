@@ -171,8 +171,10 @@ ITEMS = {
         "マウスで動かした点が元に戻ります。今の position[i] を回してください",
     ),
     "turn.state_off": (
-        "frame {f}: points moved with the mouse should turn from where they are: {a} should be at {want}, found {got}",
-        "フレーム{f}：マウスで動かした点は、その位置から回るはずです。{a} は {want} のはずが {got} でした",
+        "frame {f}, from points that the mouse moved: {a} should be at {want} (the file's own turn of one frame, "
+        "applied to where the points are), found {got}",
+        "フレーム{f}、マウスで動かした点から：{a} は {want}（このファイル自身の1フレームの回転を今の位置に掛けたもの）"
+        "のはずが {got} でした",
     ),
     "turn.ok": ("the precomputed matrix, applied to the previous state", "あらかじめ求めた行列を前の状態に掛けている"),
     "turn.in_place": (
