@@ -226,9 +226,11 @@ def test_kill_9_at_a_random_moment_leaves_old_or_new_and_the_next_run_sweeps(tmp
     assert code == 0, err
     old = snapshot(out)
     left = []
-    for attempt in range(3):
+    for attempt in range(8):  # three at random moments; then, until one has landed in the write, at its start
+        if attempt >= 3 and (left or name == "trace"):
+            break
         proc = command(tmp_path, *args, *more, temp=temp)
-        start, delay = time.perf_counter(), rnd.uniform(0.0, span)
+        start, delay = time.perf_counter(), rnd.uniform(0.0, span) if attempt < 3 else 0.0
         seen = None
         while proc.poll() is None and time.perf_counter() - start < 120:
             if seen is None and stagings(out):
@@ -322,7 +324,9 @@ def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process
     while ours(tag) and time.perf_counter() - gone < 1.0:
         time.sleep(0.01)
     assert ours(tag) == [], (seed, wait, err)
-    assert proc.returncode in (0, 130 if sig == signal.SIGINT else 143), (seed, wait, err)
+    # 143 or 130 from our handler; -15 when SIGTERM came before Python had installed it (its default: the end)
+    allowed = (0, 130) if sig == signal.SIGINT else (0, 143, -signal.SIGTERM)
+    assert proc.returncode in allowed, (seed, wait, err)
     assert "Traceback" not in err, (seed, wait, err)
     assert os.listdir(temp) == [], (seed, wait, os.listdir(temp))
     assert stagings(out) == []
