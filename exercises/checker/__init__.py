@@ -26,6 +26,7 @@ Where it differs (the shrunk counterexample, run in the same child while it wait
 - situations.py the simplest states of a task, rest first: one knot moved, moving, pinned, a few frames
 - shrink.py     the first of them where the file differs, and what that difference follows
 - explain.py    that counterexample as one message in the handout's terms (texts_shrink.py holds its words)
+- repair.py     for a class report: one edit of the student's code that makes it match (the teacher's hint)
 
 What it says:
 - texts.py      say(key, lang): every message in English and Japanese, merged from texts_*.py; number formats
