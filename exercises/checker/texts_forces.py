@@ -88,10 +88,10 @@ FORCES = {
         "ばねの力の符号が逆です：fs = −k·x",
     ),
     "spring.k_rest": (
-        "the spring between {a} and {b} behaves as one with k = {k} and rest length {rest}, where the handout has "
-        "k = {want} and l0 = {l0}: see how its length l and direction e are computed from the positions now",
-        "{a} と {b} の間のばねが k = {k}、自然長 {rest} のばねとして働いています（資料では k = {want}、l0 = {l0}）："
-        "長さ l と向き e を今の位置から求めているか確かめてください",
+        "the force between {a} and {b} behaves as a spring with k = {k} and rest length {rest}, where the handout "
+        "has k = {want} and l0 = {l0} (any term along p1 − p0 adds to it)",
+        "{a} と {b} の間の力が k = {k}、自然長 {rest} のばねとして働いています（資料では k = {want}、l0 = {l0}。"
+        "p1 − p0 に沿った項はすべてここに加わります）",
     ),
     "spring.k.by_degree": (
         "a knot between {n} springs does not feel their sum: the spring between {a} and {b} behaves as k = {k}, "
