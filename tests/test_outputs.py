@@ -303,6 +303,14 @@ INTERRUPTED = {  # each starts children of some kind, or a window, or both
 }
 
 
+def left_after(tag, seconds=1.0):
+    """Our processes still alive `seconds` after the parent's exit (none, when they end with it)."""
+    gone = time.perf_counter()
+    while ours(tag) and time.perf_counter() - gone < seconds:
+        time.sleep(0.01)
+    return ours(tag)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 @pytest.mark.parametrize("name", list(INTERRUPTED))
@@ -320,10 +328,7 @@ def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process
     time.sleep(wait)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    gone = time.perf_counter()
-    while ours(tag) and time.perf_counter() - gone < 1.0:
-        time.sleep(0.01)
-    assert ours(tag) == [], (seed, wait, err)
+    assert left_after(tag) == [], (seed, wait, err)
     # 143 or 130 from our handler; -15 when SIGTERM came before Python had installed it (its default: the end)
     allowed = (0, 130) if sig == signal.SIGINT else (0, 143, -signal.SIGTERM)
     assert proc.returncode in allowed, (seed, wait, err)
@@ -348,10 +353,7 @@ def test_the_live_window_and_its_children_end_with_an_interrupt(tmp_path, displa
     time.sleep(wait)
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
-    gone = time.perf_counter()
-    while ours(tag) and time.perf_counter() - gone < 1.0:
-        time.sleep(0.01)
-    assert ours(tag) == [], (seed, wait, err)
+    assert left_after(tag) == [], (seed, wait, err)
     assert proc.returncode == (130 if sig == signal.SIGINT else 143), (seed, wait, err)
     assert os.listdir(temp) == [] and not (tmp_path / "imgui.ini").exists(), os.listdir(temp)
 
