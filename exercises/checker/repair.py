@@ -61,27 +61,27 @@ def _constants(tree):
 
 
 def _changes(node, names):
-    """[(new node, None)] of each single change to `node` itself."""
+    """[new node] of each single change to `node` itself."""
     out = []
     if isinstance(node, ast.BinOp) and type(node.op) in SWAPS:
-        out.append((ast.BinOp(node.left, SWAPS[type(node.op)](), node.right), None))
+        out.append(ast.BinOp(node.left, SWAPS[type(node.op)](), node.right))
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and isinstance(node.left, ast.Name):
         if node.left.id in ("dt", "h"):
-            out.append((ast.Name(node.left.id, ast.Load()), None))
+            out.append(ast.Name(node.left.id, ast.Load()))
     if (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mult) and isinstance(node.left, ast.Name)
             and isinstance(node.right, ast.Name) and node.left.id == node.right.id == "dt"):  # fmt: skip
-        out.append((ast.Name("dt", ast.Load()), None))
+        out.append(ast.Name("dt", ast.Load()))
     if isinstance(node, ast.Compare) and len(node.ops) == 1:
         for table in (COMPARES, FLIPS):
             if type(node.ops[0]) in table:
-                out.append((ast.Compare(node.left, [table[type(node.ops[0])]()], node.comparators), None))
+                out.append(ast.Compare(node.left, [table[type(node.ops[0])]()], node.comparators))
     if isinstance(node, ast.Constant) and type(node.value) is float and node.value in names:
-        out.append((ast.Name(names[node.value], ast.Load()), None))
+        out.append(ast.Name(names[node.value], ast.Load()))
     if isinstance(node, ast.Constant) and type(node.value) is int and node.value in (0, 1, 2):
         for new in {0: (1,), 1: (0, 2), 2: (1,)}[node.value]:
-            out.append((ast.Constant(new), None))
+            out.append(ast.Constant(new))
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
-        out.append((node.operand, None))
+        out.append(node.operand)
     return out
 
 
@@ -104,7 +104,7 @@ def candidates(source):
     names = _constants(tree)
     out, seen = [], {ast.unparse(tree)}
     for index, node in enumerate(_sites(tree)):
-        for new, _ in _changes(node, names):
+        for new in _changes(node, names):
             edited = copy.deepcopy(tree)
             target = list(_sites(edited))[index]
             _Swap(target, copy.deepcopy(new)).visit(edited)

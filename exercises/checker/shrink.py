@@ -22,6 +22,7 @@ from .behaviour import ACCEPTED, TOL, model_of
 from .job import Probe
 from .situations import Situation, ladder
 
+FLOOR = 1e-3  # a difference smaller than a stretch of this fraction of the rest length moves nothing worth saying
 SAME = 1e-3  # relative: two responses read as equal, or as a plain ratio, within this
 RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"), (1.0, "slightly"))
 
@@ -96,7 +97,7 @@ def _errors(k, sit, key_run, got, measuring):
 def _relative(k, sit, key_run, got, measuring):
     (kx, kv), (fx, fv) = key_run, got
     x0, v0 = sit.probe.x0, sit.probe.v0
-    floor = 1e-3 * k.k * k.rest / k.m * k.dt  # a 0.1 % stretch's Δv: the scale where nothing should move
+    floor = FLOOR * k.k * k.rest / k.m * k.dt  # the Δv of a spring stretched by FLOOR of its rest length
     scale_v = max(np.abs(kv[1:] - v0).max(), floor)
     ev = np.abs(fv[1:] - kv[1:]).max(axis=2) / scale_v
     if measuring:  # dt tiny: positions move by rounding only
@@ -122,12 +123,12 @@ def _first(k, sits, keys, gots, measuring):
     return None
 
 
-def _response(run, knot, frame, quantity, dt, x0, v0):
-    """What one situation does at `knot`: Δv/dt over the frame, or the displacement after it."""
+def _response(run, sit, knot, frame, quantity, dt):
+    """What situation `sit` does at `knot`: Δv/dt over the frame, or the displacement after it."""
     x, v = run
     if quantity == "acceleration":
         return (v[frame] - v[frame - 1])[knot] / dt
-    return (x[frame] - x0)[knot]
+    return (x[frame] - sit.probe.x0)[knot]
 
 
 def ratio_of(df, dk):
@@ -163,10 +164,8 @@ def _why(k, sits, keys, gots, n, frame, knot, quantity, measuring, spring):
     if s.level == "frames":
         return "shrunk.why.frames", {"f": frame}
     args = (knot, frame, quantity, k.dt)
-    dk = _response(keys[n], *args, s.probe.x0, s.probe.v0) - _response(keys[0], *args, sits[0].probe.x0,
-                                                                        sits[0].probe.v0)  # fmt: skip
-    df = _response(gots[n], *args, s.probe.x0, s.probe.v0) - _response(gots[0], *args, sits[0].probe.x0,
-                                                                        sits[0].probe.v0)  # fmt: skip
+    dk = _response(keys[n], s, *args) - _response(keys[0], sits[0], *args)
+    df = _response(gots[n], s, *args) - _response(gots[0], sits[0], *args)
     word, r = ratio_of(df, dk)
     params = {"ratio": f"{r:.3g}"}
     if s.level == "drift":
@@ -265,11 +264,10 @@ def shrink(ctx, ask, method, damper, fit=None):
     name, k, st, sits, keys, gots, measuring, (n, f, i, quantity), (method, damper) = best[1]
     frame = f + 1
     s = sits[n]
-    x0, v0 = s.probe.x0, s.probe.v0
-    want = _response(keys[n], i, frame, quantity, k.dt, x0, v0)
-    got = _response(gots[n], i, frame, quantity, k.dt, x0, v0)
-    if quantity == "position":
+    if quantity == "position":  # shown as the positions after the frame
         want, got = keys[n][0][frame][i], gots[n][0][frame][i]
+    else:
+        want, got = (_response(run, s, i, frame, quantity, k.dt) for run in (keys[n], gots[n]))
     spring = _spring_at(k, st, s, i)
     why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
     if _remembers(k, sits, gots, measuring):
