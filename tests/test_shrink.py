@@ -354,3 +354,44 @@ def test_the_first_call_is_named_only_where_the_file_shows_it(tmp_path, make, ta
     path.write_text(make(task))
     result = check(task, str(path))
     assert all("first called with" not in t["message"] for t in result["tests"]), failing(result)
+
+
+def scaled_by_dt(task, term, how):
+    """One term of the acceleration multiplied (how = "* dt") or divided ("/ dt") by dt."""
+    acc = "acc[me]" if task == 8 else "acc[i]"
+    if term == "gravity":
+        return changed(solution(task), f"{acc} = f / m + ti.Vector(g)", f"{acc} = f / m + ti.Vector(g) {how}")
+    if term == "damper":
+        return changed(solution(task), "- c * (v1 - v0)", f"- c * (v1 - v0) {how}")
+    return changed(solution(task), f"{acc} = f / m + ti.Vector(g)", f"{acc} = f {how} / m + ti.Vector(g)")
+
+
+SCALED = [(5, "gravity", "* dt"), (8, "gravity", "* dt"), (6, "gravity", "/ dt"), (6, "damper", "* dt"),
+          (7, "damper", "* dt"), (8, "damper", "* dt"), (5, "spring", "* dt")]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "case", tier(SCALED, {(6, "damper", "* dt")}, spread=False), ids=lambda c: " ".join(map(str, c))
+)
+def test_a_term_scaled_by_dt_is_named_with_its_power(tmp_path, case):
+    """At the measuring dt a term times dt is a millionth of itself and read as missing; measured at a second dt
+    it grows tenfold, and its own item says so. The update and the other terms pass: with the term as it is at
+    the written dt, the frame is the handout's update."""
+    task, term, how = case
+    path = tmp_path / "scaled.py"
+    path.write_text(scaled_by_dt(task, term, how))
+    said = failing(check(task, str(path)))
+    item = {"gravity": "item.gravity", "damper": "item.damper"}.get(term, "item.spring.structural" if task == 8
+                                                                     else "item.spring.law")  # fmt: skip
+    word = {"* dt": "multiplied by dt", "/ dt": "divided by dt"}[how]
+    assert said[item]["cause"] == "scaled" and word in said[item]["message"], said
+    assert set(said) - {item, "item.behaviour"} <= ({"item.spring.shear", "item.spring.bending"} if term == "spring"
+                                                   else set()), said  # fmt: skip
+
+
+def test_a_term_off_by_a_factor_is_not_read_as_scaled(tmp_path):
+    """The control: gravity twice as large is measured at the second dt too, and stays 'twice'."""
+    path = tmp_path / "twice.py"
+    path.write_text(changed(solution(5), "acc[i] = f / m + ti.Vector(g)", "acc[i] = f / m + 2 * ti.Vector(g)"))
+    said = failing(check(5, str(path)))
+    assert said["item.gravity"]["cause"] == "gravity.size.twice", said

@@ -26,6 +26,7 @@ from .fit import REST_FACTOR, chain_stencil, net_stencil
 
 H = preset(6).dt  # the handout's dt
 DT0 = 1e-6  # the measuring variants' dt
+DT1 = 1e-5  # the second measuring dt, asked only when a term fails: a term scaled by dt grows tenfold (scaling.py)
 CHANGE = {"k": 1.37, "c": 0.73, "l0": 1.19, "h": 1.23, "g": 1.29}  # factors in the "changed" variant
 M1 = 1.61  # m in the "changed" variant (the handout's m is 1)
 NET = preset(8).size  # the handout's net (NI, NJ)

@@ -6,63 +6,12 @@ import re
 
 import numpy as np
 
-from . import behaviour, judge_constants, judge_forces, residual
-from .answer_key import DT0, H, key_for
+from . import behaviour, judge_constants, judge_forces, residual, scaling
+from .answer_key import H, key_for
 from .behaviour import ACCEPTED
-from .fit import drift_tau, fit
-from .judge_update import identify_method, update_numbers
-from .probes import CHECKS_OF_FIT
+from .judge_update import identify_method
+from .measure import measure
 from .texts import fmt, fmt_dt, fmt_pair, say
-
-
-def _fit_data(ctx, variant, key):
-    """[(x, v, a)] from a measuring variant's fit probes, its τ, and the knots that never moved; or None."""
-    probes = [p for p in ctx.variant_probes(variant) if p.name not in CHECKS_OF_FIT]
-    trajs = [ctx.traj(p.name, variant) for p in probes]
-    if any(t is None for t in trajs) or not all(np.isfinite(t[0]).all() and np.isfinite(t[1]).all() for t in trajs):
-        return None
-    fitted = key.fitted()
-    moved = np.zeros(len(probes[0].x0), bool)
-    for (x, v), p in zip(trajs, probes, strict=True):
-        moved |= np.any(x[1] != p.x0, axis=1) | np.any(v[1] != p.v0, axis=1)
-    live = fitted[moved[fitted]]
-    if len(live) == 0:
-        return None
-    drift = drift_tau(probes[0].x0, trajs[0][0][1], probes[0].v0, trajs[0][1][1], live)
-    applied = "dt" in ctx.run.module.get("variants", {}).get(variant, {}).get("applied", [])
-    # the variant's dt, unless the drift moved as far as the written dt (a literal) or dt is not a constant
-    literal = not applied or abs(drift - ctx.constant("dt", H)) < 1e-6 * H
-    tau = drift if literal else DT0
-    states = [(p.x0, p.v0, (t[1][1] - p.v0) / tau) for p, t in zip(probes[1:], trajs[1:], strict=True)]
-    stuck = [i for i in fitted if not moved[i]]
-    return states, tau, live, stuck, literal and applied
-
-
-def measure(ctx):
-    """Fits of both measuring variants, the update's one-stage numbers, and the dt power of v += a·dt^p."""
-    key = key_for(ctx.task)
-    st = key.stencil()
-    d0 = _fit_data(ctx, "small-dt", key)
-    d1 = _fit_data(ctx, "changed", key)
-    if d0 is None:
-        return None
-    states, tau0, live, stuck, dt_literal = d0
-    f0 = fit(st, states, live)
-    f1 = fit(st, d1[0], d1[2]) if d1 is not None else None
-    dt_w = ctx.constant("dt", H)
-    m = {"key": key, "fit0": f0, "fit1": f1, "tau0": tau0, "stuck": stuck, "dt_literal": dt_literal}
-    m["states0"] = states
-    m["dt_w"] = dt_w if isinstance(dt_w, float) and dt_w > 0 else H
-    m["update"] = update_numbers(ctx, m)
-    m_w = ctx.constant("m", key.m)
-    m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
-    scale = judge_constants.common_scale(m["fit0"], key, m["m_w"])
-    if scale is not None:  # every term off alike: the update's factor, not the forces'
-        m["fit0"] = m["fit0"].scaled(1 / scale)
-        m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
-        m["update"]["tau_v"] *= scale
-    return m
-
 
 # ---- the items -----------------------------------------------------------------------------------------------
 
@@ -159,6 +108,8 @@ def _forces(ctx, m):
     ):
         if verdict is not None:
             ctx.add(item, *verdict)
+    for group in m["powers"]:
+        scaling.say_items(ctx, m, group)
     _mass_and_constants(ctx, m)
 
 

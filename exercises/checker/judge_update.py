@@ -42,7 +42,7 @@ POWERS = (-1.0, 0.0, 0.5, 2.0)  # v += a·dt^p as students write it wrong: a / d
 
 def update_numbers(ctx, m):
     """τx, γ, τv of one frame as written, with the small-dt fit's forces; rescales the fits when v += a·dt^p."""
-    f0 = m["fit0"]
+    f0 = m.get("fit_w", m["fit0"])  # a term scaled by dt as it is at the written dt (scaling.py)
     pairs = _written_pair(ctx)
     free = [np.isin(np.arange(len(p[0])), f0.knots) & ~p[4] for p in pairs]
     stack = [
@@ -53,7 +53,7 @@ def update_numbers(ctx, m):
     every = np.ones(len(a), bool)
     tau_x, gamma, tau_v, res = one_stage(*stack, a, every)
     power = 1.0
-    if res < ONE_STAGE_NOISY and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
+    if not m.get("powers") and res < ONE_STAGE_NOISY and tau_v > 0 and abs(math.log(m["dt_w"] / m["tau0"])) > 1:
         p = math.log(tau_v / m["tau0"]) / math.log(m["dt_w"] / m["tau0"])
         near = min(POWERS, key=lambda q: abs(p - q))
         # the forces look scaled by tau0^(p−1) only because dt is used as dt^p
@@ -84,7 +84,7 @@ def identify_method(ctx, m):
             if abs(ratio - target) < 1e-5:
                 return method, None
         return None, ("update.gamma", {"ratio": fmt(ratio)})
-    f0 = m["fit0"]
+    f0 = m.get("fit_w", m["fit0"])
     best, err = None, math.inf
     for method in [*MULTI, *LOOPS]:
         e = 0.0

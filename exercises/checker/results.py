@@ -9,12 +9,13 @@ import time
 
 import numpy as np
 
-from . import explain, job, shrink
+from . import explain, job, scaling, shrink
 from . import repair as repairs
 from .answer_key import key_for
 from .context import Ctx
 from .items_physics import check_physics
 from .items_star import check_task1, check_task2
+from .measure import measure
 from .probes import ALONE, variants
 from .texts import say
 from .texts_items import SHORT
@@ -86,6 +87,16 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
                 CHECKS[task](ctx)
             except Exception:
                 return  # judged again below, where the error is reported
+
+        def judge(run, variants):
+            again = Ctx(task, run, variants, lang, source=source)
+            CHECKS[task](again)
+            return again
+
+        try:  # a term scaled by dt: measured at a second dt
+            ctx = scaling.second_dt(ctx, ask, judge, lambda r, v: measure(Ctx(task, r, v, lang))) or ctx
+        except Exception as exc:  # the first reading stands, and the JSON says so
+            ctx.shrink_error = f"second dt: {type(exc).__name__}: {exc}"[:300]
         judged["final"] = ctx
         if ctx.mismatch is not None:
             _shrink(ctx, ask)
@@ -180,7 +191,7 @@ def _shrink(ctx, ask):
     """Replace the behaviour item's first difference by the smallest situation that still differs; where the term
     fit's reading fails in the shrink's situations, the term items it named say so instead of a cause."""
     miss = ctx.mismatch
-    fit = ctx.measured["fit0"] if ctx.measured else None
+    fit = ctx.measured.get("raw0", ctx.measured["fit0"]) if ctx.measured else None  # what the file measured
     try:
         with np.errstate(all="ignore"):  # a state that overflows is a difference, said as one, not a warning
             counter = shrink.shrink(ctx, ask, miss.method, miss.damper, fit)

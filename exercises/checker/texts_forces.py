@@ -129,6 +129,22 @@ FORCES = {
         "{a} feels gravity {g}; every point feels g = {want}",
         "{a} の重力が {g} です。すべての点に g = {want} がかかります",
     ),
+    "scaled": (
+        "{term} is {how}: it measures {at0} at dt = {dt0} and {at1} at dt = {dt1}, where it should be {want} at "
+        "every dt (at the written dt = {dt} it is {written}){more}",
+        "{term} に{how}：dt = {dt0} で {at0}、dt = {dt1} で {at1} と測定されました。どの dt でも {want} のはずです"
+        "（書かれた dt = {dt} では {written}）{more}",
+    ),
+    "scaled.more": ("; without its dt: {said}", "。dt を除いても：{said}"),
+    "scaled.term.gravity": ("gravity g", "重力 g"),
+    "scaled.term.damper": ("the damper's c", "ダンパーの c"),
+    "scaled.term.spring": ("the spring's k", "ばねの k"),
+    "scaled.power.1": ("multiplied by dt", "dt が掛かっています"),
+    "scaled.power.2": ("multiplied by dt²", "dt² が掛かっています"),
+    "scaled.power.0.5": ("multiplied by √dt", "√dt が掛かっています"),
+    "scaled.power.-1": ("divided by dt", "dt で割られています"),
+    "scaled.power.-2": ("divided by dt²", "dt² で割られています"),
+    "scaled.power.-0.5": ("divided by √dt", "√dt で割られています"),
     "gravity.missing": ("gravity is missing: a = f/m + g with g = {want}", "重力がありません：a = f/m + g、g = {want}"),
     "gravity.up": ("gravity points up: measured {g}, expected {want}", "重力が上向きです：測定値 {g}、正しくは {want}"),
     "gravity.axis": (
