@@ -33,6 +33,7 @@ class Ctx:
     lang: str = "en"
     out: list = field(default_factory=list)
     measured: dict | None = None  # tasks 3–8: the term fit and the update's numbers (measure.py)
+    behaviour: tuple | None = None  # behaviour.judge's (method, mismatch), once judged
     mismatch: object = None  # where the file parts from the answer key (behaviour.Mismatch), to be shrunk
     counter: object = None  # the shrunk counterexample (shrink.Counter)
     repair: dict | None = None  # the teacher's hint (repair.find), asked for by a class check

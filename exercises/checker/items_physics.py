@@ -25,7 +25,7 @@ def check_physics(ctx):
     if ctx.task == 3:
         _others_stay(ctx)
     still = _velocity_still(ctx)
-    m = None if still else measure(ctx)
+    m = None if still else (ctx.measured or measure(ctx))  # measured already when judged again (scaling.py)
     ctx.measured = m
     if still:  # no force reaches the velocity: nothing to measure, one cause
         ctx.add("item.forces", "fail", "forces.none")
@@ -212,7 +212,9 @@ def _behaviour(ctx, probe):
             where = say(*behaviour.where_of(variant, p, key), ctx.lang)
             ctx.add("item.behaviour", "error", "behaviour.raised", where=where, error=err)
             return
-    method, miss = behaviour.judge(ctx)
+    if ctx.behaviour is None:
+        ctx.behaviour = behaviour.judge(ctx)
+    method, miss = ctx.behaviour
     if method is not None:
         extra = {}
         if probe == "handout" and ctx.traj(probe) is not None:

@@ -88,8 +88,8 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
             except Exception:
                 return  # judged again below, where the error is reported
 
-        def judge(run, variants):
-            again = Ctx(task, run, variants, lang, source=source)
+        def judge(run, variants, measured):  # the behaviour's verdict stands: the second dt is no situation
+            again = Ctx(task, run, variants, lang, source=source, measured=measured, behaviour=ctx.behaviour)
             CHECKS[task](again)
             return again
 

@@ -23,9 +23,9 @@ PROPORTIONAL = 1e-3  # relative: the term at DT1 is its DT0 self times one facto
 
 def second_dt(ctx, ask, judge, measure):
     """The check judged again with the small-dt states measured at DT1 as well, when a term's item failed and
-    the file takes dt from its constant; None when nothing was asked or no term is scaled by dt. judge(run,
-    variants) and measure(run, variants) are results.py's: the whole check, and its measurement alone (the
-    cheap question first)."""
+    the file takes dt from its constant; None when nothing was asked or no term is scaled by dt. measure(run,
+    variants) and judge(run, variants, measured) are results.py's: the measurement alone (the cheap question
+    first), then the whole check with it."""
     failed = any(c.status == "fail" and c.id.startswith(ITEMS) for c in ctx.out)
     small = ctx.run.module.get("variants", {}).get("small-dt", {})
     if ctx.measured is None or not failed or "dt" not in small.get("applied", []):
@@ -42,7 +42,7 @@ def second_dt(ctx, ask, judge, measure):
     measured = measure(run, variants)
     if not measured or not measured["powers"]:
         return None
-    again = judge(run, variants)
+    again = judge(run, variants, measured)
     return again if again.measured and again.measured["powers"] else None
 
 
