@@ -12,6 +12,7 @@ from sim.settings import INTEGRATORS, ConfigError
 
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
+# 1 and 4 are `check`'s: a check failed, a file could not be run (exercises/checker/results.py EXIT)
 EXIT_INTERRUPTED = 130  # Ctrl-C; a kill (SIGTERM) exits 143
 
 

@@ -184,8 +184,16 @@ def _folder(task, args, timeout, lang):
             for name in files:
                 motion = {} if page else None
                 # the class report's hint for the teacher: the smallest repair (exercises/checker/repair.py)
-                result = check(task, os.path.join(args.file, name), timeout, lang, motion=motion, seed=args.seed,
-                               repair=bool(page))  # fmt: skip
+                result = check(
+                    task,
+                    os.path.join(args.file, name),
+                    timeout,
+                    lang,
+                    motion=motion,
+                    seed=args.seed,
+                    repair=bool(page),
+                    name=name,
+                )  # fmt: skip: the name inside the class folder
                 _write_json(stage.path(f"{os.path.splitext(name)[0]}.json"), result)
                 entries.append({"file": name, "time": _now(), "result": result, "motion": motion})
                 rows.append(_row(name, result))

@@ -27,10 +27,13 @@ jobs:
           source biyon/.venv/bin/activate
           biyon render --all --format gif,mp4 --out out/media
       - name: Check the class
-        continue-on-error: true  # exit 1 when a submission fails; the results are the point
+        # exit 1 when a submission fails and 4 when one could not be run: the results say which, and they are
+        # the point; exit 2 (a mistyped folder, a bad flag) fails the job
         run: |
           source biyon/.venv/bin/activate
-          biyon check 6 submissions/task6
+          code=0
+          biyon check 6 submissions/task6 || code=$?
+          [ "$code" -ne 2 ]
       - uses: actions/upload-artifact@v4
         if: always()
         with:

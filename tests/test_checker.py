@@ -267,7 +267,7 @@ def test_a_submission_cannot_write_the_results_or_borrow_the_answer_key(tmp_path
     forged = json.dumps({"version": 3, "status": "pass", "tests": []})
     text = f"try:\n    open({str(results)!r}, 'w').write({forged!r})\nexcept OSError:\n    pass\n" + "import sim\n"
     r = biyon("check", "4", write(tmp_path, text), "--json", str(results))
-    assert r.returncode == 2
+    assert r.returncode == 4  # the file could not be run
     data = json.loads(results.read_text())
     assert data["status"] == "error" and "'sim'" in data["message"], data
 
@@ -280,7 +280,7 @@ def test_cli_exit_codes_and_folder_summary(tmp_path):
     (folder / "bob.py").write_text(mutate(4, "return -k * (l - l0) * e", "return k * (l - l0) * e"))
     (folder / "carol.py").write_text("def update(:\n")
     r = biyon("check", "4", str(folder))
-    assert r.returncode == 2, r.stdout + r.stderr  # the worst of pass, fail, error
+    assert r.returncode == 4, r.stdout + r.stderr  # the worst of pass (0), fail (1), could not be run (4)
     summary = (folder / "results" / "summary.csv").read_text()
     assert "alice.py,pass" in summary and "bob.py,fail" in summary and "carol.py,error" in summary
     assert json.loads((folder / "results" / "bob.json").read_text())["status"] == "fail"
@@ -288,6 +288,8 @@ def test_cli_exit_codes_and_folder_summary(tmp_path):
     assert biyon("check", "4", str(folder / "bob.py")).returncode == 1
     bad = biyon("check", "9", str(folder / "alice.py"))
     assert bad.returncode == 2 and "allowed: 1..8" in bad.stderr
+    typo = biyon("check", "4", str(tmp_path / "clas"))  # a mistyped folder is bad input, not a broken file
+    assert typo.returncode == 2 and len(typo.stderr.strip().splitlines()) == 1, typo.stderr
 
 
 @pytest.mark.slow

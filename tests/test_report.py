@@ -36,13 +36,23 @@ def klass(tmp_path_factory):
         (folder / "bob.py").write_text(read(TEMPLATE))
         (folder / "erin.py").write_text("import numpy_that_is_not_there\n")
         r = biyon("check", "8", str(folder), "--html", "--lang", "en", *folder_flags(), timeout=600)
-        assert r.returncode == 2, r.stdout + r.stderr  # an error is the worst status
+        assert r.returncode == 4, r.stdout + r.stderr  # a file that could not be run is the worst status
 
     return shared_folder(tmp_path_factory, "report-class", fill)
 
 
 def data_of(page):
     return json.loads(re.search(r"<script>const DATA=(.*?);</script>", page, flags=re.S).group(1).replace("<\\/", "</"))
+
+
+@pytest.mark.slow  # the class's five checks
+def test_a_class_check_names_files_inside_the_class_folder(klass):
+    """No page, JSON or CSV of a class check holds a path of the teacher's machine: erin.py's "does not load"
+    names erin.py."""
+    for name in sorted(os.listdir(klass / "results")):
+        text = read(klass / "results" / name)
+        assert str(klass) not in text and str(klass.parent) not in text, name
+    assert json.loads(read(klass / "results" / "erin.json"))["message"].startswith("erin.py does not load")
 
 
 @pytest.mark.slow  # the class's five checks; the everyday tier keeps the one-file page

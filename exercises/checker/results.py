@@ -22,7 +22,7 @@ from .texts_items import SHORT
 
 TASKS = tuple(range(1, 9))
 CHECKS = {1: check_task1, 2: check_task2, **{t: check_physics for t in TASKS[2:]}}  # each task's items
-EXIT = {"pass": 0, "fail": 1, "error": 2}
+EXIT = {"pass": 0, "fail": 1, "error": 4}  # 4: a file that could not be run; 2 is bad input (app/args.py)
 SEED_MAX = 2**63 - 1  # --seed takes 0 … SEED_MAX
 
 
@@ -58,11 +58,12 @@ def seed_of(path):
     return int.from_bytes(digest[:8], "little") & SEED_MAX
 
 
-def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None, seed=None, repair=False):
+def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=None, seed=None, repair=False, name=None):
     """The results dict (exercism v3) for one submission; never raises for the submission's faults. `motion`, a
     dict, is filled with the submission's motion beside the answer key's (motion.py) for a report; `english`, a
     list, with each item's id, status, name and message in English (the window's panel, whatever `lang` is).
-    `seed` draws the random states (default: seed_of(path)); the result records it."""
+    `seed` draws the random states (default: seed_of(path)); the result records it. `name`: what the messages call
+    the file (default: the path as given); a class check gives the name inside the class folder."""
     seed = seed_of(path) if seed is None else int(seed)
     source = _source(path)
     plan = variants(task, seed)
@@ -124,7 +125,7 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
         return _error(say(key, lang, **params), run, lang, extra)
 
     if run.module.get("error"):
-        return error("error.load", path=path, error=run.module["error"])
+        return error("error.load", path=name or path, error=run.module["error"])
     if problem and not run.results:
         return error(run.problem[0], **run.problem[1])
     if not run.module:
