@@ -31,8 +31,10 @@ jobs:
         # the point; exit 2 (a mistyped folder, a bad flag) fails the job
         run: |
           source biyon/.venv/bin/activate
-          code=0
-          biyon check 6 submissions/task6 || code=$?
+          set +e
+          biyon check 6 submissions/task6
+          code=$?
+          set -e
           [ "$code" -ne 2 ]
       - uses: actions/upload-artifact@v4
         if: always()
