@@ -43,7 +43,6 @@ def main(orders):
 
 
 if __name__ == "__main__":
-    bad = [a for a in sys.argv[1:] if a not in ("first", "after")]
-    if bad:
-        raise SystemExit(f"order: {bad[0]!r} is not allowed; allowed: first, after")
-    main(sys.argv[1:] or ["first", "first", "after", "after", "first"])
+    from script_args import words
+
+    main(words(__doc__, "first|after", "first|after") or ["first", "first", "after", "after", "first"])

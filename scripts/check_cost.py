@@ -54,4 +54,6 @@ def main(ids):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or DEFAULT)
+    from script_args import either, words
+
+    main(words(__doc__, either(m.id for m in mutants.corpus()), "ID (tests/mutants.py)") or DEFAULT)

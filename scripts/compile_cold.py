@@ -45,7 +45,12 @@ def first_frame_s(precision, path, method, fast=False):
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
+    from script_args import either, words
+
+    sys.path.insert(0, ROOT)
+    from sim.methods import METHODS
+
+    args = words(__doc__, either(["f32", "f64", "fast", *METHODS]), "f32|f64|fast|METHOD")
     precision = next((a for a in args if a in ("f32", "f64")), "f32")
     fast = "fast" in args
     names = [a for a in args if a not in ("f32", "f64", "fast")] or ["semi-implicit-euler", "heun", "rk4"]

@@ -58,4 +58,6 @@ def main(task):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "8")
+    from script_args import words
+
+    main((words(__doc__, "[1-8]", "TASK", most=1) or ["8"])[0])

@@ -18,6 +18,10 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 
 from sim import build, methods, runtime  # noqa: E402
 
+if __name__ == "__main__":
+    from script_args import either, words
+
+    words(__doc__, either(["f64", *methods.METHODS]) + r"|size=\d+|bytes=\d+", "f64|size=N|bytes=B|METHOD")
 PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
 runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402

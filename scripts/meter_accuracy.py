@@ -58,7 +58,9 @@ def main(names, only=(), frames=None):
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
+    from script_args import either, words
+
+    args = words(__doc__, either([*SCENES, *methods.METHODS]) + r"|frames=\d+", "chain|net|drape|frames=N|METHOD")
     frames = [int(a.split("=", 1)[1]) for a in args if a.startswith("frames=")]
     scenes = [a for a in args if a in SCENES]
     names = [a for a in args if a not in SCENES and not a.startswith("frames=")]

@@ -24,13 +24,22 @@ CASES = (
     ("drape", "semi-implicit-euler"),
 )
 
-for task, method in CASES:
-    sc = Scene(build(task, settings=dict(precision="f64", arch="cpu", integrator=method)))
-    sc.estimate()  # cold: compiles, twice the Lanczos steps
-    times = []
-    for _ in range(7):
-        sc.advance(1)
-        start = time.perf_counter()
-        sc.estimate()
-        times.append(time.perf_counter() - start)
-    print(f"task {task} {method}: {1000 * sorted(times)[3]:.0f} ms an estimate (warm, median of 7)", flush=True)
+
+def main():
+    for task, method in CASES:
+        sc = Scene(build(task, settings=dict(precision="f64", arch="cpu", integrator=method)))
+        sc.estimate()  # cold: compiles, twice the Lanczos steps
+        times = []
+        for _ in range(7):
+            sc.advance(1)
+            start = time.perf_counter()
+            sc.estimate()
+            times.append(time.perf_counter() - start)
+        print(f"task {task} {method}: {1000 * sorted(times)[3]:.0f} ms an estimate (warm, median of 7)", flush=True)
+
+
+if __name__ == "__main__":
+    from script_args import words
+
+    words(__doc__)
+    main()

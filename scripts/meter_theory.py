@@ -58,4 +58,8 @@ def main(method):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "explicit-euler")
+    from script_args import either, words
+
+    from sim.methods import METHODS
+
+    main((words(__doc__, either(METHODS), "METHOD", most=1) or ["explicit-euler"])[0])

@@ -71,4 +71,6 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    from script_args import words
+
+    sys.exit(main(words(__doc__, r"\d+", "N TASK ...")))

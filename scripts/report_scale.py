@@ -36,4 +36,6 @@ def main(n):
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100)
+    from script_args import words
+
+    main(int((words(__doc__, r"\d+", "N", most=1) or [100])[0]))

@@ -48,4 +48,6 @@ def main(out):
 
 
 if __name__ == "__main__":
-    main(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else "media/report.png"))
+    from script_args import words
+
+    main(os.path.abspath((words(__doc__, r".+\.png", "OUT.png", most=1) or ["media/report.png"])[0]))

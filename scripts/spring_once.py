@@ -19,6 +19,10 @@ import numpy as np  # noqa: E402
 
 from sim import build, methods, runtime  # noqa: E402
 
+if __name__ == "__main__":
+    from script_args import words
+
+    words(__doc__, "f64", "f64", most=1)
 PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
 runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402

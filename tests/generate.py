@@ -295,8 +295,13 @@ def counts(rows):
 if __name__ == "__main__":  # docs/checker.md's table
     os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
     sys.path.insert(0, ROOT)
-    count = int(sys.argv[1]) if len(sys.argv) > 1 else None
-    tasks = [int(t) for t in sys.argv[2:]] or TASKS
+    import argparse
+
+    parser = argparse.ArgumentParser(description="docs/checker.md's table of generated mutants")
+    parser.add_argument("count", nargs="?", type=int, help="mutants drawn a task (default: all)")
+    parser.add_argument("tasks", nargs="*", type=int, choices=TASKS, metavar="TASK", help="default: every task")
+    args = parser.parse_args()
+    count, tasks = args.count, args.tasks or TASKS
     for task in tasks:
         rows = verdicts(task, count)
         print(f"task {task}: {counts(rows)}", flush=True)

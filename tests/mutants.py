@@ -373,11 +373,13 @@ def judge(mutant, result):
 
 
 if __name__ == "__main__":  # the README's figures
+    import argparse
     import sys
     import tempfile
     import time
     from concurrent.futures import ThreadPoolExecutor
 
+    argparse.ArgumentParser(description="the mutation corpus's figures (docs/checker.md)").parse_args()
     sys.path.insert(0, ROOT)
     os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
     from exercises.checker import check

@@ -59,6 +59,7 @@ def run(argv):
                 sys.argv[0] = "biyon"
                 cli.main(argv[1:])
             else:
+                sys.path.insert(0, os.path.dirname(os.path.join(ROOT, argv[0])))  # as `python SCRIPT` has it
                 runpy.run_path(os.path.join(ROOT, argv[0]), run_name="__main__")
     except Parsed:
         code = 0

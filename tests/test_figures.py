@@ -20,10 +20,12 @@ is one of SETTING_WORDS, e.g. "a timeout of 10 s", "dt = 1/60 s", "every 0.4 s",
 `biyon `, `python`, `.venv/bin/python`, `.venv/bin/biyon`, `bash `, `pytest` or `scripts/` (a script run by
 the venv's Python). Text whose first or second word ends with ":" is a program's output, not a command.
 
-**A command works** when its program exists: a script's file, biyon's subcommand, a `-m` module, a pytest path
-(and its test function), `python -m app.X` (an entry point the app runs: its file); and, unless it holds a placeholder (a word in capitals such as N, DIR, FILE, F.json,
-NEW-FOLDER) or a synopsis's brackets or "|" (then its --help is asked for), when its arguments parse: tests/parse_only.py runs it with argparse
-stopped right after the parse, so nothing else runs, and a script that never parses with argparse fails.
+**A command works** when its program exists (a script's file, biyon's subcommand, a pytest path and its test
+function, the file of a `python -m app.X` entry point that the app itself runs) and its arguments parse:
+tests/parse_only.py runs it with argparse stopped right after the parse, so nothing else runs; a script whose
+source never uses argparse fails unrun. A command that holds a placeholder (a word in capitals: N, DIR, FILE,
+F.json, NEW-FOLDER) or a synopsis's brackets or "|", or that names a subcommand or a bare `scripts/X.py` alone,
+is asked for its --help instead.
 """
 
 import json
@@ -40,8 +42,7 @@ DOCS = sorted(f"docs/{n}" for n in os.listdir(os.path.join(ROOT, "docs")) if n.e
 ]
 
 SETTING_WORDS = (
-    "at most|at least|most|least|limit|limits|timeout|every|goal|goals|target|targets|budget|=|≤|≥|<|>|up to|"
-    "past|over"
+    "at most|at least|most|least|limit|limits|timeout|every|goal|goals|target|targets|budget|=|≤|≥|<|>|up to|past|over"
 ).split("|")
 NUM = r"\d+(?:[.,]\d+)*"
 UNIT = r"(?:(?:[kMG] )?[A-Za-z-]*/s|min|ms|µs|ns|s|fps|×|%|KB|KiB|MB|MiB|GB|GiB|passed)"
@@ -287,7 +288,7 @@ def test_every_documented_command_exists_and_its_arguments_parse():
         bad += [f"{command}: no {p}" for p in missing]
         if needs and not missing and argv:
             with open(os.path.join(ROOT, needs[0]), encoding="utf-8") as fh:
-                if "ArgumentParser" not in fh.read():  # it would run, not parse
+                if not re.search(r"ArgumentParser|script_args", fh.read()):  # it would run, not parse
                     bad.append(f"{command}: {needs[0]} does not parse its arguments with argparse")
                     continue
         if argv and not missing:
