@@ -12,9 +12,9 @@ Headings and code blocks hold no figures; a ```bash block before a table is a ca
 **A measured figure** is a number followed by a unit of time (s, ms, µs, ns, min), of rate (fps, anything /s),
 a ratio (×, not between two numbers: 10×10 is a size), a percentage, a size (KB, KiB, MB, MiB, GB, GiB) or
 "passed"; in a table, also a bare number in a row or column whose label names such a unit (or "ratio"). It is
-**a setting, not a measurement**, when the word just before it (past "of", an opening parenthesis, a sign or an "N/")
-is one of SETTING_WORDS, e.g. "a timeout of 10 s", "dt = 1/60 s", "every 0.4 s", "at most 2 MB", "the goal of
-600 s", "≤ 10 %".
+**a setting, not a measurement**, when the word just before it (past "of", an opening parenthesis, a sign or
+"N/") is one of SETTING_WORDS: "a timeout of 10 s", "dt = 1/60 s", "every 0.4 s", "at most 2 MB", "the goal of
+600 s", "≤ 10 %", "stopped after 3 s". A quoted message ("did not return within 3 s") holds no figures.
 
 **A command** is backticked text that, past `time `, `env [-u NAME] ` and `NAME=value ` prefixes, starts with
 `biyon `, `python`, `.venv/bin/python`, `.venv/bin/biyon`, `bash `, `pytest` or `scripts/` (a script run by
@@ -42,7 +42,7 @@ DOCS = sorted(f"docs/{n}" for n in os.listdir(os.path.join(ROOT, "docs")) if n.e
 ]
 
 SETTING_WORDS = (
-    "at most|at least|most|least|limit|limits|timeout|every|goal|goals|target|targets|budget|=|≤|≥|<|>|up to|past|over"
+    "most|least|limit|limits|timeout|every|goal|goals|target|targets|budget|=|≤|≥|<|>|up to|past|over|after"
 ).split("|")
 NUM = r"\d+(?:[.,]\d+)*"
 UNIT = r"(?:(?:[kMG] )?[A-Za-z-]*/s|min|ms|µs|ns|s|fps|×|%|KB|KiB|MB|MiB|GB|GiB|passed)"
@@ -61,7 +61,8 @@ def _setting(text, start):
 
 
 def figures(text):
-    """The measured figures of a text, as written."""
+    """The measured figures of a text, as written; a quoted message ("...") holds none."""
+    text = re.sub(r'"[^"]*"', '""', text)
     return [m.group(0) for m in FIGURE.finditer(text) if not _setting(text, m.start())]
 
 
@@ -200,6 +201,7 @@ def test_the_rules_tell_figures_from_settings():
         "70 %",
     ]
     settings = "a timeout of 10 s, dt = 1/60 s, every 0.4 s, at most 2 MB, the goal of 600 s, (≤ 10 % of it)"
+    settings += ', stopped after 3 s: "did not return within 3 s"'
     assert figures(settings + ", a 10×10 net at 960×540, 5 steps, 3 substeps") == []
     assert _table_row("| task | 1 | 2 |", "| fps | 131 | 119 |") == "fps | 131 s | 119 s"
     assert commands("(`time DISPLAY=:77 TI_X=NEW biyon demo --task drape\n--frames 3`, `biyon trace: wrote t.npz`)")
