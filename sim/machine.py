@@ -7,7 +7,8 @@ import json
 import os
 import platform
 
-# the 2-core machine's, between 32² and 64² (docs/performance.md, the bench)
+# where nothing was recorded: the 2-core machine's crossing when it was set (between 32² and 64²); its bench now
+# records 512 (docs/performance.md), and a machine's own `biyon bench --record` replaces this
 DEFAULT_SERIAL_MAX_KNOTS = 2048
 
 
