@@ -31,6 +31,7 @@ is asked for its --help instead.
 import json
 import os
 import re
+import runpy
 import shlex
 import subprocess
 import sys
@@ -313,3 +314,13 @@ def _parse(argvs):
     )
     assert r.returncode == 0, r.stderr[-3000:]
     return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def test_the_corpus_counts_in_the_docs_are_what_tests_mutants_holds():
+    """docs/checker.md's and exercises/README.md's counts of mutants and correct alternatives are tests/mutants.py's
+    today: scripts/doc_counts.py generates the line, and --write puts it into both."""
+    counts = runpy.run_path(os.path.join(ROOT, "scripts", "doc_counts.py"))
+    line = counts["line"]()
+    assert re.fullmatch(r"\*\*1\d\d mutants of the reference solutions and \d correct alternatives\*\*", line)
+    for path in counts["DOCS"]:
+        assert counts["written"](path) == [line], path

@@ -1,0 +1,46 @@
+"""The mutation corpus's counts in docs/checker.md and exercises/README.md, generated from tests/mutants.py: how
+many mutants and how many correct alternatives it holds. Prints the line; `--write` puts it into both docs.
+
+    .venv/bin/python scripts/doc_counts.py [--write]
+"""
+
+import argparse
+import os
+import re
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DOCS = ("docs/checker.md", "exercises/README.md")
+PATTERN = re.compile(r"\*\*\d+ mutants of the reference solutions and \d+ correct alternatives\*\*")
+
+
+def line():
+    sys.path.insert(0, os.path.join(ROOT, "tests"))
+    import mutants
+
+    return f"**{len(mutants.corpus())} mutants of the reference solutions and {len(mutants.alternatives())} correct alternatives**"  # noqa: E501
+
+
+def written(path):
+    """The count lines a doc holds now."""
+    with open(os.path.join(ROOT, path), encoding="utf-8") as fh:
+        return PATTERN.findall(fh.read())
+
+
+def write(path, new):
+    full = os.path.join(ROOT, path)
+    with open(full, encoding="utf-8") as fh:
+        text = fh.read()
+    with open(full, "w", encoding="utf-8") as fh:
+        fh.write(PATTERN.sub(new, text))
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--write", action="store_true", help="rewrite the line in " + " and ".join(DOCS))
+    args = parser.parse_args()
+    new = line()
+    print(new)
+    if args.write:
+        for path in DOCS:
+            write(path, new)
