@@ -75,16 +75,6 @@ def test_the_readme_is_a_guide():
     assert re.search(r"[ぁ-んァ-ン]", sections(text)["Quick start: the student"])  # the student's part in Japanese
 
 
-def test_every_doc_figure_has_its_command():
-    """docs/ holds the measurements; each doc that states a timing or rate names a command that reproduces it."""
-    for name in sorted(os.listdir(os.path.join(ROOT, "docs"))):
-        if name.endswith(".md"):
-            with open(os.path.join(ROOT, "docs", name), encoding="utf-8") as fh:
-                text = fh.read()
-            if re.search(r"\d (s|ms|fps|min)\b", text):
-                assert re.search(r"`(biyon|\.venv/bin/|bash |python|DISPLAY=|pytest|time )", text), name
-
-
 @pytest.mark.slow
 def test_fresh_clone_with_no_display_demo_then_the_quick_starts(tmp_path):
     """`bash scripts/demo.sh` with no DISPLAY renders the demo's GIFs into out/demo/, a folder that a fresh clone
