@@ -395,3 +395,20 @@ def test_a_term_off_by_a_factor_is_not_read_as_scaled(tmp_path):
     path.write_text(changed(solution(5), "acc[i] = f / m + ti.Vector(g)", "acc[i] = f / m + 2 * ti.Vector(g)"))
     said = failing(check(5, str(path)))
     assert said["item.gravity"]["cause"] == "gravity.size.twice", said
+
+
+def six_points_only(task):
+    """The loops written for the handout's six points (range(6), i < 5), not for position.shape[0]."""
+    text = solution(task).replace("for i in range(n):", "for i in range(6):")
+    return changed(text, "if i < n - 1:", "if i < 5:")
+
+
+@pytest.mark.parametrize("task", tier((4, 5, 6, 7), {4}))
+def test_a_loop_written_for_six_points_fails_on_a_longer_chain(tmp_path, task):
+    """Other sizes: the window runs the file's own `position`, so a chain of another length is a situation the
+    app reaches. The check runs a chain of nine points last, and the smallest situation is said there."""
+    path = tmp_path / "six.py"
+    path.write_text(six_points_only(task))
+    result = check(task, str(path))
+    assert set(failing(result)) == {"item.behaviour"}, failing(result)
+    assert "a chain of 9 points" in shrunk(result)

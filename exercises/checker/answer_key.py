@@ -8,6 +8,8 @@ are in probes.py):
 - "changed": every constant changed (DT0 too); the forces must follow, so a literal where a constant belongs,
   or a mass used the wrong way, shows as a term that did not change as it should;
 - "resized" (task 8): a net of another, not square, size;
+- "alone.position" (tasks 4–7): a chain of LONGER points (the file's `position`, whose length sizes its fields):
+  a loop written for six points shows; it runs with the "alone." ones;
 - "alone.<name>": one constant changed, the others as the handout's, at the handout's dt (dt itself: ALONE_DT):
   a mistake that one change hides behind another shows in one of them. They run after the others, in the same
   child, and only when every item has passed on those (results.py): a file that fails already learns nothing
@@ -32,6 +34,7 @@ M1 = 1.61  # m in the "changed" variant (the handout's m is 1)
 NET = preset(8).size  # the handout's net (NI, NJ)
 CHAIN = len(STAR)  # the handout's chain: the star's six points
 RESIZED = (7, 12)  # the "resized" variant's net: not square, so that i * NI + j in place of i * NJ + j shows
+LONGER = 9  # the "alone.position" variant's chain: nine points, where the handout's has six
 ALONE_DT = 1.0 / 47.0  # dt in the variant that changes dt alone: a frame of another ordinary length
 
 
@@ -61,10 +64,11 @@ class Key:
         return names
 
     def stencil(self, shape=None):
-        """The knots' possible partners: the handout's 10×10 net or 6-point chain, or a net of `shape`."""
+        """The knots' possible partners: the handout's 10×10 net or 6-point chain, or a net of `shape` (NI, NJ) or
+        a chain of `shape` points."""
         if self.net:
             return net_stencil(*(shape or NET))
-        return chain_stencil(CHAIN)
+        return chain_stencil(shape or CHAIN)
 
     def fitted(self):
         """The knots whose forces are measured: only p1 in task 3, every knot otherwise."""
@@ -110,6 +114,8 @@ class Key:
     def alone(self, name):
         """(overrides, Key) of the variant that changes `name` alone, at the handout's dt: the "changed" value of
         a constant, ALONE_DT for dt. (NI and NJ change together, in the "resized" variant's net, not square.)"""
+        if name == "position":  # a longer chain, its knots on a line at the rest length: the probes place them
+            return {name: [(self.rest * (i - (LONGER - 1) / 2), 80.0) for i in range(LONGER)]}, self
         value = ALONE_DT if name == "dt" else self.changed()[name]
         return {name: value}, self._with({name: value})
 

@@ -20,7 +20,7 @@ import numpy as np
 from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
-from .answer_key import DT0, RESIZED, key_for, springs_of
+from .answer_key import DT0, LONGER, RESIZED, key_for, springs_of
 from .probes import ALONE
 from .texts import fmt_dt
 
@@ -68,6 +68,8 @@ def situations(ctx, key):
             k = key.as_changed()
         elif variant.name == "resized":
             shape = RESIZED
+        elif variant.name == f"{ALONE}position":
+            shape = LONGER
         elif alone:
             _, k = key.alone(variant.name.removeprefix(ALONE))
         st = key.stencil(shape)
@@ -92,6 +94,8 @@ def _describe(variant, k):
         }
     if variant.name == "resized":
         return "behaviour.where.resized", {"ni": RESIZED[0], "nj": RESIZED[1]}
+    if variant.name == f"{ALONE}position":
+        return "behaviour.where.longer", {"n": LONGER}
     if variant.name.startswith(ALONE):
         ((name, value),) = variant.overrides.items()
         return "behaviour.where.alone", {"name": name, "value": fmt_dt(value) if name == "dt" else _short(value)}

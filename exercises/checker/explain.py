@@ -25,7 +25,9 @@ def params_of(c, lang):
         )
     where = say(f"shrunk.where.{s.level}", lang, j=j, axis=axis, d=fmt(s.amount), u=fmt(s.amount), pin=s.pin,
                 spring=spring)  # fmt: skip
-    if c.variant.startswith("alone."):
+    if c.variant == "alone.position":
+        variant = say("shrunk.variant.longer", lang, n=st.n)
+    elif c.variant.startswith("alone."):
         const = c.variant.removeprefix("alone.")
         value = getattr(k, "rest" if const in ("l0", "h") else const)
         variant = say("shrunk.variant.alone", lang, name=const, value=fmt_dt(value) if const == "dt" else fmt(value))

@@ -7,7 +7,7 @@ import numpy as np
 
 from sim.settings import STAR
 
-from .answer_key import CHAIN, DT0, NET, RESIZED, key_for
+from .answer_key import CHAIN, DT0, LONGER, NET, RESIZED, key_for
 from .fit import chain_stencil, net_stencil, rest_state
 from .job import Probe, Variant
 
@@ -74,6 +74,9 @@ def variants_for(task, rng):
     for name in key.names:  # one constant at a time: a held state, HELD_FRAMES frames
         overrides, alone = key.alone(name)
         out.append(Variant(f"{ALONE}{name}", overrides, held_probes(alone, key.stencil(), rng, count=1)))
+    if not key.net and key.task >= 4:  # a chain of another length: its knots held and moving, as the others
+        overrides, _ = key.alone("position")
+        out.append(Variant(f"{ALONE}position", overrides, held_probes(key, key.stencil(LONGER), rng, count=1)))
     return out
 
 

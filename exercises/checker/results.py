@@ -164,7 +164,8 @@ def check(task, path, timeout=job.TIMEOUT_S, lang="en", motion=None, english=Non
             name = c.name if said else say(c.id, "en", **c.params)
             message = c.message if said else say(c.cause, "en", **_english(ctx, c))
             english.append(dict(id=c.id, status=c.status, name=name, short=SHORT.get(c.id, name), message=message))
-            if c.cause in SHRUNK and ctx.counter is not None and ctx.counter.variant != "resized":
+            elsewhere = ("resized", "alone.position")  # a net or chain of another size: not the window's knots
+            if c.cause in SHRUNK and ctx.counter is not None and ctx.counter.variant not in elsewhere:
                 english[-1]["knot"] = int(ctx.counter.knot)  # the window rings it
     if tests and run.output:
         tests[0]["output"] = run.output

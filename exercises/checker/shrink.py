@@ -17,7 +17,7 @@ from sim import build
 from sim.methods import REGISTRY
 from sim.reference import SpringModel
 
-from .answer_key import DT0, RESIZED, key_for, springs_of
+from .answer_key import DT0, LONGER, RESIZED, key_for, springs_of
 from .behaviour import ACCEPTED, TOL, model_of
 from .job import Probe
 from .situations import Situation, ladder
@@ -31,7 +31,7 @@ RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"), (1.0
 class Counter:
     """The smallest situation found, and what differs there."""
 
-    variant: str  # small-dt | written | alone.<name> | resized | changed
+    variant: str  # small-dt | written | alone.<name> (alone.position: a longer chain) | resized | changed
     key: object  # the answer key's constants there
     stencil: object
     sit: object  # situations.Situation
@@ -57,6 +57,9 @@ def _variants(ctx, key):
     sized = set(ctx.run.module.get("variants", {}).get("resized", {}).get("applied", []))
     if key.net and {"NI", "NJ"} <= sized:
         out.append(("resized", {"NI": RESIZED[0], "NJ": RESIZED[1]}, key, RESIZED, False))
+    longer = set(ctx.run.module.get("variants", {}).get("alone.position", {}).get("applied", []))
+    if not key.net and "position" in longer:
+        out.append(("alone.position", key.alone("position")[0], key, LONGER, False))
     if applied:
         out.append(("changed", key.changed(), key.as_changed(), None, True))
     return out

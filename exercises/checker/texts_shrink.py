@@ -54,6 +54,7 @@ SHRINK = {
     "shrunk.variant.small-dt": ("the handout's constants, dt = {dt}", "資料の定数、dt = {dt}"),
     "shrunk.variant.written": ("the handout's constants, dt = {dt}", "資料の定数、dt = {dt}"),
     "shrunk.variant.alone": ("{name} alone changed to {value}", "{name} だけを {value} に変更"),
+    "shrunk.variant.longer": ("a chain of {n} points", "{n} 点の鎖"),
     "shrunk.variant.resized": ("a {ni}×{nj} net, NI = {ni}, NJ = {nj}", "{ni}×{nj} の網、NI = {ni}、NJ = {nj}"),
     "shrunk.variant.changed": ("the constants changed: {values}", "定数を変更：{values}"),
     "shrunk.frames.one": ("one frame", "1フレーム"),

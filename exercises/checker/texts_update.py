@@ -240,6 +240,10 @@ UPDATE = {
         "with {name} alone changed to {value} (the other constants as written)",
         "{name} だけを {value} に変えたとき（ほかの定数はそのまま）",
     ),
+    "behaviour.where.longer": (
+        "on a chain of {n} points (position with {n} points; the handout's has 6)",
+        "{n} 点の鎖で（position が {n} 点；課題の鎖は 6 点）",
+    ),
     "behaviour.where.resized": (
         "on a {ni}×{nj} net (NI = {ni}, NJ = {nj})",
         "{ni}×{nj} の網で（NI = {ni}、NJ = {nj}）",
