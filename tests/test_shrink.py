@@ -412,3 +412,43 @@ def test_a_loop_written_for_six_points_fails_on_a_longer_chain(tmp_path, task):
     result = check(task, str(path))
     assert set(failing(result)) == {"item.behaviour"}, failing(result)
     assert "a chain of 9 points" in shrunk(result)
+
+
+def velocity_replaced(task):
+    """v = a·dt in place of v = v + a·dt: the old velocity is dropped every frame."""
+    if task == 3:
+        return changed(solution(task), "velocity[1] = velocity[1] + a * dt", "velocity[1] = a * dt")
+    i = "n" if task == 8 else "i"
+    return changed(solution(task), f"velocity[{i}] += acc[{i}] * dt", f"velocity[{i}] = acc[{i}] * dt")
+
+
+@pytest.mark.parametrize("task", tier((3, 4, 5, 6, 8), {4}))
+def test_a_velocity_replaced_is_not_called_a_damper(tmp_path, task):
+    """Δv/dt = a − v/dt reads as a damper on the knot's own velocity of exactly 1/dt: the update item names it,
+    and no damper item fails."""
+    path = tmp_path / "replaced.py"
+    path.write_text(velocity_replaced(task))
+    said = failing(check(task, str(path)))
+    update = "item.update.net" if task == 8 else "item.update"
+    assert said[update]["cause"] == "update.v_forgotten" and set(said) == {update, "item.behaviour"}, said
+
+
+def position_literal(task):
+    """The position step moves by v / 60.0, a literal where dt belongs; the velocity step uses dt."""
+    if task == 3:
+        return changed(solution(task), "position[1] + velocity[1] * dt", "position[1] + velocity[1] / 60.0")
+    if task == 7:
+        return changed(solution(task), "0.5 * (v0 + v1) * dt", "0.5 * (v0 + v1) / 60.0")
+    i = "n" if task == 8 else "i"
+    return changed(solution(task), f"position[{i}] += velocity[{i}] * dt", f"position[{i}] += velocity[{i}] / 60.0")
+
+
+@pytest.mark.parametrize("task", tier((3, 4, 5, 6, 7, 8), {5}))
+def test_a_literal_in_the_position_step_alone_is_named_alone(tmp_path, task):
+    """The positions move by the written dt while the velocity follows the checker's: the constants item names
+    the literal, and neither the forces nor the update's dt are blamed."""
+    path = tmp_path / "literal.py"
+    path.write_text(position_literal(task))
+    said = failing(check(task, str(path)))
+    assert said["item.constants"]["cause"] == "constants.literal" and "1/60" in said["item.constants"]["message"]
+    assert set(said) == {"item.constants", "item.behaviour"}, said

@@ -140,7 +140,7 @@ def _mass_and_constants(ctx, m):
         params = {"name": name, "value": fmt(key.as_changed().rest), "rest": fmt(got), "want": fmt(want)}
         problems.append((f"constants.rest_follows.{cls}", {**params, "towards": towards}))
     if m["dt_literal"]:
-        problems.append(("constants.literal", {"name": "dt", "value": fmt_dt(m["tau0"])}))
+        problems.append(("constants.literal", {"name": "dt", "value": fmt_dt(m["literal"])}))
     if problems:
         ctx.add("item.constants", "fail", problems[0][0], **problems[0][1])
     else:
@@ -149,12 +149,15 @@ def _mass_and_constants(ctx, m):
 
 def _update(ctx, m):
     """The update item (and the forces-first item); returns the accepted method or None."""
+    name = "item.update.heun" if ctx.task == 7 else ("item.update.net" if ctx.task == 8 else "item.update")
+    if m["forgotten"]:  # no stage can be read from a frame that drops the velocity
+        ctx.add(name, "fail", "update.v_forgotten")
+        return None
     method, problem = identify_method(ctx, m)
     order = method.partition(":")[0] if method is not None and ":" in method else None
     if ctx.task >= 4:
         cause = {None: "loop.ok", "loop": "loop.moved", "vloop": "loop.velocity", "first": "loop.first"}[order]
         ctx.add("item.forces_first", "fail" if order else "pass", cause)
-    name = "item.update.heun" if ctx.task == 7 else ("item.update.net" if ctx.task == 8 else "item.update")
     if problem:
         ctx.add(name, "fail", problem[0], **problem[1])
         return None

@@ -1,6 +1,8 @@
 """The forces measured term by term: the fits of both measuring variants (and of the second dt, where it was
 asked: scaling.py), the update's one-stage numbers, and the dt power of v += a·dt^p."""
 
+import dataclasses
+
 import numpy as np
 
 from . import judge_constants, scaling
@@ -46,11 +48,22 @@ def measure(ctx):
     f0 = fit(st, states, live)
     f1 = fit(st, d1[0], d1[2]) if d1 is not None else None
     dt_w = ctx.constant("dt", H)
+    m_w = ctx.constant("m", key.m)
+    m_w = m_w if isinstance(m_w, float) and m_w > 0 else key.m
+    literal = tau0 if dt_literal else None  # the literal's value, where the positions moved by one
+    if dt_literal and _velocity_takes_dt(f0, key, m_w, tau0):  # only the position step has the literal
+        factor = tau0 / DT0
+        f0, f1 = f0.scaled(factor), (f1.scaled(factor) if f1 is not None else None)
+        states, tau0 = [(x, v, a * factor) for x, v, a in states], DT0
+    forgotten = _velocity_forgotten(f0, tau0)
+    if forgotten:  # v = a·dt: Δv/dt = a − v/dt, read as a damper on v of exactly 1/dt; the update's, said there
+        f0 = dataclasses.replace(f0, absolute=f0.absolute + 1 / tau0)
+        f1 = dataclasses.replace(f1, absolute=f1.absolute + 1 / d1[1]) if f1 is not None else None
     m = {"key": key, "fit0": f0, "fit1": f1, "tau0": tau0, "stuck": stuck, "dt_literal": dt_literal}
+    m["literal"], m["forgotten"] = literal, forgotten
     m["states0"] = states
     m["dt_w"] = dt_w if isinstance(dt_w, float) and dt_w > 0 else H
-    m_w = ctx.constant("m", key.m)
-    m["m_w"] = m_w if isinstance(m_w, float) and m_w > 0 else key.m
+    m["m_w"] = m_w
     _scaled_terms(ctx, m, key, st)
     m["update"] = update_numbers(ctx, m)
     scale = judge_constants.common_scale(m["fit0"], key, m["m_w"])
@@ -59,6 +72,22 @@ def measure(ctx):
         m["fit1"] = m["fit1"].scaled(1 / scale) if m["fit1"] is not None else None
         m["update"]["tau_v"] *= scale
     return m
+
+
+def _velocity_takes_dt(f0, key, m_w, tau0):
+    """True when the forces read at the literal's τ are all off by DT0/τ alike: the velocity step used the
+    variant's dt, and only the positions moved by the literal."""
+    s, want = judge_constants.summary(f0, key, 1.0), DT0 / tau0
+    ratios = [s["k"] * m_w / key.k] if s["k"] is not None else []
+    ratios += [s["g"]] if key.task >= 5 and s["g"] is not None else []
+    ratios += [s["c"] * m_w / key.c] if key.task >= 6 and s["c"] is not None else []
+    return bool(ratios) and all(abs(r - want) < 1e-3 * want for r in ratios)
+
+
+def _velocity_forgotten(f0, tau0):
+    """True when every fitted knot's acceleration holds −v/τ exactly: v = a·dt, the old velocity dropped."""
+    absolute = f0.absolute[f0.knots]
+    return bool(len(absolute)) and bool(np.all(np.abs(absolute * tau0 + 1) < 1e-3))
 
 
 def _scaled_terms(ctx, m, key, st):

@@ -89,7 +89,7 @@ def unexplained(ctx, m):
         return None
     st, states = f0.stencil, m["states0"]
     name = st.knot_name
-    acc = np.stack([a[f0.knots] for _, _, a in states]) * m["tau0"] / m["dt_w"] if m["dt_literal"] else None
+    acc = np.stack([a[f0.knots] for _, _, a in states]) * m["tau0"] / m["dt_w"] if m["tau0"] == m["literal"] else None
     a = np.stack([s[2][f0.knots] for s in states]) if acc is None else acc
     if _whole(a):
         return "forces.whole", {"a": name(worst), "value": fmt(states[0][2][worst])}

@@ -106,6 +106,12 @@ UPDATE = {
         "p += v: dt is missing (p = p1 + v·dt)",
         "p += v になっています：dt が抜けています（p = p1 + v·dt）",
     ),
+    "update.v_forgotten": (
+        "v = a·dt replaces the velocity: the old v1 is lost every frame; it should be v = v1 + a·dt (measured: "
+        "Δv/dt = a − v1/dt, the whole old velocity taken away)",
+        "v = a·dt で速度を置き換えています：前の v1 が毎フレーム消えます。v = v1 + a·dt のはずです"
+        "（測定：Δv/dt = a − v1/dt、前の速度がそっくり引かれています）",
+    ),
     "update.v_no_dt": (
         "v += a: dt is missing (v = v1 + a·dt)",
         "v += a になっています：dt が抜けています（v = v1 + a·dt）",
