@@ -6,9 +6,9 @@ import os
 import signal
 import sys
 
-from sim.config import help_table
 from sim.methods import REGISTRY
-from sim.settings import INTEGRATORS, ConfigError
+from sim.setup.config import help_table
+from sim.setup.settings import INTEGRATORS, ConfigError
 
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
@@ -80,7 +80,7 @@ FLAGS = ("dt", "substeps", "precision", "arch")  # the scene flags that are sett
 def scene_settings(args):
     """The scene settings that `args` gives: the key=value sets, then the flags (None: not given). The one way the
     command line becomes settings; the window adds its task and its integrator (Tab changes it)."""
-    from sim.presets import parse_sets
+    from sim.setup.presets import parse_sets
 
     settings = parse_sets(args.set)
     settings.update({flag: getattr(args, flag) for flag in FLAGS if getattr(args, flag, None) is not None})
@@ -90,7 +90,7 @@ def scene_settings(args):
 def scene_config(args, default_task=None, task=None, integrator=None):
     """The scene flags of `args` (never changed) as a Config: the preset, then the config file, then
     scene_settings; task and integrator, when given, stand for theirs."""
-    from sim.presets import build, read_toml
+    from sim.setup.presets import build, read_toml
 
     settings = scene_settings(args)
     integrator = integrator if integrator is not None else getattr(args, "integrator", None)

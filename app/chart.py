@@ -46,7 +46,7 @@ def add_parser(sub):
 
 
 def machine():
-    from sim.machine import cpu_model
+    from sim.step.machine import cpu_model
 
     return f"{cpu_model()}, {os.cpu_count()} cores, taichi cpu, f64"
 

@@ -15,7 +15,7 @@ import re
 import sys
 import time
 
-from sim.settings import ConfigError
+from sim.setup.settings import ConfigError
 
 from .files import Staged, atomic_path, check_file, check_folder, check_input
 
@@ -138,7 +138,7 @@ def run(args):
         with atomic_path(dest) as tmp:
             _write_json(tmp, result)
     if page:
-        from . import report
+        from .report import page as report
 
         name = os.path.basename(args.file)
         entry = {"file": name, "time": _now(), "result": result, "motion": motion}
@@ -232,13 +232,13 @@ def _now():
 
 
 def report_write(path, text):
-    from .report import write
+    from .report.page import write
 
     write(path, text)
 
 
 def _report(task, entries, folder, lang, weights):
-    from . import report
+    from .report import page as report
 
     sources = {e["file"]: report.read_source(os.path.join(folder, e["file"])) for e in entries}
     return report.render(task, entries, sources, report.template_for(task), lang, weights)
@@ -246,7 +246,7 @@ def _report(task, entries, folder, lang, weights):
 
 def _grades(stage, entries, weights):
     """grades.csv for an LMS import: the student id (the file name without .py), score, max score, status."""
-    from .report import scores
+    from .report.page import scores
 
     got = scores(entries, weights)
     with open(stage.path("grades.csv"), "w", newline="", encoding="utf-8") as fh:

@@ -10,13 +10,14 @@ import signal
 import sys
 import warnings
 
-from sim.settings import ConfigError
+from sim.setup.settings import ConfigError
 
 from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, on_sigterm
 
 
 def build_parser():
-    from . import bench, chart, check, demo, doctor, render, trace
+    from . import chart, check, demo, doctor, render, trace
+    from .bench import command as bench
 
     parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
@@ -83,7 +84,7 @@ def _settle(code):
 
 
 def _run(args):
-    from sim.run import Diverged
+    from sim.facade.run import Diverged
 
     try:
         return args.run(args) or 0

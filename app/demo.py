@@ -1,4 +1,4 @@
-"""`biyon demo`: the live classroom window (Taichi GGUI; app/window.py, app/panel.py). Controls: see
+"""`biyon demo`: the live classroom window (Taichi GGUI; app/window/loop.py, app/window/panel.py). Controls: see
 controls.CONTROLS, or press h.
 
 With no display it says so and renders the demo headless instead.
@@ -11,9 +11,9 @@ import sys
 from sim import INTEGRATORS
 
 from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config, scene_settings
-from .controls import CONTROLS, Controller
-from .panel import PANEL
-from .stage import TASKS
+from .window.controls import CONTROLS, Controller
+from .window.panel import PANEL
+from .window.stage import TASKS
 
 
 def add_parser(sub):
@@ -87,7 +87,7 @@ def run(args):
     first = scene_config(args, default_task=task, integrator=integrator)
     if not has_display():
         return headless_fallback(args, first)
-    from .draw import open_window
+    from .draw.drawing import open_window
 
     settings = scene_settings(args)
     try:
@@ -98,7 +98,7 @@ def run(args):
     if args.solution:
         from exercises.checker.texts import default_lang
 
-        from .student import Student
+        from .live.student import Student
 
         arch, precision = settings.get("arch", "auto"), settings.get("precision", "f32")
         student = Student.open(args.solution, task, arch, precision, args.lang or default_lang())
@@ -108,7 +108,7 @@ def run(args):
         ctl.paused = args.paused
         if student:
             student.start_verdict()
-        from .window import Window
+        from .window.loop import Window
 
         return Window(window, ctl, size, args.knots).loop(args.frames, stats, shot)
     finally:
@@ -118,7 +118,7 @@ def run(args):
 
 def headless_fallback(args, first):
     """No display: the demo's task (or every task when none was named) rendered as GIFs, 180 frames at 30 fps."""
-    from sim.presets import HANDOUT
+    from sim.setup.presets import HANDOUT
 
     from . import render
 

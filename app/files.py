@@ -26,7 +26,7 @@ import stat
 import sys
 import tempfile
 
-from sim.settings import ConfigError
+from sim.setup.settings import ConfigError
 
 GUI_PRIVATE_CWD = False  # the CLI sets it: a window then moves the process into a temporary folder (imgui.ini)
 MAGIC = {".png": b"\x89PNG", ".gif": b"GIF8", ".npz": b"PK\x03\x04"}

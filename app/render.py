@@ -12,7 +12,7 @@ import os
 import sys
 import time
 
-from sim.settings import ConfigError
+from sim.setup.settings import ConfigError
 
 from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
 from .files import Staged, check_file, check_folder
@@ -69,13 +69,13 @@ def stride_for(fps, dt):
 
 def render_task(cfg, frames, fps, size, window, progress=None, student=None, knot_style="squares"):
     """Simulate and draw; returns (list of RGB frames, GIF frame duration in ms). Raises Diverged."""
-    from sim.run import check
-    from sim.scene import Scene
+    from sim.facade.run import check
+    from sim.facade.scene import Scene
 
-    from .draw import Drawing, frame_rgb
-    from .view import view_for
+    from .draw.drawing import Drawing, frame_rgb
+    from .draw.view import view_for
 
-    if student:  # app/student.py
+    if student:  # app/live/student.py
         cfg = student.configure(cfg)
         scene = student.scene(cfg, blocking=True)  # every frame is the file's: wait for each
     else:
@@ -231,7 +231,7 @@ def write_all(out, configs, results, formats=("gif",)):
 
 
 def run(args):
-    from sim.presets import HANDOUT
+    from sim.setup.presets import HANDOUT
 
     if args.frames < 0:
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..{MAX_FRAMES}")
@@ -259,7 +259,7 @@ def run(args):
 
 def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=None):
     """Render each config's frames, then write them in each format into out_dir, all or nothing."""
-    from .draw import open_window
+    from .draw.drawing import open_window
 
     out = check_outputs(out_dir, [c.task for c in configs], formats)
     try:
@@ -270,7 +270,7 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
     start = time.perf_counter()
     student = None
     if solution_path:
-        from .student import Student
+        from .live.student import Student
 
         student = Student.open(solution_path, configs[0].task, configs[0].arch, configs[0].precision)
     try:

@@ -40,7 +40,7 @@ METER_EVERY = 60  # once a simulated second at the handout's dt: the meter costs
 def record(scene, frames, meter_every=METER_EVERY):
     """Run `frames` frames; returns the arrays that trace writes. The meter runs at frame 0 and every
     `meter_every` frames after; substeps=auto re-plans from its latest estimate."""
-    from sim.run import simulate
+    from sim.facade.run import simulate
 
     t, xs, vs, energy, substeps, meter = [], [], [], [], [], []
 
@@ -71,7 +71,7 @@ def record(scene, frames, meter_every=METER_EVERY):
 
 
 def run(args):
-    from sim.scene import Scene
+    from sim.facade.scene import Scene
 
     if args.frames < 0:
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..1000000")

@@ -15,8 +15,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHILD = """
 import sys, time
 from sim import build, runtime
-from sim import plan as plans
-from sim.scene import Scene
+from sim.step import plan as plans
+from sim.facade.scene import Scene
 import taichi as ti
 runtime.init("cpu", "f64")
 if sys.argv[1] == "after":

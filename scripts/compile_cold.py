@@ -16,8 +16,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHILD = """
 import sys, time
 from sim import build
-from sim import plan as plans
-from sim.scene import Scene
+from sim.step import plan as plans
+from sim.facade.scene import Scene
 import taichi as ti
 precision, lanes, method = sys.argv[1], sys.argv[2] == "lanes", sys.argv[3]
 start = time.perf_counter()

@@ -14,7 +14,7 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 
 import numpy as np  # noqa: E402
 
-from app.student import Student  # noqa: E402
+from app.live.student import Student  # noqa: E402
 from sim import build  # noqa: E402
 
 

@@ -26,9 +26,9 @@ PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
 runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402
 
-from sim import lanes as lanes_module  # noqa: E402
-from sim import plan as plans  # noqa: E402
-from sim.scene import Scene  # noqa: E402
+from sim.facade.scene import Scene  # noqa: E402
+from sim.step import lanes as lanes_module  # noqa: E402
+from sim.step import plan as plans  # noqa: E402
 
 OPTIONS = dict(a.split("=", 1) for a in sys.argv[1:] if "=" in a)
 SIZE = int(OPTIONS.get("size", 128))

@@ -20,7 +20,7 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 from sim import build, methods, runtime  # noqa: E402
 
 runtime.init("cpu", "f64")
-from sim.scene import Scene  # noqa: E402
+from sim.facade.scene import Scene  # noqa: E402
 from studies.energy_gain import energy_limit  # noqa: E402
 
 SCENES = {"chain": ("6", 20000), "net": ("8", 20000), "drape": ("drape", 120)}

@@ -15,7 +15,7 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 from sim import build, runtime  # noqa: E402
 
 runtime.init("cpu", "f64")
-from sim.scene import Scene  # noqa: E402
+from sim.facade.scene import Scene  # noqa: E402
 
 CASES = (
     ("6", "semi-implicit-euler"),

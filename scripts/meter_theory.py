@@ -14,10 +14,12 @@ os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 
 import numpy as np  # noqa: E402
 
-from sim import build, forces, runtime, stability  # noqa: E402
+from sim import build, runtime  # noqa: E402
+from sim.physics import forces
+from sim.theory import stability
 
 runtime.init("cpu", "f64")
-from sim.scene import Scene  # noqa: E402
+from sim.facade.scene import Scene  # noqa: E402
 
 
 def dense(meter, what, free):

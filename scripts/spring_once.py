@@ -27,10 +27,10 @@ PRECISION = "f64" if "f64" in sys.argv[1:] else "f32"
 runtime.init("cpu", PRECISION)
 import taichi as ti  # noqa: E402
 
-from sim import forces  # noqa: E402
-from sim import plan as plans  # noqa: E402
-from sim import scene as scene_module  # noqa: E402
-from sim.lanes import HALO, Lanes  # noqa: E402
+from sim.facade import scene as scene_module  # noqa: E402
+from sim.physics import forces  # noqa: E402
+from sim.step import plan as plans  # noqa: E402
+from sim.step.lanes import HALO, Lanes  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from lanes_speed import rate  # noqa: E402  (best of 5 frames after a warm-up, as the lanes' figures are timed)

@@ -5,9 +5,9 @@ import os
 # Taichi prints a banner to stdout on import; machine-readable output never goes to stdout anyway.
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
 
-from .config import Config  # noqa: E402
-from .presets import HANDOUT, PRESETS, TASK_TITLES, build, parse_sets, preset  # noqa: E402
-from .settings import INTEGRATORS, ConfigError  # noqa: E402
+from .setup.config import Config  # noqa: E402
+from .setup.presets import HANDOUT, PRESETS, TASK_TITLES, build, parse_sets, preset  # noqa: E402
+from .setup.settings import INTEGRATORS, ConfigError  # noqa: E402
 
 __all__ = [
     "HANDOUT",

@@ -36,7 +36,7 @@ class Method:
 
     @property
     def passes(self) -> tuple:
-        """The passes of one step over the knots (sim/passes.py), each reading what its neighbours wrote in the one
+        """The passes of one step over the knots (sim/step/passes.py), each reading what its neighbours wrote in the one
         before: one for a one-stage method, drift and kick for verlet, one a stage for RK; none for the solver."""
         if self.kind == RK:
             return tuple(f"stage {t}" for t in range(len(self.b)))

@@ -15,7 +15,7 @@ import sys
 import taichi as ti
 
 from .frontend import memoise_front_end
-from .settings import ConfigError
+from .setup.settings import ConfigError
 
 _state = {"arch": None, "precision": None}
 OFFLINE_CACHE_BYTES = 1 << 30
@@ -53,7 +53,7 @@ def init(arch: str = "auto", precision: str = "f32") -> str:
         return _state["arch"]
     fp = ti.f64 if precision == "f64" else ti.f32
     memoise_front_end()
-    # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/lanes.py alike so they vectorise.
+    # fast_math off: IEEE arithmetic, and LLVM then keeps the lanes of sim/step/lanes.py alike so they vectorise.
     # The offline cache may hold OFFLINE_CACHE_BYTES: at Taichi's default (100 MB, least recently used out first)
     # every task, integrator and precision's kernels do not fit, and each cold one costs seconds to a minute again.
     with cache_lock():

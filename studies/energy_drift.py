@@ -8,8 +8,8 @@ import math
 
 from sim import build
 from sim import methods as registry
-from sim.scene import Scene
-from sim.scenes import Scenes
+from sim.facade.scene import Scene
+from sim.facade.scenes import Scenes
 
 SCENES = ("chain", "net")
 SECONDS = 60.0

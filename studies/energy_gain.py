@@ -1,5 +1,5 @@
 """Where a damped scene from rest starts to gain energy, measured: the step that the stability meter
-(sim/meter.py) is held to (tests/test_meter.py, scripts/meter_accuracy.py, docs/stability.md). f64 on the CPU.
+(sim/theory/meter.py) is held to (tests/test_meter.py, scripts/meter_accuracy.py, docs/stability.md). f64 on the CPU.
 """
 
 import dataclasses
@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from sim.stability import largest_stable
+from sim.theory.stability import largest_stable
 
 
 def gains_energy(sc, frames, tol=1e-9):

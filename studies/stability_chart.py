@@ -8,10 +8,13 @@ import math
 
 import numpy as np
 
-from sim import build, reference, stability, topology
+from sim import build
 from sim import methods as registry
-from sim.scenes import Scenes
-from sim.stability import largest_stable, theory_limit
+from sim.facade.scenes import Scenes
+from sim.setup import topology
+from sim.theory import stability
+from sim.theory.stability import largest_stable, theory_limit
+from sim.twins import reference
 
 
 def stability_scene(name, k=300.0, c=5.0, seed=3, net=None):

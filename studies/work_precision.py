@@ -12,8 +12,8 @@ import taichi as ti
 
 from sim import build
 from sim import methods as registry
-from sim.run import Diverged, check
-from sim.scenes import Scenes
+from sim.facade.run import Diverged, check
+from sim.facade.scenes import Scenes
 
 T_END = 1.0  # simulated seconds at which errors are measured
 DT = 1.0 / 30.0  # a frame of the studies: its substeps make the dt ladder, from 1/30 s (where methods fail) down

@@ -29,7 +29,7 @@ os.environ[runtime.FAST_COMPILE] = "1"
 
 def _threads_a_worker():
     """Taichi's CPU threads for each of pytest-xdist's workers: the CPUs shared out among them, at least one. The
-    lanes' flow (sim/lanes.py) has threads spin-waiting on each other; with more threads than CPUs across the
+    lanes' flow (sim/step/lanes.py) has threads spin-waiting on each other; with more threads than CPUs across the
     workers, a spinning thread waits on a neighbour that is not running, and a drape took several times as long
     as on one thread (docs/testing.md). Tests of the flow's sharing start a child with threads of its own."""
     workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
@@ -118,9 +118,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def scene(task, schedule=None, **settings):
     """A scene of `task` with settings overridden (values as strings or numbers), f64 on the CPU; with
-    `schedule`, on the per-knot layout with that schedule (sim/plan.py) instead of the planned path."""
-    from sim import plan as plans
-    from sim.scene import Scene
+    `schedule`, on the per-knot layout with that schedule (sim/step/plan.py) instead of the planned path."""
+    from sim.facade.scene import Scene
+    from sim.step import plan as plans
 
     raw = {k: v for k, v in settings.items()}
     raw.update(precision="f64", arch="cpu")

@@ -163,8 +163,8 @@ def situations(task, seed=3):
     from exercises.checker.job import Probe, Variant
     from exercises.checker.probes import held_probes
     from sim import build
-    from sim.settings import STAR
-    from sim.topology import start_positions
+    from sim.setup.settings import STAR
+    from sim.setup.topology import start_positions
 
     rng = np.random.default_rng(seed)
     star = np.array(STAR, float)

@@ -52,7 +52,7 @@ def test_bad_input_gets_one_line_and_no_file(tmp_path):
 def test_taichi_example_worker_runs_its_substep():
     """The example is imported from the installed taichi (its ti.init redirected to the CPU, its net resized to
     48²) and timed."""
-    code = "from app.bench_worker import worker; worker('taichi-example', 'drape', 48, 'cpu')"
+    code = "from app.bench.worker import worker; worker('taichi-example', 'drape', 48, 'cpu')"
     run = subprocess.run(
         [sys.executable, "-c", code], input="run\ndone\n", cwd=ROOT, capture_output=True, text=True, timeout=300
     )
@@ -83,28 +83,28 @@ def _rows(rates):
 
 def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
     """Issue 14: where the serial and parallel lanes meet is measured, not hard-coded, and scenes use it."""
-    from app import bench_chart
-    from sim import machine
+    from app.bench import plot
+    from sim.step import machine
 
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS  # nothing measured here yet
-    cross = bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3), 128: (7, 6), 256: (6, 7), 512: (5, 8)}))
+    cross = plot.crossing(_rows({32: (9, 1), 64: (8, 3), 128: (7, 6), 256: (6, 7), 512: (5, 8)}))
     assert cross["lanes_serial_max_knots"] == 128 * 256 and "128² and 256²" in cross["says"]
     # a many-core machine: parallel from 64² on (an early serial win at 32² only)
-    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 9), 128: (7, 14)}))["lanes_serial_max_knots"] == 32 * 64
+    assert plot.crossing(_rows({32: (9, 1), 64: (8, 9), 128: (7, 14)}))["lanes_serial_max_knots"] == 32 * 64
     # serial everywhere: at least the largest size measured, never lowered below what is known
-    assert bench_chart.crossing(_rows({32: (9, 1), 64: (8, 3)}))["lanes_serial_max_knots"] == 64 * 64
-    assert bench_chart.crossing(_rows({32: (9, 1)})) is None  # one size: no crossing
+    assert plot.crossing(_rows({32: (9, 1), 64: (8, 3)}))["lanes_serial_max_knots"] == 64 * 64
+    assert plot.crossing(_rows({32: (9, 1)})) is None  # one size: no crossing
 
     machine.record(100, cross)
     assert machine.serial_max_knots() == 100
     from sim import build
-    from sim.scene import Scene
+    from sim.facade.scene import Scene
 
     cfg = build("8", settings=dict(size="16,16", substeps=32, precision="f64", arch="cpu"))  # 8192 knot-substeps
     import dataclasses
 
-    from sim import plan as plans
+    from sim.step import plan as plans
 
     two = dataclasses.replace(plans.Machine.here(), threads=2)  # the suite's workers run one thread each
     assert two.lanes_serial_max_knots == 100 and two.measured
@@ -119,11 +119,11 @@ def test_the_crossing_is_found_on_the_machine_and_used(tmp_path, monkeypatch):
 
 
 def test_the_scaling_chart_is_a_png(tmp_path, monkeypatch):
-    from app import bench_chart
+    from app.bench import plot
 
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     rows = _rows({32: (9, 1), 64: (8, 3), 128: (7, 8)})
     rows.append(dict(rows[0], impl="taichi-example"))
-    assert bench_chart.plot(rows, str(tmp_path / "bench.png"))
+    assert plot.plot(rows, str(tmp_path / "bench.png"))
     assert (tmp_path / "bench.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert not bench_chart.plot(rows[:2], str(tmp_path / "one.png")) and not (tmp_path / "one.png").exists()
+    assert not plot.plot(rows[:2], str(tmp_path / "one.png")) and not (tmp_path / "one.png").exists()

@@ -126,7 +126,7 @@ def test_bad_input_one_line_exit_2_nothing_written(tmp_path, args, message):
 def test_auto_substeps_follow_the_meters_latest_estimate(tmp_path):
     """With the meter every 4th frame, substeps=auto changes only at frames where the meter ran, to the plan of
     that frame's estimate."""
-    from sim import stability
+    from sim.theory import stability
 
     out = tmp_path / "auto.npz"
     args = ("--task", "6", "--substeps", "auto", "--set", "k=30000", "--frames", "24", "--meter-every", "4")

@@ -12,7 +12,7 @@ import pytest
 from conftest import scene, tier
 
 from sim import build
-from sim.numpy_net import NumpyNet
+from sim.twins.numpy_net import NumpyNet
 
 SMALL = dict(size="64", spacing=1 / 64, k=3e4 * 64, c=1e4 / 64)
 

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from conftest import scene
 
-from app.controls import Controller
-from app.grab import HELD, Grabber, pick, toggle_fixed
-from app.stage import TASKS
-from app.view import View2D, View3D
+from app.draw.view import View2D, View3D
+from app.window.controls import Controller
+from app.window.grab import HELD, Grabber, pick, toggle_fixed
+from app.window.stage import TASKS
 
 
 def test_pick_2d_square_of_7px_lowest_index_wins():
@@ -185,7 +185,7 @@ def test_duel_runs_two_integrators_and_measures_their_distance(ctl):
 
 def test_meter_readout(ctl):
     """The panel's meter: the Lanczos estimate at the state, refreshed on a clock, and the cheap bound above it."""
-    from sim import stability
+    from sim.theory import stability
 
     ctl.set_task("8")
     h, est = ctl.meter(now=1e9)

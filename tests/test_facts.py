@@ -87,7 +87,7 @@ def test_damped_oscillator_matches_exact_solution():
 
 def test_net_spring_counts():
     from sim import build
-    from sim.topology import springs
+    from sim.setup.topology import springs
 
     cfg = build("8")
     pairs = springs(cfg)

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from test_render import colour_mask
 
-from app.controls import Controller
-from app.grab import pick
+from app.window.controls import Controller
+from app.window.grab import pick
 
 SIZE = (960, 540)
 PANEL_PX = 0.27 * SIZE[0]  # app/demo.py's PANEL
@@ -17,7 +17,7 @@ KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py s
 
 @pytest.fixture(scope="module")
 def window():
-    from app.draw import open_window
+    from app.draw.drawing import open_window
 
     try:
         return open_window("framing", SIZE, show=False)
@@ -26,7 +26,7 @@ def window():
 
 
 def shot(window, ctl):
-    from app.draw import Drawing, draw_all, frame_rgb
+    from app.draw.drawing import Drawing, draw_all, frame_rgb
 
     drawing = Drawing(ctl.scenes[0], ctl.view)
     draw_all(window, [drawing])

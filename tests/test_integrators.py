@@ -8,7 +8,7 @@ import pytest
 from conftest import EXPECTED_ORDER, scene, tier
 
 from sim import INTEGRATORS
-from sim import stability as st
+from sim.theory import stability as st
 
 RNG = np.random.default_rng(7)
 EXPLICIT = [m for m in INTEGRATORS if m != "backward-euler"]
@@ -225,7 +225,7 @@ def test_semi_implicit_limit_in_practice(hw, stable):
 )
 def test_numpy_reference_equals_the_kernels(task, method):
     """The NumPy SpringModel (the checker's answer key) and the Taichi scene agree."""
-    from sim.reference import SpringModel
+    from sim.twins.reference import SpringModel
 
     sc = scene(task, integrator=method)
     x, v = sc.state()
@@ -245,7 +245,7 @@ def test_numpy_reference_equals_the_kernels(task, method):
 def test_verlet_reuses_the_last_acceleration(c):
     """One force evaluation a step: a(t + h) from the step before, taken at the predicted velocity. Undamped, that is
     exact Störmer–Verlet (no velocity in a: the same as evaluating afresh); damped, it differs from a fresh start."""
-    from sim.reference import SpringModel
+    from sim.twins.reference import SpringModel
 
     sc = scene(6, integrator="verlet", c=c)
     x, v = sc.state()
@@ -282,7 +282,7 @@ def test_backward_euler_step_solves_the_linearised_system(damper):
     """Against a dense solve with finite-difference Jacobians, from a state where every spring is stretched
     (so the CG's clamped transverse stiffness is the exact Jacobian). The axial dashpot's dependence on x is
     left out of the linearisation (as Baraff and Witkin do), so it starts from rest there."""
-    from sim.reference import SpringModel
+    from sim.twins.reference import SpringModel
 
     sc = scene(8, integrator="backward-euler", size="4x5", damper=damper, fixed="0,3")
     x, _ = sc.state()

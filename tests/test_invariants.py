@@ -86,7 +86,7 @@ def test_config_layers(tmp_path):
 
 
 def test_auto_substeps_stay_inside_the_limit():
-    from sim import stability
+    from sim.theory import stability
 
     for method in ("semi-implicit-euler", "rk4", "explicit-euler"):
         cfg = build("8", settings={"k": "1e4", "integrator": method, "substeps": "auto"})
@@ -99,8 +99,8 @@ FREED = """
 import sys
 sys.path.insert(0, {root!r})
 from sim import runtime
-from sim.presets import build
-from sim.scene import Scene
+from sim.setup.presets import build
+from sim.facade.scene import Scene
 runtime.init("cpu", "f64")
 for n in range(601):
     fs = runtime.FieldSet()
@@ -142,8 +142,8 @@ def test_field_sets_are_freed(destroy):
 
 def test_the_compiled_structure_follows_the_registry():
     """A new value of a runtime setting or of a switch that stays on reuses the compiled scene; a switch turned
-    off, or a structural setting, does not (sim/settings.py declares which is which, once)."""
-    from sim.settings import SETTINGS
+    off, or a structural setting, does not (sim/setup/settings.py declares which is which, once)."""
+    from sim.setup.settings import SETTINGS
 
     assert {s.compiled for s in SETTINGS.values()} == {"structure", "switch", "runtime"}
     base = build("drape")

@@ -1,4 +1,4 @@
-"""The large-net path (sim/lanes.py: L knots per iteration, SIMD) is the per-knot path's physics, to rounding."""
+"""The large-net path (sim/step/lanes.py: L knots per iteration, SIMD) is the per-knot path's physics, to rounding."""
 
 import os
 
@@ -7,8 +7,8 @@ import pytest
 from conftest import tier
 
 from sim import build, methods
-from sim import plan as plans
-from sim.scene import Scene
+from sim.facade.scene import Scene
+from sim.step import plan as plans
 
 CASES = {
     # the drape's model: axial dashpot, air drag, sphere contact, all three spring kinds; 19 columns leave
@@ -129,7 +129,8 @@ def test_which_scenes_take_the_lanes():
 
 def test_the_drape_shares_its_frames_among_the_cores(tmp_path, monkeypatch):
     """Above the crossing (machine.py; nothing measured here: the default) the lanes run the flow, below serial."""
-    from sim import machine, runtime
+    from sim import runtime
+    from sim.step import machine
 
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert machine.serial_max_knots() == machine.DEFAULT_SERIAL_MAX_KNOTS < 128 * 128
@@ -140,7 +141,8 @@ def test_the_drape_shares_its_frames_among_the_cores(tmp_path, monkeypatch):
 
 
 def test_the_plan_reads_the_machine_and_says_why():
-    """sim/plan.py is the one reader of the thresholds, the thread count and the crossing; its reason names them."""
+    """sim/step/plan.py is the one reader of the thresholds, the thread count and the crossing; its reason names
+    them."""
     two = plans.Machine("cpu", 2, 2048)
 
     def on_two(task, here=two, **settings):
@@ -192,8 +194,8 @@ FLOW_CHILD = """
 import sys
 import numpy as np
 from sim import build, runtime
-from sim import plan as plans
-from sim.scene import Scene
+from sim.step import plan as plans
+from sim.facade.scene import Scene
 runtime.init("cpu", "f64")
 print("threads", runtime.threads())
 settings = dict(size="13,19", spacing=1 / 19, k=3e4 * 19, c=1e4 / 19, substeps=9, height=0.29)
@@ -231,8 +233,8 @@ def test_the_flow_gives_the_serial_sweep_bit_for_bit(methods):
 F32_CHILD = """
 import numpy as np
 from sim import build
-from sim import plan as plans
-from sim.scene import Scene
+from sim.step import plan as plans
+from sim.facade.scene import Scene
 DRAPE = dict(size="13,21", spacing=1 / 21, k=3e4 * 21, c=1e4 / 21, substeps="auto", height=0.29)
 for task, method, more in (("drape", "semi-implicit-euler", DRAPE), ("drape", "verlet", DRAPE),
                            ("8", "semi-implicit-euler", dict(substeps=4))):  # 10×10: 2 columns a lane, 3 empty

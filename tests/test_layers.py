@@ -97,8 +97,8 @@ def test_the_sandbox_blocks_and_hides_every_package_of_ours():
     from exercises.checker import runner, sandbox
 
     with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
-        packages = tomllib.load(fh)["tool"]["setuptools"]["packages"]
-    top = {p.split(".")[0] for p in packages}
+        packages = tomllib.load(fh)["tool"]["setuptools"]["packages"]["find"]["include"]
+    top = {p.split(".")[0].rstrip("*") for p in packages}
     assert top == set(OURS) == set(runner.BLOCKED) == set(sandbox.OWN_PACKAGES)
 
 
@@ -142,5 +142,6 @@ def circles_in(graph):
 def test_no_module_imports_itself_round_a_circle():
     assert circles_in({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]  # the walk sees one
     graph = module_graph()
-    assert "sim.passes" in graph["sim.integrators"] and "sim.flow" in graph["sim.lanes"]  # relative imports resolved
+    assert "sim.step.passes" in graph["sim.step.integrators"]  # relative imports resolved
+    assert "sim.step.flow" in graph["sim.step.lanes"]
     assert circles_in(graph) == []

@@ -1,4 +1,4 @@
-"""The stability meter (sim/meter.py): ω_max of the linearised scene at its state, its method's stable step, and
+"""The stability meter (sim/theory/meter.py): ω_max of the linearised scene at its state, its method's stable step, and
 substeps=auto planned from them."""
 
 import math
@@ -8,7 +8,8 @@ import pytest
 from conftest import scene, tier
 
 from sim import methods as registry
-from sim import reference, stability
+from sim.theory import stability
+from sim.twins import reference
 from studies import energy_gain
 
 

@@ -1,11 +1,11 @@
-"""The live window's checker list (app/panel.py verdict_lines): every item is there, pass or fail, in lines that
+"""The live window's checker list (app/window/panel.py verdict_lines): every item is there, pass or fail, in lines that
 fit the panel's width, in the characters GGUI's font has."""
 
 import random
 
 import pytest
 
-from app.panel import ascii_short, verdict_lines
+from app.window.panel import ascii_short, verdict_lines
 from exercises.checker.texts_items import SHORT
 
 WORDS = ["the", "shear", "springs'", "rest", "length", "is", "h,", "not", "√2·h:", "f", "−", "c·(v1", "v0)", "½", "≈"]

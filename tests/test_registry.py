@@ -34,9 +34,10 @@ os.environ["ENABLE_TAICHI_HEADER_PRINT"] = "0"
 from sim import methods
 methods.register(methods.Method("ralston", methods.RK, 2, False, "Ralston's RK2", "p", "tab:cyan",
                                 a=((2 / 3,),), b=(0.25, 0.75)))
-from sim import build, runtime, stability
-from sim.reference import SpringModel
-from sim.scene import Scene
+from sim import build, runtime
+from sim.theory import stability
+from sim.twins.reference import SpringModel
+from sim.facade.scene import Scene
 from app.chart import MARKERS
 runtime.init("cpu", "f64")
 assert "ralston" in MARKERS

@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 from conftest import biyon, scene
 
-from sim.settings import STAR
+from sim.setup.settings import STAR
 
 KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py starts Taichi afresh between others)
 
 
 @pytest.fixture(scope="module")
 def window():
-    from app.draw import open_window
+    from app.draw.drawing import open_window
 
     try:
         return open_window("test", (640, 480), show=False)
@@ -23,8 +23,8 @@ def window():
 
 
 def draw(window, sc, view=None):
-    from app.draw import Drawing, frame_rgb
-    from app.view import view_for
+    from app.draw.drawing import Drawing, frame_rgb
+    from app.draw.view import view_for
 
     Drawing(sc, view or view_for(sc.cfg)).draw(window)
     return frame_rgb(window)
@@ -50,7 +50,7 @@ def blob_centre(img, pixel, colour, radius=6):
 
 
 def test_star_tips_land_on_mapped_pixels(window):
-    from app.view import View2D
+    from app.draw.view import View2D
 
     sc = scene(1, fixed="0")
     img = draw(window, sc)
@@ -65,7 +65,7 @@ def test_star_tips_land_on_mapped_pixels(window):
 
 
 def test_task2_frame15_is_a_quarter_turn_clockwise(window):
-    from app.view import View2D
+    from app.draw.view import View2D
 
     sc = scene(2)
     sc.advance(15)
@@ -77,7 +77,7 @@ def test_task2_frame15_is_a_quarter_turn_clockwise(window):
 
 
 def test_net_corners_land_where_the_camera_projects(window):
-    from app.view import View3D
+    from app.draw.view import View3D
 
     sc = scene(8)
     x = sc.state()[0]
@@ -96,11 +96,11 @@ def test_drape_rests_in_front_of_its_sphere(tmp_path):
     Drawn by `biyon render` in its own process, as a user meets it. Drawn in the suite's own process, after the
     other windows and scenes of its worker, the cloth was missing in about one fresh-clone run of six (98 % of
     these knots in the ball's colour, in the second frame too), and never when this file or this test ran alone:
-    GGUI's vertex buffers held what their memory had held (app/draw.py `_zeroed_vertex_buffers`, the next test,
+    GGUI's vertex buffers held what their memory had held (app/draw/drawing.py `_zeroed_vertex_buffers`, the next test,
     docs/testing.md)."""
     import imageio.v3 as iio
 
-    from app.view import view_for
+    from app.draw.view import view_for
 
     out = tmp_path / "r"
     # one image a simulated second: image 1 is after 60 frames, fallen 0.3 and resting on the sphere
@@ -146,7 +146,7 @@ def _turned(view, dx, dy):
 
 
 def test_trackball_full_window_drag_is_one_turn():
-    from app.view import View3D
+    from app.draw.view import View3D
 
     view = View3D()
     view.turn(640, 0)

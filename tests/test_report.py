@@ -112,7 +112,7 @@ def test_one_file_gets_its_own_page(tmp_path, task):
 
 def test_a_failing_file_shows_its_counterexample(tmp_path):
     """The shrunk counterexample drawn beside its message: the knots, the knot that differs ringed, and the answer
-    key's and the file's acceleration there as arrows of two colours (app/counterexample.py)."""
+    key's and the file's acceleration there as arrows of two colours (app/report/counterexample.py)."""
     path = tmp_path / "mine.py"
     solution = read(os.path.join(ROOT, "exercises", "solutions", "task4.py"))
     path.write_text(solution.replace("-k * (l - l0) * e", "-k * ti.max(l - l0, 0.0) * e"))  # pulls, never pushes

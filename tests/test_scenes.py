@@ -1,9 +1,9 @@
-"""sim/scenes.py: the compiled scenes that the window and the studies share, kept by structure."""
+"""sim/facade/scenes.py: the compiled scenes that the window and the studies share, kept by structure."""
 
 import dataclasses
 
 from sim import build
-from sim.scenes import Scenes
+from sim.facade.scenes import Scenes
 
 
 def test_a_config_of_the_same_structure_gets_its_scene_back_retuned():

@@ -1,5 +1,5 @@
-"""A student's file running live (app/student.py, app/live.py): in a sandboxed child, with the same fields, mouse
-and drawing as the reference scene; a save reloads it from the current state, a broken save keeps the last good
+"""A student's file running live (app/live/student.py, app/live/child.py): in a sandboxed child, with the same fields,
+mouse and drawing as the reference scene; a save reloads it from the current state, a broken save keeps the last good
 file, a stuck update() never blocks a frame, and nothing the file does leaves its sandbox."""
 
 import os
@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 from conftest import ROOT, biyon, leftover_checks, scene, tier
 
-from app.controls import Controller
-from app.live import FRAME_S
-from app.live_scene import LiveScene
-from app.student import Student
+from app.live.child import FRAME_S
+from app.live.scene import LiveScene
+from app.live.student import Student
+from app.window.controls import Controller
 from exercises.checker import sandbox
 from sim import ConfigError, build
 

@@ -1,4 +1,4 @@
-"""A force term on a knot is one class in sim/terms.py: a term added at run time (in a child process, since it
+"""A force term on a knot is one class in sim/physics/terms.py: a term added at run time (in a child process, since it
 changes what every kernel compiles) is in the per-knot step, the lanes, the implicit step's matrix, the meter and
 the NumPy answer key, with nothing else changed."""
 
@@ -13,9 +13,11 @@ BREEZE = """
 import sys
 sys.path.insert(0, sys.argv[1])
 import numpy as np
-from sim import build, plan as plans, runtime, terms
-from sim.reference import SpringModel
-from sim.scene import Scene
+from sim import build, runtime
+from sim.physics import terms
+from sim.step import plan as plans
+from sim.twins.reference import SpringModel
+from sim.facade.scene import Scene
 
 U, RATE = np.array([0.3, 0.0, -0.2]), 0.7
 

@@ -5,11 +5,11 @@ Running a submission:
 - job.py        the variants and probes the child runs, and what comes back (trajectories, errors, its end)
 - sandbox.py    the child process that runs the file (bubblewrap where there is one), its timeout
 - runner.py     inside that child: imports the file, runs update() from the given states, writes the numbers
-- serve.py      the live window's child (app/live.py): loads the file once, runs one update() a frame on the
+- serve.py      the live window's child (app/live/child.py): loads the file once, runs one update() a frame on the
                 window's state, reloaded in a new child on each save
 
 What it is judged against:
-- answer_key.py the handout's constants (from sim/presets.py) and springs, the "changed" variant's constants
+- answer_key.py the handout's constants (from sim/setup/presets.py) and springs, the "changed" variant's constants
 - probes.py     the variants and the states each probe starts from
 - behaviour.py  the answer key run in each situation beside the file: the verdict by behaviour
 

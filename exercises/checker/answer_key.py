@@ -1,4 +1,4 @@
-"""The answer key of each physics task: the handout's constants (sim/presets.py's tasks, where the app reads
+"""The answer key of each physics task: the handout's constants (sim/setup/presets.py's tasks, where the app reads
 them too), the springs it has, and the constants of the "changed" variant the checker runs a submission as.
 
 Three variants of the submission run (exercises/checker/runner.py rewrites the module's constants; the probes
@@ -21,8 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sim.presets import preset
-from sim.settings import STAR
+from sim.setup.presets import preset
+from sim.setup.settings import STAR
 
 from .fit import REST_FACTOR, chain_stencil, net_stencil
 
@@ -128,7 +128,7 @@ def key_for(task):
 
 
 def springs_of(key, stencil, rest=None):
-    """The answer key's spring list (a, b, rest) for sim.reference.SpringModel."""
+    """The answer key's spring list (a, b, rest) for sim.twins.reference.SpringModel."""
     have = key.present(stencil)
     rests = key.rest_of(stencil, rest)
     rows = [

@@ -1,5 +1,5 @@
 """The verdict by behaviour: what the submission's update() did in each situation the checker put it in, beside
-what the answer key does there (sim/reference.py's SpringModel with the handout's springs).
+what the answer key does there (sim/twins/reference.py's SpringModel with the handout's springs).
 
 The situations are the app's: random states, knots fixed (1) and held by the mouse (2) anywhere, one frame and
 several, every constant changed (k, c, m, l0 or h, g, dt) all together and one at a time, a net of another,
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sim.methods import REGISTRY
-from sim.reference import SpringModel
+from sim.twins.reference import SpringModel
 
 from .answer_key import DT0, LONGER, RESIZED, key_for, springs_of
 from .probes import ALONE

@@ -19,11 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sim import topology
-from sim.topology import HALF_STENCIL
+from sim.setup import topology
+from sim.setup.topology import HALF_STENCIL
 
 TERMS = ("d", "e", "ld", "w", "axial")  # the per-partner columns, in order
-NET_OFFSETS = [  # the net's 12 partners, from the app's stencil (sim/topology.py): each kind's half, then its negation
+NET_OFFSETS = [  # the net's 12 partners, from sim/setup/topology.py's stencil: each kind's half, then its negation
     (o, kind) for kind, half in HALF_STENCIL.items() for o in (*half, *((-di, -dj) for di, dj in half))
 ]
 REST_FACTOR = {**topology.REST_FACTOR, "segment": 1.0}  # a chain's segment: l0

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from sim.settings import STAR
+from sim.setup.settings import STAR
 
 from .answer_key import H
 from .texts import fmt, fmt_dt, fmt_pair

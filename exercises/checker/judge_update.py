@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from sim import methods as registry
-from sim.reference import step
+from sim.twins.reference import step
 
 from .fit import one_stage
 from .texts import fmt, fmt_dt, fmt_pair

@@ -3,15 +3,15 @@ preset's start, the first second or half second) and the answer key's from the s
 few frames and rounded, with the lines to draw between the knots.
 
 Task 1 draws the file's polyline against the handout's star; task 2 the star turned by the handout's matrix;
-tasks 3–8 the probe that starts from the preset ("handout", "star" or "net") against sim.reference's step.
+tasks 3–8 the probe that starts from the preset ("handout", "star" or "net") against sim.twins.reference's step.
 """
 
 import math
 
 import numpy as np
 
-from sim.reference import SpringModel
-from sim.settings import STAR
+from sim.setup.settings import STAR
+from sim.twins.reference import SpringModel
 
 from .answer_key import H, key_for, springs_of
 

@@ -5,7 +5,7 @@ knots on top of each other or very close, and the first fit probe's state run ag
 
 import numpy as np
 
-from sim.settings import STAR
+from sim.setup.settings import STAR
 
 from .answer_key import CHAIN, DT0, LONGER, NET, RESIZED, key_for
 from .fit import chain_stencil, net_stencil, rest_state
@@ -139,7 +139,7 @@ def _written_probes(key, rng):
         start, long_name, long_fixed, meet_pair = star, "star", fixed0, (2, 1)
     else:
         from sim import build
-        from sim.topology import start_positions
+        from sim.setup.topology import start_positions
 
         cfg = build("8")
         st, rest, speed = net_stencil(*NET), 1.0, 0.5
@@ -194,7 +194,7 @@ def _across_the_view(key, st, rest, speed, fixed, rng):
 
 
 VIEW_2D = np.array([130.0, 95.0])  # a knot near the 2D window's edge, in world units
-SAG = 0.4  # a pinned net under gravity hangs about this fraction of its width below its start (app/view.py)
+SAG = 0.4  # a pinned net under gravity hangs about this fraction of its width below its start (app/draw/view.py)
 
 
 def _unit(rng, dim):

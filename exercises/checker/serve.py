@@ -1,5 +1,5 @@
 """The live window's child process: a student's file, loaded once, runs one update() per frame on the state that
-the window sends, and sends x and v back. It draws nothing and decides nothing (app/live.py is the other end).
+the window sends, and sends x and v back. It draws nothing and decides nothing (app/live/child.py is the other end).
 
 Run as `python -I serve.py` in a temporary folder (inside the sandbox, like runner.py, whose loader it shares).
 Its stdin and stdout carry the protocol; what the file prints goes to output.txt. Messages are a type byte, a

@@ -15,7 +15,7 @@ import numpy as np
 
 from sim import build
 from sim.methods import REGISTRY
-from sim.reference import SpringModel
+from sim.twins.reference import SpringModel
 
 from .answer_key import DT0, LONGER, RESIZED, key_for, springs_of
 from .behaviour import ACCEPTED, TOL, model_of

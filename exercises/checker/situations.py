@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sim.settings import STAR
+from sim.setup.settings import STAR
 
 from .job import Probe
 
