@@ -13,7 +13,8 @@ import time
 from sim.methods import REGISTRY
 
 from .args import UsageError
-from .files import Staged, check_file, check_folder
+from .files.paths import check_file, check_folder
+from .files.staging import Staged
 
 QUICK = {
     "work-precision": dict(ladder=(16, 32, 64, 128), repeats=2),

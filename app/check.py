@@ -17,7 +17,8 @@ import time
 
 from sim.setup.settings import ConfigError
 
-from .files import Staged, atomic_path, check_file, check_folder, check_input
+from .files.paths import check_file, check_folder, check_input
+from .files.staging import Staged, atomic_path
 
 TIMEOUT_MAX = 600.0
 

@@ -33,18 +33,18 @@ def main(argv=None):
     if not args.command:
         parser.print_help()
         return EXIT_BAD_INPUT
-    from . import files
+    from .files import temp
 
-    files.GUI_PRIVATE_CWD = True
+    temp.GUI_PRIVATE_CWD = True
     warnings.simplefilter("ignore", RuntimeWarning)  # overflow is judged (exit 3), not printed
     try:
-        files.private_temp()  # TMPDIR/biyon.PID.*: everything of ours in TMPDIR, removed on the way out
+        temp.private_temp()  # TMPDIR/biyon.PID.*: everything of ours in TMPDIR, removed on the way out
         return _run(args)
     finally:
-        files.GUI_PRIVATE_CWD = False
-        files.restore_temp()
-        if not files.in_temp(os.getcwd()):  # a window's process works inside it until _settle (imgui.ini)
-            files.end_temp()
+        temp.GUI_PRIVATE_CWD = False
+        temp.restore_temp()
+        if not temp.in_temp(os.getcwd()):  # a window's process works inside it until _settle (imgui.ini)
+            temp.end_temp()
 
 
 def entry():
@@ -60,9 +60,9 @@ def entry():
 
 def _late(signum, frame):
     os.write(2, b"biyon: interrupted while shutting down; what was written stays\n")
-    from . import files
+    from .files import temp
 
-    files.end_temp()
+    temp.end_temp()
     os._exit(143 if signum == signal.SIGTERM else EXIT_INTERRUPTED)
 
 
@@ -77,7 +77,7 @@ def _settle(code):
         from sim import runtime
 
         runtime.shutdown()
-    atexit._run_exitfuncs()  # files.end_temp among them
+    atexit._run_exitfuncs()  # temp.end_temp among them
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(code)
@@ -110,10 +110,10 @@ def _cannot_write(exc):
     """`cannot write 'PATH': why`; a full disk (or quota) names the disk's mount point."""
     import errno
 
-    from .files import _show, mount_of
+    from .files.paths import mount_of, show
 
-    where = f" {_show(exc.filename)}" if exc.filename else ""
+    where = f" {show(exc.filename)}" if exc.filename else ""
     why = exc.strerror or (str(exc.args[0]) if exc.args else "") or type(exc).__name__
     if exc.errno in (errno.ENOSPC, errno.EDQUOT) and exc.filename:
-        why += f" (the disk mounted at {_show(mount_of(exc.filename))} is full)"
+        why += f" (the disk mounted at {show(mount_of(exc.filename))} is full)"
     return f"cannot write{where}: {why}"

@@ -56,18 +56,18 @@ def run(args):
         raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0 (run until closed) or more")
     stats = None
     if args.stats is not None:
-        from .files import check_file
+        from .files.paths import check_file
 
         stats = check_file(args.stats, "--stats", (".json",))
     shot = None
     if args.screenshot is not None:
-        from .files import check_file
+        from .files.paths import check_file
 
         if not args.frames:
             raise UsageError("--screenshot: needs --frames N (the frame it saves is the last one)")
         shot = check_file(args.screenshot, "--screenshot", (".png",))
     if args.solution is not None:  # a folder or a missing file is said before a window opens
-        from .files import check_input
+        from .files.paths import check_input
 
         args.solution = check_input(args.solution, "--solution", "a student's .py file")
     task = args.task or "1"

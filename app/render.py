@@ -15,7 +15,8 @@ import time
 from sim.setup.settings import ConfigError
 
 from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
-from .files import Staged, check_file, check_folder
+from .files.paths import check_file, check_folder
+from .files.staging import Staged
 
 MAX_GIF_FPS = 50
 MIN_FPS = 0.01  # a GIF frame lasts at most 655.35 s
@@ -161,7 +162,7 @@ def _ffmpeg_failed(path):
     """Why ffmpeg could not write `path`: a full disk (where little is free now), else ffmpeg itself."""
     import errno
 
-    from .files import free_bytes
+    from .files.paths import free_bytes
 
     free = free_bytes(os.path.dirname(path))
     if free is not None and free < 1 << 20:
@@ -249,7 +250,7 @@ def run(args):
     if args.solution and args.all:
         raise UsageError("--solution renders one task: give --task N")
     if args.solution is not None:
-        from .files import check_input
+        from .files.paths import check_input
 
         args.solution = check_input(args.solution, "--solution", "a student's .py file")
     tasks = list(HANDOUT) if args.all else [args.task]

@@ -6,7 +6,8 @@ import sys
 import numpy as np
 
 from .args import SETTINGS_EPILOG, UsageError, add_scene_args, scene_config
-from .files import atomic_path, check_file
+from .files.paths import check_file
+from .files.staging import atomic_path
 
 
 def add_parser(sub):

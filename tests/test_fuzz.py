@@ -250,9 +250,9 @@ STAGE_AND_DIE = textwrap.dedent(
     """
     import os, signal, sys
     sys.path.insert(0, {root!r})
-    from app import files
+    from app.files import staging
     out = sys.argv[1]
-    stage = files.Staged(out)
+    stage = staging.Staged(out)
     for i in range(20):
         with open(stage.path(f"f{{i:02d}}.txt"), "w") as fh:
             fh.write("new")
@@ -264,7 +264,7 @@ STAGE_AND_DIE = textwrap.dedent(
         if len(done) == after:
             os.kill(os.getpid(), signal.SIGTERM)
         real(a, b)
-    files.os.replace = replace
+    staging.os.replace = replace
     stage.commit()
     """
 )

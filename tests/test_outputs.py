@@ -1,5 +1,5 @@
 """Every writer as a user meets it (`biyon` in a child process): into a mount point, onto a full disk, killed with
-SIGKILL at a random moment, interrupted with SIGTERM or SIGINT (app/files.py, docs/files.md).
+SIGKILL at a random moment, interrupted with SIGTERM or SIGINT (app/files/, docs/files.md).
 
 The mount points are tmpfs, which needs root (or sudo without a password, as on CI's runners); where mounting is
 refused those tests are skipped, saying so. The random moments come from one seed a test, printed on failure."""
@@ -18,7 +18,7 @@ import zipfile
 import pytest
 from conftest import CHECK_GROUP, ROOT, folder_flags, tier
 
-from app.files import STAGING
+from app.files.leftovers import STAGING
 
 SOLUTION = os.path.join(ROOT, "exercises", "solutions", "task4.py")
 TAG = "BIYON_TEST_OURS"  # every process a command here starts inherits it (the sandboxed ones carry CHECK_GROUP)

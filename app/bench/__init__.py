@@ -1,2 +1,2 @@
 """The bench: `biyon bench` (command.py), the child that times one implementation (worker.py), its chart
-(plot.py). Imports app/args.py, app/files.py, app/chart.py and sim/."""
+(plot.py). Imports app/args.py, app/files/, app/chart.py and sim/."""

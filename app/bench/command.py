@@ -18,7 +18,8 @@ import sys
 import tempfile
 
 from ..args import UsageError
-from ..files import atomic_path, check_file
+from ..files.paths import check_file
+from ..files.staging import atomic_path
 from . import plot
 
 SIZES = (10, 32, 64, 128, 256)  # the net

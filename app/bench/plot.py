@@ -1,6 +1,6 @@
 """The bench's scaling chart (media/bench.png) and the serial/parallel crossing of the drape's SIMD lanes."""
 
-from ..files import atomic_path
+from ..files.staging import atomic_path
 
 STYLE = {  # impl: (label, colour, marker)
     "biyon-serial": ("biyon, lanes, one serial launch a frame", "tab:red", "o"),

@@ -72,9 +72,9 @@ _GUI_DIR = []
 
 
 def _private_cwd():
-    from .. import files
+    from ..files import temp
 
-    if files.GUI_PRIVATE_CWD and not _GUI_DIR:
+    if temp.GUI_PRIVATE_CWD and not _GUI_DIR:
         import atexit
         import shutil
         import tempfile

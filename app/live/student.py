@@ -70,7 +70,7 @@ class Student:
     def open(cls, path, task, arch="auto", precision="f32", lang="en", verdicts=True):
         """Start Taichi here (the scene's fields), the file's child, and load it (blocking); one-line ConfigError
         if it cannot. verdicts: each good save starts the checker in the background (the window's panel)."""
-        from ..files import check_input
+        from ..files.paths import check_input
 
         path = check_input(path, "--solution", "a student's .py file")
         runtime.init(arch, precision)

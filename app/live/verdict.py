@@ -74,7 +74,7 @@ class Verdict:
 def main(task, path, out, lang):
     from exercises.checker import check, summary_lines
 
-    from ..files import atomic_path
+    from ..files.staging import atomic_path
 
     english = []
     result = check(int(task), path, lang=lang, english=english)

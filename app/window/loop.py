@@ -188,12 +188,12 @@ class Window:
         if screenshot and image is not None:
             import imageio.v3 as iio
 
-            from ..files import atomic_path
+            from ..files.staging import atomic_path
 
             with atomic_path(screenshot) as tmp:
                 iio.imwrite(tmp, image, extension=".png")
         if stats_path:
-            from ..files import atomic_path
+            from ..files.staging import atomic_path
 
             with atomic_path(stats_path) as tmp, open(tmp, "w") as fh:
                 json.dump(self.stats, fh, indent=1)
