@@ -87,7 +87,7 @@ def run(args):
     first = scene_config(args, default_task=task, integrator=integrator)
     if not has_display():
         return headless_fallback(args, first)
-    from .draw.drawing import open_window
+    from .draw.gui import open_window
 
     settings = scene_settings(args)
     try:

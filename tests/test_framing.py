@@ -17,7 +17,7 @@ KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py s
 
 @pytest.fixture(scope="module")
 def window():
-    from app.draw.drawing import open_window
+    from app.draw.gui import open_window
 
     try:
         return open_window("framing", SIZE, show=False)
@@ -26,7 +26,8 @@ def window():
 
 
 def shot(window, ctl):
-    from app.draw.drawing import Drawing, draw_all, frame_rgb
+    from app.draw.drawing import Drawing, draw_all
+    from app.draw.gui import frame_rgb
 
     drawing = Drawing(ctl.scenes[0], ctl.view)
     draw_all(window, [drawing])

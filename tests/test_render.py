@@ -14,7 +14,7 @@ KEEPS_TAICHI = True  # the window lives across the module's tests (conftest.py s
 
 @pytest.fixture(scope="module")
 def window():
-    from app.draw.drawing import open_window
+    from app.draw.gui import open_window
 
     try:
         return open_window("test", (640, 480), show=False)
@@ -23,7 +23,8 @@ def window():
 
 
 def draw(window, sc, view=None):
-    from app.draw.drawing import Drawing, frame_rgb
+    from app.draw.drawing import Drawing
+    from app.draw.gui import frame_rgb
     from app.draw.view import view_for
 
     Drawing(sc, view or view_for(sc.cfg)).draw(window)
@@ -96,7 +97,7 @@ def test_drape_rests_in_front_of_its_sphere(tmp_path):
     Drawn by `biyon render` in its own process, as a user meets it. Drawn in the suite's own process, after the
     other windows and scenes of its worker, the cloth was missing in about one fresh-clone run of six (98 % of
     these knots in the ball's colour, in the second frame too), and never when this file or this test ran alone:
-    GGUI's vertex buffers held what their memory had held (app/draw/drawing.py `_zeroed_vertex_buffers`, the next test,
+    GGUI's vertex buffers held what their memory had held (app/draw/gui.py `_zeroed_vertex_buffers`, the next test,
     docs/testing.md)."""
     import imageio.v3 as iio
 

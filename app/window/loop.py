@@ -124,7 +124,8 @@ class Window:
             ring.update(knot=int(knot), px=[float(c) for c in px], frames=ring["frames"] + 1)
 
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
-        from ..draw.drawing import draw_all, frame_rgb
+        from ..draw.drawing import draw_all
+        from ..draw.gui import frame_rgb
 
         frames, durations, phases, image = 0, {}, {}, None
         checker = {}  # with a student's file: frame times while its checker runs, and after
