@@ -10,9 +10,7 @@ After each load of the file the checker runs in the background, and the panel sh
 
 import json
 import os
-import queue
 import sys
-import threading
 import time
 from dataclasses import dataclass
 
@@ -21,7 +19,8 @@ import numpy as np
 from sim import runtime
 from sim.setup.settings import ConfigError
 
-from .child import DIED, LOAD_S, Child, Link, result_of
+from .child import DIED, LOAD_S, Link, result_of
+from .launcher import Launcher
 from .scene import LiveScene
 from .verdict import Verdict
 
@@ -53,7 +52,7 @@ class Student:
         self.sandboxed = sandbox_kind() == "bwrap"
         self.info = {}
         self.candidate = None  # the Load under way
-        self.spare = None  # a child with Taichi starting, for the next load
+        self.launcher = Launcher()  # starts and stops the children, with a spare for the next load
         self.overrides, self.first_cfg, self.scene_ref = {}, None, None
         self.seen, self._watched = self._mtime(), 0.0
         self.loaded = None  # the file's time stamp and the constants that the active child runs
@@ -61,9 +60,6 @@ class Student:
         self.line, self.error = "", None  # the panel's load line, and the last failed load's message
         self.link = Link(None, self._stopped)  # the active child's frame exchange (app/live/child.py)
         self.verdict, self.verdicts = Verdict(self.task, self.path, lang), True
-        self._lock, self._jobs, self.closed = threading.Lock(), queue.Queue(), False
-        self._worker = threading.Thread(target=self._serve, daemon=True)
-        self._worker.start()
 
     # ---- opening -------------------------------------------------------------------------------------
     @classmethod
@@ -91,7 +87,7 @@ class Student:
             why = student.reloads[-1]["error"] if student.reloads else student.line
             raise ConfigError(f"--solution: {path} {why}")
         student.open_s = time.perf_counter() - began  # a load without a spare: Python and Taichi start too
-        student._start_spare()
+        student.launcher.start_spare()
         return student
 
     def start_verdict(self):
@@ -108,48 +104,16 @@ class Student:
 
     def close(self):
         """Stop the verdict and every child: nothing of the file outlives the window."""
-        with self._lock:
-            self.closed = True  # a spare still starting closes itself
-        self._jobs.put(None)
-        self._worker.join()  # the starts and stops asked for so far are done
+        self.launcher.close()  # the starts and stops asked for so far are done, and the spare closed
         self.verdict.stop()
-        for child in (self.link.child, self.spare, self.candidate and self.candidate.child):
+        for child in (self.link.child, self.candidate and self.candidate.child):
             if child is not None:
                 child.close()
-        self.link.child = self.spare = self.candidate = None
-
-    def _later(self, work):
-        """Start and stop children off the window's thread (a start forks a process, a stop waits for one), on
-        one thread that lives as long as this: bwrap --die-with-parent kills its sandbox when the *thread* that
-        started it ends (PR_SET_PDEATHSIG), so a child started from a passing thread would die with it."""
-        self._jobs.put(work)
-
-    def _serve(self):
-        while (work := self._jobs.get()) is not None:
-            work()
-
-    def _retire(self, child):
-        self._later(child.close)
-
-    def _start_spare(self):
-        def start():
-            child = Child()
-            with self._lock:
-                if self.spare is None and not self.closed:
-                    self.spare, child = child, None
-            if child is not None:
-                child.close()
-
-        self._later(start)
-
-    def _take_spare(self):
-        with self._lock:
-            child, self.spare = self.spare, None
-        return child or Child()
+        self.link.child = self.candidate = None
 
     def _stopped(self, child, why):
         """The active child stopped (stuck, or its process ended): it goes, and the panel and terminal say why."""
-        self._retire(child)
+        self.launcher.retire(child)
         self.error = why
         self.say(f"{self.name}: {why}")
 
@@ -207,11 +171,11 @@ class Student:
         if want is None:
             self.line = f"cannot read {self.name}"
             return
-        child = self._take_spare()
+        child = self.launcher.take_spare()
         try:
             child.load(self.path, self.overrides)
         except OSError as exc:  # the file went between its time stamp and the copy
-            self._retire(child)
+            self.launcher.retire(child)
             self.failed_at, self.line = want, f"cannot read {self.name}: {exc.strerror}"
             return
         reason = "open" if self.loaded is None else "constants" if want[0] == self.loaded[0] else "save"
@@ -251,7 +215,7 @@ class Student:
 
     def _fail(self, why):
         load, self.candidate = self.candidate, None
-        self._retire(load.child)
+        self.launcher.retire(load.child)
         self.failed_at = load.want
         self.error = f"{self.name} {why}"
         self.line = f"kept the last good file: {self.error}"
@@ -259,7 +223,7 @@ class Student:
         self.reloads.append({"reason": load.reason, "ok": False, "s": s, "error": why[:200]})
         if load.reason != "open":  # a first load that fails is open()'s one line
             self.say(f"{self.error} — the last good version keeps running")
-            self._start_spare()
+            self.launcher.start_spare()
         return False
 
     def _swap(self):
@@ -268,7 +232,7 @@ class Student:
         self.link.take(load.child)  # warm (its smoke frame compiled), with no state yet
         self.loaded, self.error = load.want, None
         if old is not None:
-            self._retire(old)
+            self.launcher.retire(old)
         if load.reason == "open":  # open() starts the spare; the verdict is the caller's (the window, not render)
             self.line = f"loaded {self.name}"
             return True
@@ -279,7 +243,7 @@ class Student:
         self.reloads.append(record)
         self.line = f"{'reloaded' if load.reason == 'save' else 'constants set in'} {self.name} ({took:.1f} s)"
         self.say(self.line)
-        self._start_spare()
+        self.launcher.start_spare()
         if load.reason == "save" and self.verdicts:
             self.verdict.start()
         return True
