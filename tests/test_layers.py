@@ -1,92 +1,79 @@
-"""The import layers (docs/architecture.md), read from the source: the runtime physics (sim/) knows nothing of the
-studies, the checker or the window; the studies sit on sim/; the checker sits on sim/ and knows no window; the
-files that run inside a student's sandbox, and the templates and solutions that students copy, import no biyon
-package at all (the child blocks them, and a student's laptop has only taichi and numpy to offer)."""
+"""The import layers (docs/architecture.md) are import-linter's contracts in pyproject.toml: app above studies and
+exercises, each above sim, and sim knows nothing of ours; sim's rooms in their order; no circle in any package;
+and what runs in a student's sandboxed child, and the templates students copy, import no package of ours.
+`lint-imports` checks them in scripts/test.sh; here it runs on the tree, and on a copy with one import that
+breaks a contract. What import-linter cannot state is the last rule: those files (and the solutions, which are no
+package) import the standard library, taichi and numpy only (the child blocks the rest, and a student's laptop
+has only taichi and numpy to offer)."""
 
 import ast
 import os
+import shutil
+import subprocess
+import sys
 
 import pytest
 from conftest import ROOT
 
 OURS = ("sim", "studies", "app", "exercises")
-# what each package may import of ours (itself included)
-ALLOWED = {
-    "sim": {"sim"},
-    "studies": {"sim", "studies"},
-    "exercises": {"sim", "exercises"},
-    "app": {"sim", "studies", "exercises", "app"},
-}
-# run in the child, copied beside the student's file: stdlib, taichi and numpy only
 CHILD = ("exercises/checker/runner.py", "exercises/checker/serve.py", "sim/frontend.py")
 PLAIN = {"taichi", "numpy"}
+LINT = os.path.join(os.path.dirname(sys.executable), "lint-imports")
 
 
-def modules(package):
-    for folder, _, files in os.walk(os.path.join(ROOT, package)):
-        for name in sorted(files):
-            if name.endswith(".py"):
-                path = os.path.join(folder, name)
-                yield os.path.relpath(path, ROOT).replace(os.sep, "/")
+def lint(folder):
+    env = dict(os.environ, PYTHONPATH=str(folder))  # the folder's packages, not the installed ones
+    return subprocess.run([LINT, "--no-cache", "--no-logo"], cwd=folder, env=env, capture_output=True, text=True,
+                          timeout=120)  # fmt: skip
 
 
-def imports(rel):
-    """(module, the names taken from it, line, at module level) for each import in `rel`, relative imports
-    resolved against its package."""
-    with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
-        tree = ast.parse(fh.read(), rel)
-    package = rel.rsplit("/", 1)[0].replace("/", ".")
-    top = {id(node) for node in tree.body}
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            for alias in node.names:
-                yield alias.name, (), node.lineno, id(node) in top
-        elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:
-                parts = package.split(".")
-                base = ".".join(parts[: len(parts) - node.level + 1] + ([node.module] if node.module else []))
-            yield base, tuple(a.name for a in node.names), node.lineno, id(node) in top
+def test_the_tree_keeps_every_contract():
+    run = lint(ROOT)
+    assert run.returncode == 0 and "0 broken" in run.stdout, run.stdout + run.stderr
 
 
-def imported(rel):
-    """Top-level names of what `rel` imports, anywhere in it, with the line."""
-    for module, _, line, _ in imports(rel):
-        yield module.split(".")[0], line
+@pytest.mark.parametrize(
+    "rel, line, named",
+    [
+        ("sim/setup/topology.py", "import app", "sim.setup.topology -> app"),  # up across the layers
+        ("sim/setup/parse.py", "from sim.facade import run", "sim.setup.parse -> sim.facade.run"),  # up sim's rooms
+        ("exercises/checker/runner.py", "from . import texts", "exercises.checker.runner -> exercises.checker.texts"),
+    ],
+)
+def test_an_import_against_a_contract_fails_the_lint_naming_it(tmp_path, rel, line, named):
+    for package in OURS:
+        for folder, _, names in os.walk(os.path.join(ROOT, package)):
+            for name in names:
+                if name.endswith(".py"):
+                    src = os.path.join(folder, name)
+                    dst = tmp_path / os.path.relpath(src, ROOT)
+                    dst.parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copyfile(src, dst)
+    shutil.copyfile(os.path.join(ROOT, "pyproject.toml"), tmp_path / "pyproject.toml")
+    assert lint(tmp_path).returncode == 0  # the copy as it is keeps them
+    with open(tmp_path / rel, "a", encoding="utf-8") as fh:
+        fh.write(f"\n\ndef late():\n    {line}\n")  # a late import counts as much as one at the top
+    run = lint(tmp_path)
+    assert run.returncode != 0 and named in run.stdout, run.stdout
 
 
-def test_the_scanner_sees_relative_and_late_imports():
-    found = {name for name, _ in imported("app/chart.py")}
-    assert {"sim", "studies", "app"} <= found  # `from .args`, and the late `from studies import ...` in run()
-
-
-@pytest.mark.parametrize("package", list(ALLOWED))
-def test_each_package_imports_only_the_layers_below_it(package):
-    wrong = [
-        f"{rel}:{line} imports {name}"
-        for rel in modules(package)
-        for name, line in imported(rel)
-        if name in OURS and name not in ALLOWED[package]
-    ]
-    assert wrong == []
-
-
-def test_what_runs_in_the_sandbox_imports_no_biyon_package():
-    files = list(CHILD) + [
-        rel
-        for rel in modules("exercises")
-        if rel.count("/") == 1 or rel.startswith("exercises/solutions/")  # the templates and the answer key's files
-    ]
-    assert "exercises/task8.py" in files and "exercises/solutions/task8.py" in files
-    import sys
-
-    stdlib = set(sys.stdlib_module_names)
-    wrong = [
-        f"{rel}:{line} imports {name}"
-        for rel in files
-        for name, line in imported(rel)
-        if name not in stdlib | PLAIN and not (rel in CHILD and name == "__future__")
-    ]
+def test_what_runs_in_the_sandbox_imports_only_the_stdlib_taichi_and_numpy():
+    copied = ["exercises/" + n for n in os.listdir(os.path.join(ROOT, "exercises")) if n.startswith("task")]
+    copied += ["exercises/solutions/" + n for n in os.listdir(os.path.join(ROOT, "exercises", "solutions"))]
+    assert "exercises/task8.py" in copied and "exercises/solutions/task8.py" in copied
+    wrong = []
+    for rel in list(CHILD) + copied:
+        with open(os.path.join(ROOT, rel), encoding="utf-8") as fh:
+            tree = ast.parse(fh.read(), rel)
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                wrong.append(f"{rel}:{node.lineno} imports relatively")  # the child loads these files by path
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            names += [node.module] if isinstance(node, ast.ImportFrom) and node.module and not node.level else []
+            for name in names:
+                top = name.split(".")[0]
+                if top not in set(sys.stdlib_module_names) | PLAIN:
+                    wrong.append(f"{rel}:{node.lineno} imports {name}")
     assert wrong == []
 
 
@@ -97,51 +84,7 @@ def test_the_sandbox_blocks_and_hides_every_package_of_ours():
     from exercises.checker import runner, sandbox
 
     with open(os.path.join(ROOT, "pyproject.toml"), "rb") as fh:
-        packages = tomllib.load(fh)["tool"]["setuptools"]["packages"]["find"]["include"]
-    top = {p.split(".")[0].rstrip("*") for p in packages}
-    assert top == set(OURS) == set(runner.BLOCKED) == set(sandbox.OWN_PACKAGES)
-
-
-def module_graph():
-    """Module -> the modules of ours it imports at module level (a function's late import is left out: that is how
-    a module reaches one above it at run time without a circle at import time)."""
-    files = {}
-    for package in OURS:
-        for rel in modules(package):
-            name = rel[: -len(".py")].replace("/", ".")
-            files[name[: -len(".__init__")] if name.endswith(".__init__") else name] = rel
-    graph = {}
-    for name, rel in files.items():
-        deps = set()
-        for module, names, _, module_level in imports(rel):
-            if module_level:
-                deps |= {f"{module}.{n}" if f"{module}.{n}" in files else module for n in names} or {module}
-        graph[name] = {d for d in deps if d in files and d != name}
-    return graph
-
-
-def circles_in(graph):
-    """Each circle that a depth-first walk of the graph closes, as the path round it."""
-    state, circles = {}, []
-
-    def visit(node, path):
-        state[node] = "open"
-        for dep in sorted(graph[node]):
-            if state.get(dep) == "open":
-                circles.append(path[path.index(dep) :] + [dep])
-            elif dep not in state:
-                visit(dep, path + [dep])
-        state[node] = "done"
-
-    for node in sorted(graph):
-        if node not in state:
-            visit(node, [node])
-    return circles
-
-
-def test_no_module_imports_itself_round_a_circle():
-    assert circles_in({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]  # the walk sees one
-    graph = module_graph()
-    assert "sim.step.passes" in graph["sim.step.integrators"]  # relative imports resolved
-    assert "sim.step.flow" in graph["sim.step.lanes"]
-    assert circles_in(graph) == []
+        project = tomllib.load(fh)["tool"]
+    packages = {p.rstrip("*") for p in project["setuptools"]["packages"]["find"]["include"]}
+    assert packages == set(OURS) == set(project["importlinter"]["root_packages"])
+    assert packages == set(runner.BLOCKED) == set(sandbox.OWN_PACKAGES)
