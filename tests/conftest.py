@@ -18,6 +18,8 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
 # only this worker's checks, never a parallel worker's that are still running
 CHECK_GROUP = f"pytest{os.getpid()}-"
 os.environ["BIYON_CHECK_GROUP"] = CHECK_GROUP
+# a message that misses a value raises, here and in every command the tests start (exercises/checker/texts.py)
+os.environ["BIYON_STRICT_TEXTS"] = "1"
 
 from sim import build, runtime  # noqa: E402
 from sim.methods import REGISTRY  # noqa: E402

@@ -16,21 +16,31 @@ from .texts_shrink import SHRINK
 from .texts_update import UPDATE
 
 LANGS = ("en", "ja")
+STRICT = "BIYON_STRICT_TEXTS"  # set by the tests (tests/conftest.py): there a message missing a value raises
 
 M = {**ITEMS, **FORCES, **UPDATE, **SHRINK}
 M.update({f"method.{m.name}": m.note for m in REGISTRY if m.note})  # the integrator registry's notes
 
 
 def say(key, lang="en", **params):
-    """The message `key` in `lang`, with its placeholders filled (missing ones left empty)."""
+    """The message `key` in `lang`, with its placeholders filled (a missing one left empty, or under STRICT a
+    KeyError)."""
     text = M[key][LANGS.index(lang)]
     if "{as_}" in text:
         params.setdefault("as_", f" (= {params['as']})" if params.get("as") else "")
-    return text.format_map(_Blank(params))
+    return text.format_map(_Blank(params, key))
 
 
 class _Blank(dict):
-    def __missing__(self, key):
+    """A message's values: a placeholder without one reads as "" for a user, and raises under the tests."""
+
+    def __init__(self, params, key):
+        super().__init__(params)
+        self.key = key
+
+    def __missing__(self, name):
+        if os.environ.get(STRICT):
+            raise KeyError(f"message {self.key!r} has no value for {{{name}}}")
         return ""
 
 
