@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 def main(frames):
     from sim import build
-    from sim.scene import Scene
+    from sim.facade.scene import Scene
 
     for friction in ("0.5", "0"):
         sc = Scene(build("drape", settings=dict(friction=friction, precision="f32", arch="cpu")))

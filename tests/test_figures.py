@@ -206,7 +206,7 @@ def test_the_rules_tell_figures_from_settings():
     assert figures(settings + ", a 10×10 net at 960×540, 5 steps, 3 substeps") == []
     assert _table_row("| task | 1 | 2 |", "| fps | 131 | 119 |") == "fps | 131 s | 119 s"
     assert commands("(`time DISPLAY=:77 TI_X=NEW biyon demo --task drape\n--frames 3`, `biyon trace: wrote t.npz`)")
-    assert commands("`biyon trace: wrote t.npz; plan: lanes`, `BIYON_TIMELINE=FILE`, `app/draw.py`") == []
+    assert commands("`biyon trace: wrote t.npz; plan: lanes`, `BIYON_TIMELINE=FILE`, `app/draw/drawing.py`") == []
 
 
 def test_a_block_is_a_paragraph_an_item_with_its_lead_in_or_a_row_with_its_caption(tmp_path, monkeypatch):
