@@ -15,6 +15,8 @@ What it is judged against:
 
 Why it differs (each item judges its own term):
 - fit.py        the term fit: each knot's acceleration as a sum of candidate terms; the stencils and states
+- measure.py    the fits of the measuring variants, a literal dt, a velocity dropped, the update's numbers
+- scaling.py    a term scaled by dt: the same states at a second dt (asked only when a term's item fails)
 - residual.py   what the fit leaves unexplained: memory, whole numbers, a partner without a spring
 - judge_forces.py  the springs of each class, gravity, the damper
 - judge_constants.py  the mass and the constants: how the terms follow the constants changed
@@ -24,12 +26,14 @@ Why it differs (each item judges its own term):
 
 Where it differs (the shrunk counterexample, run in the same child while it waits):
 - situations.py the simplest states of a task, rest first: one knot moved, moving, pinned, a few frames
-- shrink.py     the first of them where the file differs, and what that difference follows
+- shrink.py     the first of them where the file differs, in the variants from the handout's constants out
+- differs.py    how a situation's response differs from the answer key's, and what that difference follows
 - explain.py    that counterexample as one message in the handout's terms (texts_shrink.py holds its words)
 - repair.py     for a class report: one edit of the student's code that makes it match (the teacher's hint)
 
 What it says:
-- texts.py      say(key, lang): every message in English and Japanese, merged from texts_*.py; number formats
+- texts.py      say(key, lang): every message in English and Japanese, merged from texts_*.py (texts_cli.py: the
+                checker's own messages); number formats
 - motion.py     the file's motion beside the answer key's, for the class report
 """
 

@@ -17,14 +17,11 @@ from sim import build
 from sim.methods import REGISTRY
 from sim.twins.reference import SpringModel
 
+from . import differs
 from .answer_key import DT0, LONGER, RESIZED, key_for, springs_of
 from .behaviour import ACCEPTED, TOL, model_of
 from .job import Probe
 from .situations import Situation, ladder
-
-FLOOR = 1e-3  # a difference smaller than a stretch of this fraction of the rest length moves nothing worth saying
-SAME = 1e-3  # relative: two responses read as equal, or as a plain ratio, within this
-RATIOS = ((2.0, "twice"), (0.5, "half"), (-1.0, "opposite"), (0.0, "none"), (1.0, "slightly"))
 
 
 @dataclass
@@ -89,120 +86,6 @@ def _key_runs(model, method, k, sits, moving):
     return out
 
 
-def _errors(k, sit, key_run, got, measuring):
-    """(frames, knots) relative errors of the file's trajectory against the key's, and which quantity shows it
-    (a knot that is not finite on either side errs infinitely)."""
-    with np.errstate(invalid="ignore", over="ignore"):
-        ev, ex = _relative(k, sit, key_run, got, measuring)
-    return np.nan_to_num(ev, nan=np.inf), np.nan_to_num(ex, nan=np.inf)
-
-
-def _relative(k, sit, key_run, got, measuring):
-    (kx, kv), (fx, fv) = key_run, got
-    x0, v0 = sit.probe.x0, sit.probe.v0
-    floor = FLOOR * k.k * k.rest / k.m * k.dt  # the Δv of a spring stretched by FLOOR of its rest length
-    scale_v = max(np.abs(kv[1:] - v0).max(), floor)
-    ev = np.abs(fv[1:] - kv[1:]).max(axis=2) / scale_v
-    if measuring:  # dt tiny: positions move by rounding only
-        return ev, np.zeros_like(ev)
-    scale_x = max(np.abs(kx[1:] - x0).max(), floor * k.dt)
-    return ev, np.abs(fx[1:] - kx[1:]).max(axis=2) / scale_x
-
-
-def _first(k, sits, keys, gots, measuring):
-    """The index of the first situation that differs, its (frame, knot) and quantity; or None."""
-    for n, (s, kr, got) in enumerate(zip(sits, keys, gots, strict=True)):
-        if got is None:
-            continue
-        if not (np.isfinite(got[0]).all() and np.isfinite(got[1]).all()):
-            bad = ~(np.isfinite(got[0]).all(axis=2) & np.isfinite(got[1]).all(axis=2))[1:]
-            f, i = np.argwhere(bad)[0]
-            return n, int(f), int(i), "position"
-        ev, ex = _errors(k, s, kr, got, measuring)
-        err = np.maximum(ev, ex)
-        if err.max() > TOL:
-            f, i = np.unravel_index(int(np.argmax(err)), err.shape)
-            return n, int(f), int(i), "acceleration" if ev[f, i] >= ex[f, i] else "position"
-    return None
-
-
-def _response(run, sit, knot, frame, quantity, dt):
-    """What situation `sit` does at `knot`: Δv/dt over the frame, or the displacement after it."""
-    x, v = run
-    if quantity == "acceleration":
-        return (v[frame] - v[frame - 1])[knot] / dt
-    return (x[frame] - sit.probe.x0)[knot]
-
-
-def ratio_of(df, dk):
-    """('none' | 'twice' | 'half' | 'opposite' | 'other' | 'direction' | 'should_not', ratio): how the file's
-    change df reads against the key's dk."""
-    nk = np.linalg.norm(dk)
-    if nk == 0 or nk < 1e-9 * max(np.linalg.norm(df), 1e-300):
-        return "should_not", 0.0
-    r = float(df @ dk / (nk * nk))
-    if np.linalg.norm(df - r * dk) > SAME * nk:
-        return "direction", r
-    for target, word in RATIOS:
-        if abs(r - target) <= SAME * max(abs(target), 1.0):
-            return word, r
-    return "other", r
-
-
-def _same_at(k, sit, kr, got, knot, measuring):
-    if got is None:
-        return False
-    ev, ex = _errors(k, sit, kr, got, measuring)
-    return float(np.maximum(ev, ex)[:, knot].max()) <= TOL
-
-
-def _why(k, sits, keys, gots, n, frame, knot, quantity, measuring, spring):
-    """(message key, params): what the difference at situation n follows, from the other situations of the
-    round (they share the base: the rest state, situation 0, which matched)."""
-    s = sits[n]
-    if s.level in ("rest", "again"):
-        return "shrunk.why.rest", {}
-    if s.level == "pinned":
-        return "shrunk.why.pinned", {"pin": s.pin}
-    if s.level == "frames":
-        return "shrunk.why.frames", {"f": frame}
-    args = (knot, frame, quantity, k.dt)
-    dk = _response(keys[n], s, *args) - _response(keys[0], sits[0], *args)
-    df = _response(gots[n], s, *args) - _response(gots[0], sits[0], *args)
-    word, r = ratio_of(df, dk)
-    params = {"ratio": f"{r:.3g}"}
-    if s.level == "drift":
-        return "shrunk.why.drift", params
-    cause = f"shrunk.why.{word}"
-    # what else holds: the same knot moved the other way, or along another axis
-    other = [q for q, t in enumerate(sits) if t.level == s.level and t.mover == s.mover and t.axis == s.axis
-             and t.sign != s.sign]  # fmt: skip
-    if other and _same_at(k, sits[other[0]], keys[other[0]], gots[other[0]], knot, measuring):
-        o = sits[other[0]].probe.x0
-        if spring is not None and (np.linalg.norm(o[knot] - o[spring[0]]) - spring[1]) * (spring[2] - spring[1]) < 0:
-            params["state"] = "compressed" if spring[2] > spring[1] else "stretched"  # where it matches
-            return cause, {**params, "but": "spring"}
-        return cause, {**params, "but": "sign"}
-    axes = [q for q, t in enumerate(sits) if t.level == s.level and t.mover == s.mover and t.axis != s.axis]
-    fine = [sits[q].axis for q in axes if _same_at(k, sits[q], keys[q], gots[q], knot, measuring)]
-    if fine:
-        return cause, {**params, "but": "axis", "other_axis": fine[0]}
-    return cause, params
-
-
-def _spring_at(k, st, sit, knot):
-    """(partner, rest, length) when the situation changed exactly one spring at `knot`: the mover's."""
-    j = sit.mover
-    if sit.level not in ("moved", "pinned", "frames") or j < 0 or j == knot:
-        return None
-    slots = np.flatnonzero(st.partner[knot] == j)
-    have = k.present(st)
-    if len(slots) != 1 or not have[knot, slots[0]]:
-        return None
-    rest = k.rest_of(st)[slots[0]]
-    return j, float(rest), float(np.linalg.norm(sit.probe.x0[knot] - sit.probe.x0[j]))
-
-
 def _fit_holds(fit, k, sits, gots):
     """Does the term fit predict the file's Δv/dt at every knot of every situation of a measuring round?"""
     if fit is None:
@@ -214,7 +97,7 @@ def _fit_holds(fit, k, sits, gots):
         a = (got[1][1] - s.probe.v0) / k.dt
         predicted = fit.accel(s.probe.x0, s.probe.v0)
         live = fit.knots[(s.probe.fixed[fit.knots] == 0)]
-        if len(live) and np.abs(a[live] - predicted[live]).max() > SAME * scale:
+        if len(live) and np.abs(a[live] - predicted[live]).max() > differs.SAME * scale:
             return False
     return True
 
@@ -254,7 +137,7 @@ def shrink(ctx, ask, method, damper, fit=None):
             if cand[1] not in models:
                 models[cand[1]] = model_of(k, st, cand[1])
             keys = _key_runs(models[cand[1]], cand[0], k, sits, moving)
-            found = _first(k, sits, keys, gots, measuring)
+            found = differs.first(k, sits, keys, gots, measuring)
             if found is None:
                 still.append(cand)
             elif best is None or rank > best[0]:  # a later variant; in the same one, the closest method first
@@ -270,9 +153,9 @@ def shrink(ctx, ask, method, damper, fit=None):
     if quantity == "position":  # shown as the positions after the frame
         want, got = keys[n][0][frame][i], gots[n][0][frame][i]
     else:
-        want, got = (_response(run, s, i, frame, quantity, k.dt) for run in (keys[n], gots[n]))
-    spring = _spring_at(k, st, s, i)
-    why = _why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
+        want, got = (differs.response(run, s, i, frame, quantity, k.dt) for run in (keys[n], gots[n]))
+    spring = differs.spring_at(k, st, s, i)
+    why = differs.why(k, sits, keys, gots, n, frame, i, quantity, measuring, spring)
     if _remembers(k, sits, gots, measuring):
         why = ("shrunk.why.memory", {})
     elif _rest_at_first(k, st, sits, gots, measuring, method, damper, moving):
@@ -304,7 +187,7 @@ def _rest_at_first(k, st, sits, gots, measuring, method, damper, moving):
         return False  # that state was at rest: nothing to tell apart
     model = SpringModel(springs, k.k, k.c, k.m, k.g, damper)
     keys = _key_runs(model, method, k, sits, moving)
-    return _first(k, sits, keys, gots, measuring) is None
+    return differs.first(k, sits, keys, gots, measuring) is None
 
 
 def _remembers(k, sits, gots, measuring):
@@ -312,7 +195,7 @@ def _remembers(k, sits, gots, measuring):
     keeps something from one call to the next."""
     if sits[-1].level != "again" or gots[0] is None or gots[-1] is None:
         return False
-    ev, ex = _errors(k, sits[0], gots[0], gots[-1], measuring)
+    ev, ex = differs.errors(k, sits[0], gots[0], gots[-1], measuring)
     return float(np.maximum(ev, ex).max()) > TOL
 
 

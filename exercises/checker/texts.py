@@ -10,6 +10,7 @@ import numpy as np
 
 from sim.methods import REGISTRY
 
+from .texts_cli import CLI
 from .texts_forces import FORCES
 from .texts_items import ITEMS
 from .texts_shrink import SHRINK
@@ -18,7 +19,7 @@ from .texts_update import UPDATE
 LANGS = ("en", "ja")
 STRICT = "BIYON_STRICT_TEXTS"  # set by the tests (tests/conftest.py): there a message missing a value raises
 
-M = {**ITEMS, **FORCES, **UPDATE, **SHRINK}
+M = {**ITEMS, **CLI, **FORCES, **UPDATE, **SHRINK}
 M.update({f"method.{m.name}": m.note for m in REGISTRY if m.note})  # the integrator registry's notes
 
 
