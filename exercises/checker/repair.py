@@ -123,7 +123,8 @@ def find(ctx, ask, methods, counter):
     the handout's dt (with the written variant's own probes) and at the tiny one: {"line", "was", "now"}, or
     None."""
     from .behaviour import model_of
-    from .shrink import _first, _key_runs, _variants
+    from .differs import first
+    from .shrink import _key_runs, _variants
 
     key = key_for(ctx.task)
     moving = [1] if key.task == 3 else None
@@ -153,7 +154,7 @@ def find(ctx, ask, methods, counter):
                     if (name, damper) not in models:
                         models[name, damper] = model_of(k, st, damper)
                     keys[name, method, damper] = _key_runs(models[name, damper], method, k, sits, moving)
-                if _first(k, sits, keys[name, method, damper], gots, measuring) is None:
+                if first(k, sits, keys[name, method, damper], gots, measuring) is None:
                     fine = True
                     break
             if not fine:
