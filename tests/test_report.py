@@ -194,7 +194,10 @@ def test_the_class_report_gives_the_teacher_a_repair_and_the_student_none(tmp_pa
     klass.mkdir()
     (klass / "twice.py").write_text(solution.replace("acc[i] = f / m", "acc[i] = 2 * f / m"))
     (klass / "literal.py").write_text(solution.replace("-k * (l - l0)", "-300.0 * (l - l0)"))
-    r = biyon("check", "4", str(klass), "--html", "--lang", "en", *folder_flags(), timeout=600)
+    # what the search finds, not how fast: a loaded machine (the suite's other workers) can take the 8 s budget
+    # before the line is reached (the budget's cost is measured in docs/checker.md)
+    slow = {**os.environ, "BIYON_REPAIR_BUDGET": "120"}
+    r = biyon("check", "4", str(klass), "--html", "--lang", "en", *folder_flags(), timeout=600, env=slow)
     assert r.returncode == 1, r.stdout + r.stderr
     page = read(klass / "results" / "report.html")
     students = {s["file"]: s for s in data_of(page)["students"]}

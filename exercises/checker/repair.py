@@ -4,18 +4,21 @@ answer key in every situation tried. The error model is the mutation generator's
 given its constant's name, dt² or √dt back to dt, a whole number changed by one, a unary minus taken away.
 
 Each candidate is a new text of the file, run in the check's own child (job.Ask with source=): a module of its
-own, so each costs a compile there; the search stops at BUDGET seconds of the child's time. It is a hint for the
+own, so each costs a compile there; the search stops after BUDGET seconds. It is a hint for the
 class report, never the verdict, and never on the student's screen (a repair gives the answer away).
 """
 
 import ast
 import copy
+import os
 import time
 
 from .answer_key import key_for
 from .situations import Situation, ladder
 
-BUDGET = 8.0  # s: the time the search may take, a file
+# s: the wall time the search may take, a file (BIYON_REPAIR_BUDGET: a test that asserts what the search finds,
+# not how fast, on a machine that other work slows down)
+BUDGET = float(os.environ.get("BIYON_REPAIR_BUDGET", "8"))
 MOST = 80  # candidates tried at the most
 FUNCTIONS = ("update", "force")
 SWAPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult}
