@@ -452,3 +452,22 @@ def test_a_literal_in_the_position_step_alone_is_named_alone(tmp_path, task):
     said = failing(check(task, str(path)))
     assert said["item.constants"]["cause"] == "constants.literal" and "1/60" in said["item.constants"]["message"]
     assert set(said) == {"item.constants", "item.behaviour"}, said
+
+
+def velocity_from_a_copy(task):
+    """The velocity step starts from a copy of v that the file keeps from its previous call, not from v itself
+    (the same when the app runs frame after frame from the start; another frame after a reload or a drag)."""
+    field = "vold = ti.Vector.field(2, float, shape=len(position))\n\n\n@ti.kernel"
+    text = changed(solution(task), "@ti.kernel", field)
+    return changed(text, "            velocity[i] += acc[i] * dt\n",
+                   "            velocity[i] = vold[i] + acc[i] * dt\n            vold[i] = velocity[i]\n")  # fmt: skip
+
+
+@pytest.mark.parametrize("task", tier((4, 5, 6), {5}))
+def test_a_velocity_kept_by_the_file_is_not_blamed_on_acc(tmp_path, task):
+    """The memory is in the file's own copy of v, not in acc: the message names both places, neither alone."""
+    path = tmp_path / "vold.py"
+    path.write_text(velocity_from_a_copy(task))
+    said = failing(check(task, str(path)))
+    assert said["item.forces"]["cause"] == "forces.memory", said
+    assert "a velocity or position kept" in said["item.forces"]["message"], said["item.forces"]

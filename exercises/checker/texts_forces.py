@@ -214,10 +214,12 @@ FORCES = {
         "ダンパーが f − c·(v1 − v0)（c = {c}）と一致しません",
     ),
     "forces.memory": (
-        "the forces depend on the previous frame: the same state gave another frame when it came again. Is acc "
-        "reset (acc[i] = ..., not acc[i] += ...) every frame?",
-        "力が前のフレームに左右されています：同じ状態からもう一度動かすと、違う結果になりました。acc を毎フレーム"
-        "作り直していますか（acc[i] += ... ではなく acc[i] = ...）？",
+        "update() remembers an earlier call: the same state gave another frame when it came again. Something is "
+        "kept from one call to the next: an acc summed with += and never reset, or a velocity or position kept in "
+        "a field or variable of the file's own",
+        "update() が前の呼び出しを覚えています：同じ状態からもう一度動かすと、違う結果になりました。呼び出しを"
+        "またいで何かが残っています：+= で足して作り直さない acc、あるいはファイル自身のフィールドや変数に"
+        "とっておいた速度や位置",
     ),
     "forces.whole": (
         "the forces come out in whole numbers ({a}: {value}): is acc, or a sum, an integer (ti.i32, 0 in place of "
