@@ -471,3 +471,28 @@ def test_a_velocity_kept_by_the_file_is_not_blamed_on_acc(tmp_path, task):
     said = failing(check(task, str(path)))
     assert said["item.forces"]["cause"] == "forces.memory", said
     assert "a velocity or position kept" in said["item.forces"]["message"], said["item.forces"]
+
+
+def damper_inside_the_guard(task):
+    """The `if l > 0` that keeps e = d/l finite wraps the damper too: two knots on top of each other lose it."""
+    guarded = ("    f = ti.Vector([0.0, 0.0])\n    if l > 0:\n        f = -k * (l - l0) * d / l - c * (v1 - v0)\n"
+               "    return f\n")  # fmt: skip
+    return changed(solution(task), "    e = d / l if l > 0 else d * 0\n    return -k * (l - l0) * e - c * (v1 - v0)\n",
+                   guarded)  # fmt: skip
+
+
+def spring_pushes_along_x_at_l0(task):
+    """At l = 0 the spring takes the direction (1, 0): a choice where the direction is undefined, not a mistake."""
+    return changed(solution(task), "e = d / l if l > 0 else d * 0", "e = d / l if l > 0 else ti.Vector([1.0, 0.0])")
+
+
+@pytest.mark.parametrize("task", tier((6, 7), {6}))
+def test_the_damper_acts_when_two_knots_meet(tmp_path, task):
+    """At l = 0 only the spring's direction is undefined: a damper dropped there fails the meeting item, and a
+    spring given some direction there does not."""
+    path = tmp_path / "guard.py"
+    path.write_text(damper_inside_the_guard(task))
+    said = failing(check(task, str(path)))
+    assert said["item.meet"]["cause"] == "meet.damper" and "p2 on p1" in said["item.meet"]["message"], said
+    path.write_text(spring_pushes_along_x_at_l0(task))
+    assert check(task, str(path))["status"] == "pass"

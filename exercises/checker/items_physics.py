@@ -11,6 +11,7 @@ from .answer_key import H, key_for
 from .behaviour import ACCEPTED
 from .judge_update import identify_method
 from .measure import measure
+from .probes import MEET_MOVING, MEET_STILL
 from .texts import fmt, fmt_dt, fmt_pair, say
 
 # ---- the items -----------------------------------------------------------------------------------------------
@@ -44,7 +45,7 @@ def check_physics(ctx):
         _forces(ctx, m)
         _update(ctx, m)
     _fixed(ctx, m)
-    _meet(ctx)  # task 3 too: p1 can be dragged onto p0
+    _meet(ctx, m)  # task 3 too: p1 can be dragged onto p0
     _behaviour(ctx, {3: "handout", 8: "net"}.get(ctx.task, "star"))  # last: it fails only where no item did
 
 
@@ -252,9 +253,35 @@ def _behaviour(ctx, probe):
         )
 
 
-def _meet(ctx):
+def _meet(ctx, m):
     if ctx.probe_missing("meet", "item.meet"):
         return
     x, v = ctx.traj("meet")
     ok = np.isfinite(x).all() and np.isfinite(v).all()
+    damper = _damper_at_meeting(ctx, m) if ok else None
+    if damper is not None:
+        ctx.add("item.meet", "fail", "meet.damper", damper)
+        return
     ctx.add("item.meet", "pass" if ok else "fail", "meet.ok" if ok else "meet.nan")
+
+
+def _damper_at_meeting(ctx, m):
+    """Tasks 6–7, where the damper item passed: the params of "meet.damper" when the file's dampers at l = 0
+    (p2 on p1 and moving, less the same state at rest) are not the answer key's, else None."""
+    damper = next((c for c in ctx.out if c.id == "item.damper"), None)
+    names = {p.name: p for p in ctx.variant_probes("small-dt")} if m is not None else {}
+    if damper is None or damper.status != "pass" or MEET_MOVING not in names:
+        return None
+    runs = [ctx.traj(n, "small-dt") for n in (MEET_STILL, MEET_MOVING)]
+    if any(r is None or not np.isfinite(r[1]).all() for r in runs):
+        return None
+    (_, v_still), (_, v_moving) = runs
+    p_still, p_moving = names[MEET_STILL], names[MEET_MOVING]
+    got = ((v_moving[1] - p_moving.v0) - (v_still[1] - p_still.v0)) / m["tau0"]
+    key = m["key"]
+    model = behaviour.model_of(key, key.stencil(), "relative")
+    want = model.accel(p_moving.x0, p_moving.v0) - model.accel(p_still.x0, p_still.v0)
+    if np.abs(got - want).max() <= 1e-3 * np.abs(want).max():
+        return None
+    want_1, got_1 = fmt_pair(want[1], got[1])  # p1, still: only the meeting spring's damper reaches it
+    return {"w": fmt(p_moving.v0[2]), "want": want_1, "got": got_1}

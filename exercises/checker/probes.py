@@ -14,7 +14,8 @@ from .job import Probe, Variant
 FIT_PROBES = {"chain": 12, "net": 32}
 AGAIN = "again"  # a measuring variant's probe: its first fit probe's state run again (memory shows)
 SHIFTED = "shifted"  # and that state with every knot moved by one vector (a force that is not of p1 − p0 shows)
-CHECKS_OF_FIT = (AGAIN, SHIFTED)  # the measuring variants' probes that the fit leaves out
+MEET_STILL, MEET_MOVING = "meet_still", "meet_moving"  # tasks 6–7: p2 on p1, at rest and moving (the damper at l = 0)
+CHECKS_OF_FIT = (AGAIN, SHIFTED, MEET_STILL, MEET_MOVING)  # the measuring variants' probes that the fit leaves out
 CLOSE = 0.02  # the "close" probe: two knots this fraction of the spacing apart (a threshold on l shows)
 HELD_FRAMES = 3  # frames of a "held" probe: more than one, so that what one frame leaves behind shows
 TURN_DT = 1.0 / 47.0  # task 2's changed dt: the angle must follow it
@@ -61,10 +62,24 @@ def _fit_probes(key, rest, rng):
     return probes
 
 
+def _meeting(key, rng):
+    """Tasks 6–7 at the measuring dt: p2 dragged onto p1 (l = 0), at rest and then moving; the difference of the
+    two frames is the dampers' part alone, whatever a file's spring does where its direction is undefined."""
+    if key.task not in (6, 7):
+        return []
+    st = key.stencil()
+    x = rest_state(st, key.rest, rng, stretch=0.3)
+    x[2] = x[1]
+    none, still = np.zeros(st.n, int), np.zeros_like(x)
+    moving = still.copy()
+    moving[2] = 30.0 * _unit(rng, 2)
+    return [Probe(MEET_STILL, x, still, none, 1), Probe(MEET_MOVING, x.copy(), moving, none, 1)]
+
+
 def variants_for(task, rng):
     key = key_for(task)
     written = _written_probes(key, rng) + held_probes(key, key.stencil(), rng)
-    small = Variant("small-dt", {"dt": DT0}, _fit_probes(key, key.rest, rng))
+    small = Variant("small-dt", {"dt": DT0}, _fit_probes(key, key.rest, rng) + _meeting(key, rng))
     changed = key.changed()
     moved = Variant("changed", changed, _fit_probes(key, changed.get("h", changed.get("l0")), rng))
     out = [Variant("written", {}, written), small, moved]

@@ -255,6 +255,14 @@ UPDATE = {
         "{ni}×{nj} の網で（NI = {ni}、NJ = {nj}）",
     ),
     "meet.ok": ("two knots on top of each other stay finite", "2つの質点が重なっても有限のまま"),
+    "meet.damper": (
+        "when two knots meet (l = 0) their damper stops: with p2 on p1 and moving at {w}, p1's acceleration "
+        "Δv/dt should change by {want}, and changes by {got}; at l = 0 only the spring's direction e is "
+        "undefined, and the damper −c·(v1 − v0) needs none",
+        "2つの質点が重なる（l = 0）とダンパーが止まります：p2 が p1 に重なって {w} で動くとき、p1 の加速度 Δv/dt は "
+        "{want} 変わるはずが、{got} 変わっています。l = 0 で決まらないのはばねの向き e だけで、ダンパー "
+        "−c·(v1 − v0) には向きがいりません",
+    ),
     "meet.nan": (
         "NaN when two knots meet: e = (p1 − p0)/l divides by zero when l = 0; give no spring force then",
         "2つの質点が重なると NaN になります：l = 0 のとき e = (p1 − p0)/l はゼロ除算です。そのときはばねの力を0に",
