@@ -2,6 +2,7 @@
 the small-dt and changed variants; the update rule, the fixed points, a whole trajectory and l = 0 on the file
 as written. Each item judges its own term, so one mistake fails the items it belongs to and no other."""
 
+import dataclasses
 import re
 
 import numpy as np
@@ -265,12 +266,19 @@ def _meet(ctx, m):
     ctx.add("item.meet", "pass" if ok else "fail", "meet.ok" if ok else "meet.nan")
 
 
+ONE_EVALUATION = ("method.semi-implicit-euler", "method.explicit-euler", "method.heun-seed")
+
+
 def _damper_at_meeting(ctx, m):
-    """Tasks 6–7, where the damper item passed: the params of "meet.damper" when the file's dampers at l = 0
-    (p2 on p1 and moving, less the same state at rest) are not the answer key's, else None."""
+    """Tasks 6–7, where every item so far passed and the update evaluates the forces once: the params of
+    "meet.damper" when the file's dampers at l = 0 (p2 on p1 and moving, less the same state at rest) are not the
+    answer key's, else None."""
     damper = next((c for c in ctx.out if c.id == "item.damper"), None)
     names = {p.name: p for p in ctx.variant_probes("small-dt")} if m is not None else {}
-    if damper is None or damper.status != "pass" or MEET_MOVING not in names:
+    failed = any(c.status != "pass" for c in ctx.out)  # a file that fails already: its items say more
+    # one force evaluation a frame: a later stage's moved knots are apart again, and their spring has a direction
+    single = any(c.cause in ONE_EVALUATION for c in ctx.out if c.id.startswith("item.update"))
+    if damper is None or failed or not single or MEET_MOVING not in names:
         return None
     runs = [ctx.traj(n, "small-dt") for n in (MEET_STILL, MEET_MOVING)]
     if any(r is None or not np.isfinite(r[1]).all() for r in runs):
@@ -278,7 +286,10 @@ def _damper_at_meeting(ctx, m):
     (_, v_still), (_, v_moving) = runs
     p_still, p_moving = names[MEET_STILL], names[MEET_MOVING]
     got = ((v_moving[1] - p_moving.v0) - (v_still[1] - p_still.v0)) / m["tau0"]
-    key = m["key"]
+    c_w = ctx.constant("c", m["key"].c)  # the file's own c and m: the small-dt variant changes dt alone
+    if not isinstance(c_w, float):
+        return None
+    key = dataclasses.replace(m["key"], c=c_w, m=m["m_w"])
     model = behaviour.model_of(key, key.stencil(), "relative")
     want = model.accel(p_moving.x0, p_moving.v0) - model.accel(p_still.x0, p_still.v0)
     if np.abs(got - want).max() <= 1e-3 * np.abs(want).max():
