@@ -10,15 +10,21 @@ from .judge_forces import TOL, summary
 from .texts import fmt
 
 
-def common_scale(fit, key, m_w):
-    """The factor S by which every force term (springs, gravity, damper) is off alike, when a task has two or
-    more and they agree (v += S·a·dt: one cause, in the update); else None."""
+def term_ratios(fit, key, m_w):
+    """Each of the task's force terms (springs, gravity, damper) as measured, over the handout's."""
     s = summary(fit, key, 1.0)
     ratios = [s["k"] * m_w / key.k] if s["k"] is not None else []
     if key.task >= 5 and s["g"] is not None:
         ratios.append(s["g"])
     if key.task >= 6 and s["c"] is not None:
         ratios.append(s["c"] * m_w / key.c)
+    return ratios
+
+
+def common_scale(fit, key, m_w):
+    """The factor S by which every force term (springs, gravity, damper) is off alike, when a task has two or
+    more and they agree (v += S·a·dt: one cause, in the update); else None."""
+    ratios = term_ratios(fit, key, m_w)
     if len(ratios) < 2 or abs(ratios[0]) < TOL or abs(ratios[0] - 1) < TOL:
         return None
     return ratios[0] if np.ptp(ratios) <= TOL * abs(ratios[0]) else None

@@ -77,10 +77,7 @@ def measure(ctx):
 def _velocity_takes_dt(f0, key, m_w, tau0):
     """True when the forces read at the literal's τ are all off by DT0/τ alike: the velocity step used the
     variant's dt, and only the positions moved by the literal."""
-    s, want = judge_constants.summary(f0, key, 1.0), DT0 / tau0
-    ratios = [s["k"] * m_w / key.k] if s["k"] is not None else []
-    ratios += [s["g"]] if key.task >= 5 and s["g"] is not None else []
-    ratios += [s["c"] * m_w / key.c] if key.task >= 6 and s["c"] is not None else []
+    ratios, want = judge_constants.term_ratios(f0, key, m_w), DT0 / tau0
     return bool(ratios) and all(abs(r - want) < 1e-3 * want for r in ratios)
 
 
