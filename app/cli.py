@@ -18,10 +18,11 @@ from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Termi
 def build_parser():
     from . import chart, check, demo, doctor, render, trace
     from .bench import command as bench
+    from .replay import command as replay
 
     parser = Parser(prog="biyon", description="The mass-spring handout, live and checkable.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
-    for module in (demo, render, trace, check, chart, bench, doctor):
+    for module in (demo, render, trace, replay, check, chart, bench, doctor):
         module.add_parser(sub)
     return parser
 

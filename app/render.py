@@ -1,4 +1,5 @@
-"""`biyon render`: looping GIFs, MP4 videos and PNG frames of any task with no display (GGUI, show_window=False).
+"""`biyon render`: looping GIFs, MP4 videos and PNG frames of any task with no display (GGUI, show_window=False),
+and the interactive HTML replay page (app/replay/), which needs no window at all.
 
 The scene advances with the live view's dt per frame; frames are strided so that a file never asks for more
 than 50 fps, and each frame lasts the simulated time it spans (it plays in real time). The files themselves are
@@ -39,9 +40,14 @@ def add_parser(sub):
     p.add_argument(
         "--format",
         default="gif",
-        metavar="gif|mp4|png",
+        metavar="gif|mp4|png|html",
         help="what to write, one or several joined by commas: gif (DIR/taskN.gif), mp4 (DIR/taskN.mp4, H.264), "
-        "png (every frame, DIR/taskN/frame_NNNN.png); default gif",
+        "png (every frame, DIR/taskN/frame_NNNN.png), html (DIR/taskN.html, the interactive replay); default gif",
+    )
+    p.add_argument(
+        "--compare",
+        metavar="A,B",
+        help="with --format html: two integrators replayed side by side, their energies on one chart",
     )
     p.add_argument(
         "--solution", metavar="FILE.py", type=input_path, help="render a student's exercise file (with --task)"
@@ -96,7 +102,7 @@ def render_task(cfg, frames, fps, size, window, progress=None, student=None, kno
     return images, 1000.0 * stride * cfg.dt
 
 
-FORMATS = ("gif", "mp4", "png")
+FORMATS = ("gif", "mp4", "png", "html")
 
 
 def parse_formats(text):
@@ -105,7 +111,7 @@ def parse_formats(text):
     for name in names:
         if name not in FORMATS:
             raise UsageError(
-                f"--format: {name[:40]!r} is not a format; allowed: gif, mp4, png, or several joined by commas"
+                f"--format: {name[:40]!r} is not a format; allowed: gif, mp4, png, html, or several joined by commas"
             )
     return tuple(f for f in FORMATS if f in names)
 
@@ -114,7 +120,7 @@ def check_outputs(out, tasks, formats):
     """The output folder and every file the render will replace, checked before any frame is drawn."""
     out = check_folder(out, "--out")
     for task in tasks:
-        for ext in (e for e in ("gif", "mp4") if e in formats):
+        for ext in (e for e in ("gif", "mp4", "html") if e in formats):
             path = os.path.join(out, f"task{task}.{ext}")
             if os.path.lexists(path):
                 check_file(path, "--out", (f".{ext}",))
@@ -148,34 +154,72 @@ def run(args):
         from .files.paths import check_input
 
         args.solution = check_input(args.solution, "--solution", "a student's .py file")
+    compare = parse_compare(args.compare, formats)
+    if args.solution and "html" in formats:
+        raise UsageError("--format html: not with --solution; allowed: gif, mp4, png for a student's file")
     tasks = list(HANDOUT) if args.all else [args.task]
     configs = [scene_config(args, task=task) for task in tasks]
-    return render(configs, args.out, args.frames, args.fps, size, formats, args.solution)
+    return render(configs, args.out, args.frames, args.fps, size, formats, args.solution, compare)
 
 
-def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=None):
-    """Render each config's frames, then write them in each format into out_dir, all or nothing."""
+def parse_compare(text, formats):
+    """None, or the two integrators of --compare A,B (a page's side by side runs)."""
+    from sim.setup.settings import INTEGRATORS
+
+    if text is None:
+        return None
+    names = [s.strip() for s in text.split(",")]
+    if len(names) != 2 or any(n not in INTEGRATORS for n in names) or names[0] == names[1]:
+        raise UsageError(f"--compare: {text[:80]!r} is not two methods A,B; allowed: two of {', '.join(INTEGRATORS)}")
+    if "html" not in formats:
+        raise UsageError("--compare: only with --format html; allowed: --format html --compare A,B")
+    return names
+
+
+def html_page(cfg, frames, compare=None):
+    """The replay page of a config: its trace (or the two integrators' of --compare), packed (app/replay/)."""
+    import dataclasses
+
+    from sim.facade.scene import Scene
+
+    from .replay.pack import scene_facts
+    from .replay.page import render as page
+    from .trace import record
+
+    configs = [dataclasses.replace(cfg, integrator=name) for name in compare] if compare else [cfg]
+    traces = []
+    for c in configs:
+        scene = Scene(c)
+        traces.append((c.integrator, record(scene, frames)))
+        scene.destroy()
+    return page(scene_facts(cfg), traces)
+
+
+def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=None, compare=None):
+    """Render each config's frames (and pages), then write them in each format into out_dir, all or nothing."""
     from .draw.gui import open_window
 
     out = check_outputs(out_dir, [c.task for c in configs], formats)
-    try:
-        window = open_window("biyon render", size, show=False)
-    except RuntimeError as exc:
-        raise UsageError(str(exc)) from None
-
     start = time.perf_counter()
-    student = None
-    if solution_path:
-        from .live.student import Student
+    pages = [html_page(cfg, frames, compare) for cfg in configs] if "html" in formats else None
+    results = [([], 0.0)] * len(configs)
+    if set(formats) - {"html"}:
+        try:
+            window = open_window("biyon render", size, show=False)
+        except RuntimeError as exc:
+            raise UsageError(str(exc)) from None
+        student = None
+        if solution_path:
+            from .live.student import Student
 
-        student = Student.open(solution_path, configs[0].task, configs[0].arch, configs[0].precision)
-    try:
-        results = _render_all(configs, frames, fps, size, window, student)
-    finally:
-        if student:
-            student.close()
-    write_all(out, configs, results, formats)
-    count = sum(len(images) for images, _ in results)
+            student = Student.open(solution_path, configs[0].task, configs[0].arch, configs[0].precision)
+        try:
+            results = _render_all(configs, frames, fps, size, window, student)
+        finally:
+            if student:
+                student.close()
+    write_all(out, configs, results, formats, pages)
+    count = sum(len(images) for images, _ in results) + (len(configs) * (frames + 1) if pages else 0)
     names = ", ".join(f"task{c.task}.{ext}" for c in configs for ext in formats if ext != "png")
     if "png" in formats:
         names = ", ".join(filter(None, [names, "PNG frames"]))

@@ -18,7 +18,7 @@ def add_parser(sub):
         "energy (F+1,) (kinetic + spring + gravity potential), substeps (F+1,), and the stability meter every "
         "--meter-every frames: meter_frames (M,), the frames it ran at, with omega_max and stable_dt (M,) there. "
         "With substeps=auto each frame's substeps follow the meter's latest estimate. "
-        "Net knots are row-major, index i*nj + j.",
+        "Net knots are row-major, index i*nj + j. scene: the facts `biyon replay` draws the run with (JSON).",
         epilog=SETTINGS_EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -58,6 +58,8 @@ def record(scene, frames, meter_every=METER_EVERY):
 
     simulate(scene, frames, on_frame)
     at, omega, stable = (np.array(col) for col in zip(*meter, strict=True))
+    from .replay.pack import facts_json
+
     return dict(
         t=np.array(t),
         x=np.stack(xs),
@@ -68,18 +70,24 @@ def record(scene, frames, meter_every=METER_EVERY):
         meter_frames=at.astype(np.int32),
         omega_max=omega,
         stable_dt=stable,
+        scene=np.array(facts_json(scene.cfg)),  # what `biyon replay` draws: the task, its lines, its sphere
     )
+
+
+def check_counts(frames, meter_every):
+    """The run's length and the meter's spacing, checked (the CLI's and the Python API's one-line messages)."""
+    if frames < 0:
+        raise UsageError(f"--frames: {frames} must be >= 0; allowed: 0..1000000")
+    if frames > 1_000_000:
+        raise UsageError(f"--frames: {frames} is too many; allowed: 0..1000000")
+    if not 1 <= meter_every <= 1_000_000:
+        raise UsageError(f"--meter-every: {meter_every} is out of range; allowed: 1..1000000 frames")
 
 
 def run(args):
     from sim.facade.scene import Scene
 
-    if args.frames < 0:
-        raise UsageError(f"--frames: {args.frames} must be >= 0; allowed: 0..1000000")
-    if args.frames > 1_000_000:
-        raise UsageError(f"--frames: {args.frames} is too many; allowed: 0..1000000")
-    if not 1 <= args.meter_every <= 1_000_000:
-        raise UsageError(f"--meter-every: {args.meter_every} is out of range; allowed: 1..1000000 frames")
+    check_counts(args.frames, args.meter_every)
     out = check_file(args.out, "--out", (".npz",))
     cfg = scene_config(args)
     scene = Scene(cfg)

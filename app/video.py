@@ -96,12 +96,16 @@ def write_gif(path, images, duration):
     frames[0].save(path, format="GIF", save_all=True, append_images=frames[1:], duration=duration, loop=0)
 
 
-def write_all(out, configs, results, formats=("gif",)):
-    """Every file (and PNG folder) staged beside `out`, then moved in together: the old set or the new set."""
+def write_all(out, configs, results, formats=("gif",), pages=None):
+    """Every file (and PNG folder) staged beside `out`, then moved in together: the old set or the new set.
+    pages: each config's replay page (HTML text), for the html format."""
     import imageio.v3 as iio
 
     with Staged(out) as stage:
-        for cfg, (images, duration) in zip(configs, results, strict=True):
+        for i, (cfg, (images, duration)) in enumerate(zip(configs, results, strict=True)):
+            if "html" in formats:
+                with open(stage.path(f"task{cfg.task}.html"), "w", encoding="utf-8") as fh:
+                    fh.write(pages[i])
             if "gif" in formats:
                 write_gif(stage.path(f"task{cfg.task}.gif"), images, duration)
             if "mp4" in formats:

@@ -42,7 +42,7 @@ def _ours(path):
     if ext == ".csv":
         return head.startswith((b"file,status", b"method,", b"scene,", b"impl,", b"kind,", b"student_id,"))
     if ext == ".html":
-        return b"<!doctype html>" in head[:64] and b"biyon-report" in head
+        return b"<!doctype html>" in head[:64] and (b"biyon-report" in head or b"biyon-replay" in head)
     return False
 
 
