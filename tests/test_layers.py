@@ -15,7 +15,7 @@ import sys
 import pytest
 from conftest import ROOT
 
-OURS = ("sim", "studies", "app", "exercises")
+OURS = ("sim", "studies", "app", "exercises", "biyon")
 CHILD = ("exercises/checker/runner.py", "exercises/checker/serve.py", "sim/frontend.py")
 PLAIN = {"taichi", "numpy"}
 LINT = os.path.join(os.path.dirname(sys.executable), "lint-imports")

@@ -18,7 +18,7 @@ import sys
 import traceback
 import types
 
-BLOCKED = ("sim", "studies", "app", "exercises")
+BLOCKED = ("sim", "studies", "app", "exercises", "biyon")
 CONSTANTS = ("dt", "l0", "k", "m", "g", "c", "h", "NI", "NJ")  # reported as written, when the file defines them
 
 

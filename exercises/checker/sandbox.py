@@ -26,7 +26,7 @@ if POSIX:
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FRONTEND = os.path.join(os.path.dirname(os.path.dirname(HERE)), "sim", "frontend.py")  # copied into each child
-OWN_PACKAGES = ("sim", "studies", "app", "exercises")
+OWN_PACKAGES = ("sim", "studies", "app", "exercises", "biyon")
 
 
 _BWRAP = None  # None: not probed yet; then True / False
