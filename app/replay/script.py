@@ -129,13 +129,15 @@ slider.addEventListener('input',()=>{const f=+slider.value;clock=f*frameDt;show(
 stretch.addEventListener('change',()=>{views.forEach(v=>{v.stretch=stretch.checked;v.draw(frame);});});
 const api=window.replay={
   count,stride:D.stride,drawn:-1,
-  frame:()=>frame,playing:()=>playing,yaw:()=>views[0].yaw,
+  frame:()=>frame,playing:()=>playing,yaw:(r=0)=>views[r].yaw,
   traceFrame:f=>f*D.stride,
   knots:(r=0)=>D.runs[r].knots,
   precision:(r=0)=>D.runs[r].step.map(s=>s/2),
   positions(f,r=0){const x=runs[r].at(f),d=runs[r].dim,out=[];
     for(let i=0;i<runs[r].n;i++)out.push(Array.from(x.subarray(i*3,i*3+d)));return out;},
-  screen(f,i,r=0){const x=runs[r].at(f);return views[r].screen(x[i*3],x[i*3+1],x[i*3+2]);},
+  screen(f,i,r=0){const x=runs[r].at(f);return views[r].screen(x[i*3],x[i*3+1],x[i*3+2]);},  // knot i of frame f
+  project:(p,r=0)=>views[r].screen(p[0],p[1],p[2]||0),  // a point of the trace, where view r draws it
+  pixel(x,y,r=0){return Array.from(views[r].cv.getContext('2d').getImageData(Math.floor(x),Math.floor(y),1,1).data);},
   setFrame(f){clock=f*frameDt;show(f);},
 };
 show(0);
