@@ -1,5 +1,6 @@
 """The class report's inline style and script (app/report/page.py): the page needs no network, so they travel in it.
-The script sorts the table, shows a cell's message, and draws each student's motion beside the answer key's."""
+The script sorts the table, shows a cell's message, and draws each student's motion beside the answer key's with the
+replay page's replayer (app/replay/script.py REPLAYER, put in the page before SCRIPT): one replayer, not two."""
 
 CSS = """
 body{font:14px/1.45 system-ui,sans-serif;margin:24px;color:#222;max-width:1200px}
@@ -52,12 +53,9 @@ document.querySelectorAll('#grid th').forEach(th=>th.addEventListener('click',()
     return asc?String(x).localeCompare(String(y)):String(y).localeCompare(String(x));});
   rows.forEach(r=>tbody.appendChild(r));
 }));
-// motion views
-const views=document.getElementById('views'), all=[];
+// motion views: the replay page's replayer (app/replay/script.py), the answer key grey under the file's colour
+const views=document.getElementById('views'), all=[], R=BiyonReplay;
 let playing=true, tick=0;
-function bounds(frames){let lo=[1e30,1e30,1e30],hi=[-1e30,-1e30,-1e30];
-  frames.forEach(f=>f.forEach(p=>p.forEach((c,d)=>{if(c!==null){lo[d]=Math.min(lo[d],c);hi[d]=Math.max(hi[d],c);}})));
-  return [lo,hi];}
 function view(s){
   const box=document.createElement('div');box.className='view';
   const cv=document.createElement('canvas');cv.width=230;cv.height=190;cv.dataset.file=s.file;
@@ -68,41 +66,14 @@ function view(s){
     e.textContent=m.error||s.message||'';box.appendChild(e);}
   views.appendChild(box);
   if(s.status==='error'){cv.remove();return;}
-  const v={cv,m,ref,yaw:0.5,pitch:0.35,dim:m.dim||2};
-  const frames=(m.student||[]).concat(ref);
-  v.b=bounds(frames.length?frames:[[[0,0,0]]]);
-  let drag=null;
-  cv.addEventListener('mousedown',e=>{drag=[e.clientX,e.clientY];});
-  window.addEventListener('mouseup',()=>{drag=null;});
-  window.addEventListener('mousemove',e=>{if(!drag||v.dim!==3)return;
-    v.yaw+=(e.clientX-drag[0])*0.01;v.pitch+=(e.clientY-drag[1])*0.01;drag=[e.clientX,e.clientY];
-    cv.dataset.yaw=v.yaw.toFixed(3);draw(v);});
-  all.push(v);draw(v);
-}
-function project(v,p){
-  const [lo,hi]=v.b, c=[0,1,2].map(d=>(lo[d]+hi[d])/2);
-  let x=p[0]-c[0],y=p[1]-c[1],z=(p[2]||0)-c[2];
-  if(v.dim===3){const cy=Math.cos(v.yaw),sy=Math.sin(v.yaw),cp=Math.cos(v.pitch),sp=Math.sin(v.pitch);
-    const x1=cy*x+sy*z,z1=-sy*x+cy*z;const y1=cp*y-sp*z1;x=x1;y=y1;}
-  const span=Math.max(hi[0]-lo[0],hi[1]-lo[1],v.dim===3?hi[2]-lo[2]:0,1e-9)*(v.dim===3?1.25:1.1);
-  const sc=Math.min(v.cv.width,v.cv.height)/span;
-  return [v.cv.width/2+x*sc, v.cv.height/2-y*sc];
-}
-function lines(v,g,frame,edges,colour){
-  if(!frame)return;g.strokeStyle=colour;g.lineWidth=1.2;g.beginPath();
-  edges.forEach(([a,b])=>{const p=frame[a],q=frame[b];if(!p||!q||p[0]===null||q[0]===null)return;
-    const s=project(v,p),t=project(v,q);g.moveTo(s[0],s[1]);g.lineTo(t[0],t[1]);});g.stroke();
-  g.fillStyle=colour;frame.forEach(p=>{if(p[0]===null)return;const s=project(v,p);g.fillRect(s[0]-1.5,s[1]-1.5,3,3);});
-}
-function draw(v){
-  const g=v.cv.getContext('2d');g.fillStyle='#fff';g.fillRect(0,0,v.cv.width,v.cv.height);
-  const n=Math.max(v.ref.length,(v.m.student||[]).length,1), f=tick%n;
-  lines(v,g,v.ref[Math.min(f,v.ref.length-1)],v.m.edges||[],'#aaa');
-  const st=v.m.student||[];lines(v,g,st[Math.min(f,st.length-1)],v.m.student_edges||v.m.edges||[],'#d9480f');
+  const key=R.listed(ref,m.edges||[],'#aaa'),mine=R.listed(m.student||[],m.student_edges||m.edges||[],'#d9480f');
+  const v=new R.View(cv,[key,mine]);
+  v.count=Math.max(...v.layers.map(l=>l.count),1);  // the longer of the two sets the loop
+  all.push(v);v.draw(0);
 }
 D.students.forEach(view);
 const button=document.getElementById('playpause');
 button.addEventListener('click',()=>{playing=!playing;button.textContent=playing?button.dataset.pause:button.dataset.play;});
-setInterval(()=>{if(!playing)return;tick++;all.forEach(draw);},125);
+setInterval(()=>{if(!playing)return;tick++;all.forEach(v=>v.draw(tick%v.count));},125);
 })();
 """

@@ -12,6 +12,7 @@ import html
 import json
 import os
 
+from ..replay.script import REPLAYER
 from . import counterexample
 from .assets import CSS, SCRIPT
 from .similarity import THRESHOLD, similar_pairs
@@ -253,7 +254,7 @@ def render(task, entries, sources, template="", lang="en", weights=None, title=N
         f"<!doctype html><html lang={lang} class=biyon-report><head><meta charset=utf-8><title>{esc(heading)}</title>"
         f"<meta name=viewport content='width=device-width'><style>{CSS}</style></head><body>"
         + "".join(parts)
-        + f"<script>const DATA={payload};</script><script>{SCRIPT}</script></body></html>"
+        + f"<script>const DATA={payload};</script><script>{REPLAYER}</script><script>{SCRIPT}</script></body></html>"
     )
 
 
