@@ -129,6 +129,9 @@ def check_outputs(out, tasks, formats):
             raise ConfigError(
                 f"--out: {folder[:80]!r} is a file where the PNG frames' folder goes; allowed: a folder there, or none"
             )
+    index = os.path.join(out, "index.html")
+    if "html" in formats and len(tasks) > 1 and os.path.lexists(index):
+        check_file(index, "--out", (".html",))
     return out
 
 
@@ -201,7 +204,13 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
 
     out = check_outputs(out_dir, [c.task for c in configs], formats)
     start = time.perf_counter()
-    pages = [html_page(cfg, frames, compare) for cfg in configs] if "html" in formats else None
+    pages = {}
+    if "html" in formats:
+        pages = {f"task{cfg.task}.html": html_page(cfg, frames, compare) for cfg in configs}
+        if len(configs) > 1:  # --all: an index that links every task's page (docs/course-ci.yml publishes it)
+            from .replay.page import index
+
+            pages["index.html"] = index([(cfg.task, f"task{cfg.task}.html") for cfg in configs])
     results = [([], 0.0)] * len(configs)
     if set(formats) - {"html"}:
         try:
@@ -220,7 +229,8 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
                 student.close()
     write_all(out, configs, results, formats, pages)
     count = sum(len(images) for images, _ in results) + (len(configs) * (frames + 1) if pages else 0)
-    names = ", ".join(f"task{c.task}.{ext}" for c in configs for ext in formats if ext != "png")
+    videos = [f"task{c.task}.{e}" for c in configs for e in formats if e in ("gif", "mp4")]
+    names = ", ".join(videos + list(pages))
     if "png" in formats:
         names = ", ".join(filter(None, [names, "PNG frames"]))
     print(

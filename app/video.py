@@ -98,14 +98,14 @@ def write_gif(path, images, duration):
 
 def write_all(out, configs, results, formats=("gif",), pages=None):
     """Every file (and PNG folder) staged beside `out`, then moved in together: the old set or the new set.
-    pages: each config's replay page (HTML text), for the html format."""
+    pages: {name: HTML text}, the replay pages (and their index) of the html format."""
     import imageio.v3 as iio
 
     with Staged(out) as stage:
-        for i, (cfg, (images, duration)) in enumerate(zip(configs, results, strict=True)):
-            if "html" in formats:
-                with open(stage.path(f"task{cfg.task}.html"), "w", encoding="utf-8") as fh:
-                    fh.write(pages[i])
+        for name, text in (pages or {}).items():
+            with open(stage.path(name), "w", encoding="utf-8") as fh:
+                fh.write(text)
+        for cfg, (images, duration) in zip(configs, results, strict=True):
             if "gif" in formats:
                 write_gif(stage.path(f"task{cfg.task}.gif"), images, duration)
             if "mp4" in formats:

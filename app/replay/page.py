@@ -53,3 +53,21 @@ def render(facts, traces):
         f"<div class=stage>{views}<canvas id=energy width=420 height=260></canvas></div>"
         f"<script>const REPLAY={payload};</script><script>{REPLAYER}</script><script>{PLAYER}</script></body></html>"
     )
+
+
+def index(pages):
+    """The index page of a render --all: [(task, file name)] as links, each with the task's title."""
+    from sim.setup.presets import TASK_TITLES
+
+    from .script import CSS
+
+    esc = html.escape
+    items = "".join(
+        f"<li><a href='{esc(name)}'>Task {esc(str(task))}: {esc(TASK_TITLES.get(str(task), ''))}</a></li>"
+        for task, name in pages
+    )
+    return (
+        "<!doctype html><html lang=en class=biyon-replay><head><meta charset=utf-8><title>biyon: the replays</title>"
+        f"<style>{CSS}</style></head><body><h1>The handout's tasks, replayed</h1><p class=meta>Each page plays "
+        f"in any browser, with no network: play, the time slider, drag to turn a net.</p><ul>{items}</ul></body></html>"
+    )
