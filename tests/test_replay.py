@@ -157,3 +157,19 @@ def test_the_python_api_from_a_notebook_like_script(made, tmp_path):
     message = next(line for line in r.stdout.splitlines() if line.startswith("message: "))[len("message: ") :]
     assert cli.returncode == 2 and cli.stderr.strip() == f"biyon trace: error: {message}", cli.stderr
     assert not (tmp_path / "bad.npz").exists()
+
+
+def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
+    (tmp_path / "not.npz").write_bytes(b"not a zip")
+    cases = [
+        (("render", "--task", "8", "--compare", "rk4,heun", "--out", str(tmp_path)),
+         "--compare: only with --format html"),
+        (("render", "--task", "8", "--format", "html", "--compare", "rk4,rk4", "--out", str(tmp_path)),
+         "--compare: 'rk4,rk4' is not two methods A,B"),
+        (("replay", str(tmp_path / "not.npz")), "is not a trace file"),
+        (("replay", str(tmp_path / "none.npz")), "does not exist"),
+    ]  # fmt: skip
+    for argv, what in cases:
+        r = biyon(*argv)
+        assert r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["not.npz"]
