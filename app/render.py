@@ -191,10 +191,12 @@ def html_page(cfg, frames, compare=None):
 
     configs = [dataclasses.replace(cfg, integrator=name) for name in compare] if compare else [cfg]
     traces = []
-    for c in configs:
+    for c in configs:  # in a duel a method that blows up is the lesson: its run ends at its last good frame
         scene = Scene(c)
-        traces.append((c.integrator, record(scene, frames)))
+        data = record(scene, frames, keep_diverged=bool(compare))
         scene.destroy()
+        label = c.integrator + (f" (diverged at t = {data['t'][-1]:.3g} s)" if "diverged" in data else "")
+        traces.append((label, data))
     return page(scene_facts(cfg), traces)
 
 

@@ -38,10 +38,11 @@ def add_parser(sub):
 METER_EVERY = 60  # once a simulated second at the handout's dt: the meter costs tens of frames' physics
 
 
-def record(scene, frames, meter_every=METER_EVERY):
+def record(scene, frames, meter_every=METER_EVERY, keep_diverged=False):
     """Run `frames` frames; returns the arrays that trace writes. The meter runs at frame 0 and every
-    `meter_every` frames after; substeps=auto re-plans from its latest estimate."""
-    from sim.facade.run import simulate
+    `meter_every` frames after; substeps=auto re-plans from its latest estimate. A divergence raises Diverged,
+    or with keep_diverged the arrays end at the last good frame and `diverged` holds the one-line message."""
+    from sim.facade.run import Diverged, simulate
 
     t, xs, vs, energy, substeps, meter = [], [], [], [], [], []
 
@@ -56,11 +57,19 @@ def record(scene, frames, meter_every=METER_EVERY):
             meter.append((sc.frame, est.omega_max, est.stable_dt))
         substeps.append(sc.substeps)
 
-    simulate(scene, frames, on_frame)
+    diverged = None
+    try:
+        simulate(scene, frames, on_frame)
+    except Diverged as exc:
+        if not keep_diverged:
+            raise
+        diverged = str(exc)
     at, omega, stable = (np.array(col) for col in zip(*meter, strict=True))
     from .replay.pack import facts_json
 
+    extra = {"diverged": np.array(diverged)} if diverged else {}
     return dict(
+        **extra,
         t=np.array(t),
         x=np.stack(xs),
         v=np.stack(vs),

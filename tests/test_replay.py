@@ -20,7 +20,8 @@ KNOT = (217, 72, 15, 255)  # the first run's colour, #d9480f, where a knot is dr
 
 @pytest.fixture(scope="module")
 def made(tmp_path_factory):
-    """Task 8's trace and page, the drape's trace and its page by `biyon replay`, and task 3's --compare page."""
+    """Task 8's trace and page, the drape's trace and its page by `biyon replay`, and task 3's --compare page (where
+    explicit Euler diverges at t = 0.38 s)."""
 
     def fill(folder):
         runs = [
@@ -28,8 +29,8 @@ def made(tmp_path_factory):
             ("render", "--task", "8", "--format", "html", "--frames", str(FRAMES), "--out", str(folder)),
             ("trace", "--task", "drape", "--frames", "6", "--out", str(folder / "drape.npz")),
             ("replay", str(folder / "drape.npz")),
-            ("render", "--task", "3", "--format", "html", "--compare", "semi-implicit-euler,rk4", "--frames", "20",
-             "--out", str(folder / "compare")),
+            ("render", "--task", "3", "--format", "html", "--compare", "explicit-euler,semi-implicit-euler",
+             "--frames", "30", "--out", str(folder / "compare")),
         ]  # fmt: skip
         for argv in runs:
             r = biyon(*argv, timeout=600)
@@ -50,11 +51,15 @@ def test_the_pages_are_self_contained_and_small(made):
         page = path.read_text(encoding="utf-8")
         assert not re.search(r"(src|href)\s*=\s*['\"]?(https?:|//)", page) and "http" not in page, path
         assert "<link" not in page and "@import" not in page
-    assert (made / "task8.html").stat().st_size < 60_000
+    size, run = (made / "task8.html").stat().st_size, data_of(made / "task8.html")["runs"][0]
+    a_frame = (len(run["q"]) + len(run["energy"])) / run["frames"]  # base64 bytes a page frame
+    assert size + a_frame * (301 - run["frames"]) < 2e6  # ten seconds of task 8 (301 page frames) within 2 MB
     drape = data_of(made / "drape.html")
     assert len(drape["runs"][0]["knots"]) == 25 * 25 and drape["sphere"] == [0.0, 0.0, 0.0, 0.3]  # thinned
     compare = data_of(made / "compare" / "task3.html")
-    assert [r["label"] for r in compare["runs"]] == ["semi-implicit-euler", "rk4"]
+    labels = [r["label"] for r in compare["runs"]]  # explicit Euler's run ends at its last good frame, and says so
+    assert labels[0].startswith("explicit-euler (diverged at t = 0.") and labels[1] == "semi-implicit-euler"
+    assert [r["frames"] for r in compare["runs"]] == [12, 16]
 
 
 def _drive(page, npz, tmp_path, name):

@@ -29,12 +29,13 @@ def render(facts, traces):
         f"<canvas id=view{i} class=motion width={size[0]} height={size[1]}></canvas></div>"
         for i, r in enumerate(runs)
     )
-    seconds = (runs[0]["frames"] - 1) * stride * facts["dt"]
+    kept = max(r["frames"] for r in runs)  # a duel's run that diverged ends early
+    seconds = (kept - 1) * stride * facts["dt"]
     thinned = ""
     if facts["grid"] and len(runs[0]["knots"]) < facts["grid"][0] * facts["grid"][1]:
         thinned = f", the net thinned to {MAX_SIDE} knots a side"
     meta = (
-        f"{labels}; {seconds:.3g} s simulated, dt = {facts['dt']:.6g} s, {runs[0]['frames']} frames kept "
+        f"{labels}; {seconds:.3g} s simulated, dt = {facts['dt']:.6g} s, {kept} frames kept "
         f"(at most {MAX_FPS} a second){thinned}. Positions are stored as 16-bit integers inside each run's box: "
         "within 1/131068 of the box's side of the trace. " + ("Drag a view to turn it." if facts["dim"] == 3 else "")
     )

@@ -92,7 +92,7 @@ return {packed,listed,View,stretchColour};
 
 PLAYER = r"""
 (function(){
-const D=REPLAY,R=BiyonReplay,runs=D.runs.map(R.packed),count=runs[0].count,frameDt=D.dt*D.stride;
+const D=REPLAY,R=BiyonReplay,runs=D.runs.map(R.packed),count=Math.max(...runs.map(r=>r.count)),frameDt=D.dt*D.stride;
 const $=id=>document.getElementById(id);
 const views=runs.map((r,i)=>new R.View($('view'+i),[r],{sphere:D.sphere,onturn:turned}));
 function turned(v){views.forEach(w=>{if(w!==v){w.yaw=v.yaw;w.pitch=v.pitch;w.draw(w.frame);}});}  // turn together
