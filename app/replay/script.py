@@ -51,10 +51,11 @@ function View(cv,layers,opt){
   this.centre=[0,1,2].map(c=>(lo[c]+hi[c])/2);
   // a turned 3D box needs room for its diagonal; a flat scene only a margin
   this.span=Math.max(hi[0]-lo[0],hi[1]-lo[1],this.dim===3?hi[2]-lo[2]:0,1e-9)*(this.dim===3?1.3:1.1);
-  let drag=null;const v=this;
-  cv.addEventListener('mousedown',e=>{drag=[e.clientX,e.clientY];e.preventDefault();});
-  window.addEventListener('mouseup',()=>{drag=null;});
-  window.addEventListener('mousemove',e=>{if(!drag||v.dim!==3)return;
+  // pointer events: a mouse's drag and a finger's on a tablet alike (touch-action none keeps the page still)
+  let drag=null;const v=this;cv.style.touchAction='none';
+  cv.addEventListener('pointerdown',e=>{drag=[e.clientX,e.clientY];e.preventDefault();});
+  window.addEventListener('pointerup',()=>{drag=null;});
+  window.addEventListener('pointermove',e=>{if(!drag||v.dim!==3)return;
     v.turn((e.clientX-drag[0])*0.01,(e.clientY-drag[1])*0.01);drag=[e.clientX,e.clientY];});
 }
 View.prototype.turn=function(dyaw,dpitch){
@@ -101,10 +102,10 @@ slider.max=count-1;
 let frame=0,playing=false,clock=0,last=null;
 const E=runs.map(r=>r.energy),lo=Math.min(...E.map(e=>Math.min(...e))),hi=Math.max(...E.map(e=>Math.max(...e)));
 function energy(f){  // every run's energy over the frames, one chart, a cursor at frame f
-  const g=chart.getContext('2d'),W=chart.width,H=chart.height,pad=28,span=(hi-lo)||1;
-  const X=i=>pad+(W-2*pad)*i/Math.max(count-1,1),Y=e=>H-pad-(H-2*pad)*(e-lo)/span;
-  g.fillStyle='#fff';g.fillRect(0,0,W,H);g.strokeStyle='#ccc';g.strokeRect(pad,pad,W-2*pad,H-2*pad);
-  g.fillStyle='#555';g.font='11px sans-serif';g.fillText('energy',pad,pad-8);
+  const g=chart.getContext('2d'),W=chart.width,H=chart.height,pad=28,left=64,span=(hi-lo)||1;
+  const X=i=>left+(W-left-pad)*i/Math.max(count-1,1),Y=e=>H-pad-(H-2*pad)*(e-lo)/span;
+  g.fillStyle='#fff';g.fillRect(0,0,W,H);g.strokeStyle='#ccc';g.strokeRect(left,pad,W-left-pad,H-2*pad);
+  g.fillStyle='#555';g.font='11px sans-serif';g.fillText('energy',left,pad-8);
   g.fillText(hi.toPrecision(4),2,pad+4);g.fillText(lo.toPrecision(4),2,H-pad);
   g.fillText('t = '+((count-1)*frameDt).toFixed(2)+' s',W-pad-60,H-8);
   E.forEach((e,k)=>{g.strokeStyle=runs[k].colour;g.lineWidth=1.5;g.beginPath();
