@@ -230,7 +230,7 @@ def render(configs, out_dir, frames, fps, size, formats=("gif",), solution_path=
             if student:
                 student.close()
     write_all(out, configs, results, formats, pages)
-    count = sum(len(images) for images, _ in results) + (len(configs) * (frames + 1) if pages else 0)
+    count = sum(len(images) for images, _ in results) or len(configs) * (frames + 1)  # images, else pages' frames
     videos = [f"task{c.task}.{e}" for c in configs for e in formats if e in ("gif", "mp4")]
     names = ", ".join(videos + list(pages))
     if "png" in formats:
