@@ -178,3 +178,13 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
         r = biyon(*argv)
         assert r.returncode == 2 and what in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["not.npz"]
+
+
+def test_the_index_links_every_page():
+    """render --all --format html's index.html (docs/course-ci.yml publishes it), here from its function: a whole
+    render of the eight tasks costs seconds the suite has not got."""
+    from app.replay.page import index
+
+    page = index([(task, f"task{task}.html") for task in "12345678"])
+    assert re.findall(r"href='([^']+)'", page) == [f"task{t}.html" for t in "12345678"]
+    assert "Task 8: Cloth" in page and "http" not in page
