@@ -1,7 +1,9 @@
 """Tests run Taichi in f64 on the CPU in this process (one precision per process); f32 runs go through the
 CLI in a child process."""
 
+import contextlib
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -221,3 +223,26 @@ def leftover_checks():
             except OSError:
                 continue
     return found
+
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@contextlib.contextmanager
+def browser_page(width, height):
+    """A page of Debian's Chromium (Playwright drives it; no browser download) that records the page's errors and
+    every URL it asks for; on leaving, asserts that it logged no error and asked for nothing but file: and data:."""
+    playwright = pytest.importorskip("playwright.sync_api", reason="playwright is in the test extras")
+    errors, urls = [], []
+    with playwright.sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=CHROMIUM, args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"]
+        )
+        page = browser.new_page(viewport={"width": width, "height": height})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: urls.append(r.url))
+        yield page
+        browser.close()
+    assert errors == []
+    assert all(u.startswith(("file:", "data:")) for u in urls), urls

@@ -5,15 +5,13 @@ notebook-like script, whose arrays are trace's and whose bad settings raise the 
 
 import json
 import re
-import shutil
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-from conftest import biyon, shared_folder
+from conftest import CHROMIUM, biyon, browser_page, shared_folder
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 FRAMES = 30  # half a second of task 8: enough frames to play and scrub, cheap to run
 KNOT = (217, 72, 15, 255)  # the first run's colour, #d9480f, where a knot is drawn (give or take colour management)
 
@@ -111,16 +109,7 @@ def _drive(page, npz, tmp_path, name):
 @pytest.mark.slow  # a browser, and the pages' commands
 @pytest.mark.skipif(CHROMIUM is None, reason="no Chromium (scripts/setup.sh installs Debian's chromium)")
 def test_in_a_real_browser(made, tmp_path):
-    playwright = pytest.importorskip("playwright.sync_api", reason="playwright is in the test extras")
-    errors, requests = [], []
-    with playwright.sync_playwright() as p:
-        browser = p.chromium.launch(
-            executable_path=CHROMIUM, args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"]
-        )
-        page = browser.new_page(viewport={"width": 1100, "height": 750})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
+    with browser_page(1100, 750) as page:
         for html, npz in (("task8.html", "task8.npz"), ("drape.html", "drape.npz")):
             page.goto((made / html).as_uri())
             _drive(page, made / npz, tmp_path, html)
@@ -128,9 +117,6 @@ def test_in_a_real_browser(made, tmp_path):
         # --compare: two views side by side that turn together (task 3 is flat: a drag leaves it)
         page.goto((made / "compare" / "task3.html").as_uri())
         assert page.locator("canvas.motion").count() == 2 and page.evaluate("replay.yaw(1)") == 0
-        browser.close()
-    assert errors == []
-    assert all(u.startswith(("file:", "data:")) for u in requests), requests
 
 
 NOTEBOOK = """

@@ -6,12 +6,9 @@ import csv
 import json
 import os
 import re
-import shutil
 
 import pytest
-from conftest import ROOT, biyon, folder_flags, shared_folder, tier
-
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+from conftest import CHROMIUM, ROOT, biyon, browser_page, folder_flags, shared_folder, tier
 
 SOLUTION = os.path.join(ROOT, "exercises", "solutions", "task8.py")
 TEMPLATE = os.path.join(ROOT, "exercises", "task8.py")
@@ -139,17 +136,8 @@ def test_bad_weights_are_one_line(tmp_path):
 @pytest.mark.slow
 @pytest.mark.skipif(CHROMIUM is None, reason="no Chromium (scripts/setup.sh installs Debian's chromium)")
 def test_in_a_real_browser(klass, tmp_path):
-    playwright = pytest.importorskip("playwright.sync_api", reason="playwright is in the test extras")
     url = (klass / "results" / "report.html").as_uri()
-    errors, requests = [], []
-    with playwright.sync_playwright() as p:
-        browser = p.chromium.launch(
-            executable_path=CHROMIUM, args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"]
-        )
-        page = browser.new_page(viewport={"width": 1200, "height": 900})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
+    with browser_page(1200, 900) as page:
         page.goto(url)
         assert page.locator("#count-pass").get_attribute("data-count") == "2"
         assert page.locator("#count-error").get_attribute("data-count") == "1"
@@ -181,9 +169,6 @@ def test_in_a_real_browser(klass, tmp_path):
         assert page.locator("canvas[data-file='erin.py']").count() == 0  # an error shows its message instead
         assert "numpy_that_is_not_there" in page.locator("#views").inner_text()
         page.screenshot(path=str(tmp_path / "report.png"), full_page=True)
-        browser.close()
-    assert errors == []
-    assert all(u.startswith(("file:", "data:")) for u in requests), requests
 
 
 def test_the_class_report_gives_the_teacher_a_repair_and_the_student_none(tmp_path):
