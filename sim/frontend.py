@@ -2,6 +2,102 @@
 (exercises/checker/runner.py), which may not import biyon's packages, loads this file by its path too."""
 
 
+def quick_taichi_import():
+    """Every @ti.kernel and @ti.func asks whether it is defined inside a class by reading its caller's source line
+    through inspect.getframeinfo, which looks up the frame's module among all modules each time: Taichi's own
+    hundred kernels pay that at its import, and each of ours when it is defined. Here the same line comes from
+    linecache: during Taichi's import (whichever module imports it first, through a one-time import hook), and
+    for every definition after it. A Taichi imported already keeps what its import paid."""
+    import sys
+
+    if "taichi" in sys.modules:
+        _quick_class_test()
+    elif not any(isinstance(f, _QuickTaichi) for f in sys.meta_path):
+        sys.meta_path.insert(0, _QuickTaichi())
+
+
+class _QuickTaichi:
+    """The import hook of quick_taichi_import: Taichi's own import, with inspect.getframeinfo reading one line
+    from linecache while it runs; then the hook leaves."""
+
+    def find_spec(self, name, path=None, target=None):
+        if name != "taichi":
+            return None
+        import importlib.machinery
+        import sys
+
+        sys.meta_path.remove(self)
+        spec = importlib.machinery.PathFinder.find_spec(name, path)
+        if spec is None or not hasattr(spec.loader, "exec_module"):
+            return spec
+        spec.loader = _QuickLoader(spec.loader)
+        return spec
+
+
+class _QuickLoader:
+    """Taichi's own loader (anything else asked of it is the loader's), running its module as the hook says."""
+
+    def __init__(self, loader):
+        self.loader = loader
+
+    def __getattr__(self, name):
+        return getattr(self.loader, name)
+
+    def create_module(self, spec):
+        return self.loader.create_module(spec)
+
+    def exec_module(self, module):
+        import inspect
+
+        original = inspect.getframeinfo
+
+        def frame_line(frame, context=1):
+            if context != 1 or not hasattr(frame, "f_code"):
+                return original(frame, context)
+            return inspect.Traceback(*_caller_line(frame), 0)
+
+        inspect.getframeinfo = frame_line
+        try:
+            self.loader.exec_module(module)
+        finally:
+            inspect.getframeinfo = original
+        _quick_class_test()
+
+
+def _caller_line(frame):
+    """(file, line number, function, [source line]) of where a frame is, as inspect.getframeinfo(frame, 1) gives
+    them, the line read from linecache."""
+    import linecache
+
+    code, lineno = frame.f_code, frame.f_lineno
+    return code.co_filename, lineno, code.co_name, [linecache.getline(code.co_filename, lineno, frame.f_globals)]
+
+
+def _quick_class_test():
+    """Taichi's kernel_impl._inside_class, from linecache (see quick_taichi_import); left alone if
+    Taichi's is not the one this was written against."""
+    import sys
+
+    try:
+        from taichi.lang import kernel_impl
+    except ImportError:
+        return
+    patterns = getattr(kernel_impl, "_KERNEL_CLASS_STACKFRAME_STMT_RES", None)
+    original = getattr(kernel_impl, "_inside_class", None)
+    if patterns is None or original is None or getattr(original, "quick", False):
+        return
+
+    def _inside_class(level_of_class_stackframe):
+        try:
+            line = _caller_line(sys._getframe(level_of_class_stackframe))[3][0].strip()
+        except ValueError:  # no frame that deep
+            return False
+        return any(p.match(line) for p in patterns)
+
+    _inside_class.quick = True
+    kernel_impl._inside_class = _inside_class
+
+
 def memoise_front_end():
     """Taichi's front end repeats text work that depends only on a function's source, each time it builds a kernel
     (a data-oriented kernel is built per instance, a ti.func once per call site): memoised here, and the debug text

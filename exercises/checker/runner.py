@@ -93,16 +93,17 @@ def _number(value):
         return None
 
 
-def _memoise_front_end():
-    """sim/frontend.py's speed-up, from the copy beside this file (the variants share their source positions)."""
+def _front_end():
+    """sim/frontend.py, from the copy beside this file, or None where there is none."""
     import importlib.util
 
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "frontend.py")
-    if os.path.exists(path):
-        spec = importlib.util.spec_from_file_location("_biyon_frontend", path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        module.memoise_front_end()
+    if not os.path.exists(path):
+        return None
+    spec = importlib.util.spec_from_file_location("_biyon_frontend", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def start_taichi():
@@ -110,7 +111,11 @@ def start_taichi():
     blocked. One thread: a racy update is then at least deterministic, and reads as the serial code it is. Each
     load compiles its kernels afresh and runs them a few frames on a few hundred knots: compiling is the cost, so
     Taichi's optimiser is off, loops are not wrapped for a thread pool, and there is no offline cache to read or
-    write (the folder goes with the child)."""
+    write (the folder goes with the child). Taichi is imported without its slow class test and its front end's
+    text work is memoised (sim/frontend.py: the variants share their source positions)."""
+    front = _front_end()
+    if front is not None:
+        front.quick_taichi_import()
     import taichi as ti
 
     ti.init(
@@ -122,7 +127,8 @@ def start_taichi():
         offline_cache=False,
         make_cpu_multithreading_loop=False,  # one thread: plain loops, no pool to hand each launch to
     )
-    _memoise_front_end()
+    if front is not None:
+        front.memoise_front_end()
     sys.meta_path.insert(0, _Block())
     return ti
 
