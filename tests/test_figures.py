@@ -260,6 +260,8 @@ def argv_of(command):
     if words[0].endswith("biyon") or words[1:3] == ["-m", "app"]:
         argv = ["biyon"] + words[(1 if words[0].endswith("biyon") else 3) :]
         head = 2
+    elif words[1] in ("-c", "-X"):
+        return None, []  # Python's own flags and a one-liner: no script to look for
     elif words[1] == "-m":
         if words[2].split(".")[0] not in OURS:
             return None, []  # the standard library's
