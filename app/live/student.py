@@ -4,11 +4,13 @@ update(position, velocity, fixed), which the child runs once per frame on the st
 
 Saving the file reloads it: a new child loads and compiles the saved file and runs one frame of the current state
 as a smoke test while the old one goes on driving the scene; only a file that loads, answers in time and gives
-finite numbers replaces it. The sliders k, c, m, |g|, dt and the gravity and damper switches replace the
-file's constants of those names the same way (a recompile in a new child); substeps do not apply to a file.
+finite numbers replaces it, and its constants as written become the panel's (a save is the file's word: the
+sliders' values before it are dropped). The sliders k, c, m, |g|, dt and the gravity and damper switches replace
+the file's constants of those names the same way (a recompile in a new child); substeps do not apply to a file.
 After each load of the file the checker runs in the background, and the panel shows its items."""
 
 import json
+import math
 import os
 import sys
 import time
@@ -54,6 +56,8 @@ class Student:
         self.candidate = None  # the Load under way
         self.launcher = Launcher()  # starts and stops the children, with a spare for the next load
         self.overrides, self.first_cfg, self.scene_ref = {}, None, None
+        self.written = {}  # the file's constants as written (its last load without the sliders' values)
+        self.new_written = False  # written changed since the window last took it (take_written)
         self.seen, self._watched = self._mtime(), 0.0
         self.loaded = None  # the file's time stamp and the constants that the active child runs
         self.failed_at, self.reloads = None, []
@@ -127,6 +131,7 @@ class Student:
             if seen != self.seen:
                 self.seen = seen
                 self.failed_at = None
+                self.overrides = {}  # a save: the file's constants as written
         took_over = False
         if self.candidate is None and self._wanted():
             self._begin()
@@ -139,18 +144,33 @@ class Student:
 
     def retune(self, cfg):
         """The sliders' values as the file's constants (only those the file defines, only where they differ
-        from the task's start); a change loads the file again with them."""
-        first, consts = self.first_cfg or cfg, self.info.get("constants", {})
+        from what it writes); a change loads the file again with them. While a save waits to load, the file's
+        own constants come next (the window takes them for its sliders then)."""
+        if self._save_waits():
+            return
         out = {}
         for name in SLIDERS:
-            if name not in consts or getattr(cfg, name) == getattr(first, name):
+            if self.written.get(name) is None:
                 continue
-            value = getattr(cfg, name)
-            if name == "g":
-                written = consts["g"]
-                value = list(value) if isinstance(written, list) else float(np.linalg.norm(value))
-            out[name] = value
+            written, value = self.written[name], getattr(cfg, name)
+            if name == "g":  # a vector as a vector; a number keeps the sign the file writes it with
+                value = list(value) if isinstance(written, list) else math.copysign(np.linalg.norm(value), written)
+            if not np.allclose(np.asarray(value, float), np.asarray(written, float), rtol=1e-6, atol=1e-12):
+                out[name] = value
         self.overrides = out
+
+    def take_written(self):
+        """The file's constants as written, once after each load that read them (None otherwise)."""
+        if not self.new_written:
+            return None
+        self.new_written = False
+        return self.written
+
+    def _save_waits(self):
+        """A save seen and not yet loaded (nor failed): its constants as written come next."""
+        if self.loaded is None or self.seen is None or self.seen == self.loaded[0]:
+            return False
+        return self.failed_at is None or self.failed_at[0] != self.seen
 
     def _mtime(self):
         try:
@@ -231,6 +251,8 @@ class Student:
         old, self.info = self.link.child, load.info
         self.link.take(load.child)  # warm (its smoke frame compiled), with no state yet
         self.loaded, self.error = load.want, None
+        if not load.want[1]:  # loaded without the sliders' values: its constants as written
+            self.written, self.new_written = dict(load.info.get("constants") or {}), True
         if old is not None:
             self.launcher.retire(old)
         if load.reason == "open":  # open() starts the spare; the verdict is the caller's (the window, not render)

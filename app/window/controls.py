@@ -163,8 +163,14 @@ class Controller:
     # ---- time ----------------------------------------------------------------------------------------
     def step(self, force=False):
         """One frame, unless paused (force: the `s` key). A divergence pauses with a banner, never NaN."""
-        if self.student and self.student.poll() and self.banner_from_file:
-            self.banner, self.paused, self.banner_from_file = None, False, False  # a good save takes over
+        if self.student:
+            took = self.student.poll()
+            written = self.student.take_written()
+            if written is not None:  # a save took over: its constants as written are the panel's now
+                self.stage.adopt(written)
+                self.rebuild()
+            if took and self.banner_from_file:
+                self.banner, self.paused, self.banner_from_file = None, False, False  # a good save takes over
         if (self.paused and not force) or self.banner:
             return
         self.mouse.hold(self.scenes, self.view)

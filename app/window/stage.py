@@ -5,6 +5,8 @@ draws them."""
 import dataclasses
 import math
 
+import numpy as np
+
 from sim import PRESETS, build
 from sim.facade.scenes import Scenes
 
@@ -78,8 +80,30 @@ class Stage:
             gravity=gmag > 0,
             damper=cfg.c > 0,
         )
+        if self.student:  # the file's constants as it writes them, where it does
+            self.student.take_written()
+            self.adopt(self.student.written)
         self.scenes = []
         self.rebuild(carry=False)
+
+    def adopt(self, consts):
+        """A student's file's constants as written (app/live/student.py) become the panel's: k, m, dt, c (0: the
+        damper off), g (0: gravity off) and the rest length l0, which the meter and the energy read."""
+        p = self.params
+        number = {n: float(v) for n, v in consts.items() if isinstance(v, (int, float)) and math.isfinite(v)}
+        p.update({n: number[n] for n in ("k", "m", "dt") if number.get(n, 0) > 0})
+        if "c" in number:
+            p["damper"] = number["c"] > 0
+            p["c"] = number["c"] if number["c"] > 0 else p["c"]
+        if consts.get("g") is not None:
+            g = np.atleast_1d(np.asarray(consts["g"], float))
+            gmag = float(np.linalg.norm(g))
+            p["gravity"] = gmag > 0
+            if gmag > 0 and np.isfinite(gmag):
+                p["gmag"] = gmag
+                self.gdir = tuple(float(v) / gmag for v in g) if len(g) == self.base.dim else self.gdir
+        if number.get("l0", 0) > 0:
+            self.base = dataclasses.replace(self.base, l0=number["l0"])
 
     def _scene(self, cfg, student=False):
         if student:
