@@ -40,6 +40,9 @@ def add_parser(sub):
     p.add_argument("--frames", type=int, default=0, help="quit after this many frames (0: run until closed)")
     p.add_argument("--stats", metavar="FILE.json", help="write frames per second and switch times here on exit")
     p.add_argument("--screenshot", metavar="FILE.png", help="with --frames: save the last frame as PNG")
+    p.add_argument(
+        "--keys", default="", metavar="K,K", help="keys pressed as the window opens, as GGUI names them: e,t,t"
+    )
     p.add_argument("--out", default="out/demo", help="where the headless fallback renders (default out/demo)")
     p.set_defaults(run=run)
 
@@ -106,6 +109,8 @@ def run(args):
         panel_px = PANEL[2] * size[0]
         ctl = Controller(task, integrator, args.config, settings, compare, size, student=student, panel_px=panel_px)
         ctl.paused = args.paused
+        for key in filter(None, args.keys.split(",")):  # as if typed (a screenshot's chart, slow motion)
+            ctl.key(key)
         if student:
             student.start_verdict()
         from .window.loop import Window

@@ -13,10 +13,12 @@ from sim import INTEGRATORS
 from sim.facade.run import Diverged, check
 
 from ..draw.view import view_for
+from .energy import EnergyLog
 from .mouse import Mouse
 from .stage import Stage
 
 METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
+SLOW = (1, 2, 4, 8)  # slow motion: a scene's frame every this many window frames (full, 1/2, 1/4, 1/8)
 
 CONTROLS = (
     ("Left drag", "move a knot (held still while dragged)"),
@@ -27,6 +29,8 @@ CONTROLS = (
     ("c", "integrator duel on/off (this method against the next)"),
     ("space", "pause / run"),
     ("s", "one frame while paused"),
+    ("t", "slow motion: full, 1/2, 1/4, 1/8 speed (the same dt)"),
+    ("e", "energy chart on/off (a duel: each method's total in its colour)"),
     ("r", "reset the task"),
     ("g", "gravity on/off"),
     ("d", "damper on/off"),
@@ -54,8 +58,10 @@ class Controller:
         self.panel = panel_px > 0  # shown
         self.stage = Stage(task, integrator, file, settings, compare, student)
         self.paused, self.help, self.banner = False, False, None
+        self.slow, self._ticks = 1, 0  # slow motion: a frame of the scenes every `slow` window frames
         self.banner_from_file = False  # the banner is the student's file's: a good save clears it
         self.mouse = Mouse()
+        self.chart = EnergyLog()  # the energy chart's samples (app/window/energy.py)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
@@ -77,12 +83,14 @@ class Controller:
         self.view = view_for(self.base, self.size, self.left)
         self.banner = None
         self._metered = time.monotonic()
+        self.chart.record(self.scenes, fresh=True)
 
     def rebuild(self, carry=True):
         """Scenes for the current settings; with carry, the motion goes on from the current state."""
         self.mouse.release(self.scenes)
         self.stage.rebuild(carry)
         self._metered = time.monotonic()
+        self.chart.record(self.scenes, fresh=True)
 
     # ---- keys ----------------------------------------------------------------------------------------
     def key(self, name, shift=False):
@@ -98,6 +106,8 @@ class Controller:
             self.paused = not self.paused
         elif name == "s":
             self.step(force=True)
+        elif name == "t":
+            self.slow, self._ticks = SLOW[(SLOW.index(self.slow) + 1) % len(SLOW)], 0
         elif name == "r":
             self.reset()
         elif name == "g":
@@ -106,6 +116,8 @@ class Controller:
             self.set("damper", not self.params["damper"])
         elif name == "h":
             self.help = not self.help
+        elif name == "e":
+            self.chart.shown = not self.chart.shown
         elif name == "p":
             self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
@@ -159,6 +171,8 @@ class Controller:
         for sc in self.scenes:
             sc.reset()
         self.banner, self.paused, self.banner_from_file = None, False, False
+        self._ticks = 0
+        self.chart.record(self.scenes, fresh=True)
 
     # ---- time ----------------------------------------------------------------------------------------
     def step(self, force=False):
@@ -174,6 +188,9 @@ class Controller:
         if (self.paused and not force) or self.banner:
             return
         self.mouse.hold(self.scenes, self.view)
+        self._ticks += 1
+        if not force and self._ticks % self.slow:
+            return  # slow motion: this window frame shows the last frame again
         for sc in self.scenes:
             sc.save()
         for sc in self.scenes:  # the student's scene first: while its answer is late, the duel's other waits
@@ -196,6 +213,7 @@ class Controller:
                 self.paused = True
                 self.banner = f"{sc.cfg.integrator} failed at dt={sc.dt:.4g} s — press r to reset. {exc}"
                 return
+        self.chart.record(self.scenes)  # the parts that the checks' launches just summed
 
     # ---- mouse (app/window/mouse.py) ----------------------------------------------------------------------
     def left_press(self, px):

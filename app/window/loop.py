@@ -123,7 +123,21 @@ class Window:
             ring = self.stats.setdefault("ring", {"frames": 0})
             ring.update(knot=int(knot), px=[float(c) for c in px], frames=ring["frames"] + 1)
 
+    def energy_chart(self):
+        """The energy chart over the scene (the `e` key), drawn on the canvas (app/draw/chart.py)."""
+        log = self.ctl.chart
+        if not log.shown:
+            return
+        if getattr(self, "_chart", None) is None:
+            from ..draw.chart import Chart
+            from .energy import SAMPLES
+
+            self._chart = Chart(SAMPLES)
+        self._chart.add(self.window.get_canvas(), log, self.ctl.left / self.size[0], self.size[1])
+        self.stats["chart_frames"] = self.stats.get("chart_frames", 0) + 1
+
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
+        from ..draw.chart import box as chart_box
         from ..draw.drawing import draw_all
         from ..draw.gui import frame_rgb
 
@@ -142,6 +156,7 @@ class Window:
             marks.append(time.perf_counter())
             draw_all(self.window, self.drawings())
             self.ring()
+            self.energy_chart()
             marks.append(time.perf_counter())
             self.panel.draw(self.fps)
             marks.append(time.perf_counter())
@@ -170,6 +185,12 @@ class Window:
             self.stats["x_at_exit"] = x.tolist()
             self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
+        self.stats["slow"], self.stats["scene_frames_at_exit"] = self.ctl.slow, self.ctl.scenes[0].frame
+        self.stats["chart"] = {  # the chart's data at exit: each scene's method and its totals
+            "shown": self.ctl.chart.shown,
+            "box": list(chart_box(self.ctl.left / self.size[0])),
+            "totals": {s.scene.cfg.integrator: s.column("total").tolist() for s in self.ctl.chart.series},
+        }
 
         # median frame time per task: compile and switch hiccups do not count
         def median_fps(by):

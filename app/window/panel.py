@@ -51,7 +51,8 @@ class Panel:
                 if w.button("next integrator"):
                     ctl.key("Tab")
             sc = ctl.scenes[0]
-            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps")
+            speed = "full speed" if ctl.slow == 1 else f"speed 1/{ctl.slow} (t)"
+            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps   {speed}")
             w.text(f"energy {ctl.energy():.5g}")
             h, est = ctl.meter()
             stable = est.stable_dt
@@ -84,8 +85,22 @@ class Panel:
                 w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
+            ctl.chart.shown = w.checkbox("energy chart (e)", ctl.chart.shown)
             w.text("h: help")
         self._dialogs(gui)
+
+    def _legend(self, gui):
+        """The energy chart's colours and its fixed scale, in a window at the chart's right (app/draw/chart.py)."""
+        from ..draw.chart import ORANGE, PARTS, legend_box
+
+        ctl = self.ctl
+        with gui.sub_window("energy", *legend_box(ctl.left / ctl.size[0])) as w:
+            for _, colour, words in PARTS:
+                w.text(words, color=colour)
+            w.text(ascii_short(f"total {ctl.integrator}", self.chars), color=(0.8, 0.8, 0.8))
+            if ctl.compare:
+                w.text(ascii_short(f"total {ctl.compare}", self.chars), color=ORANGE)
+            w.text(f"top {ctl.chart.scale():.3g}")
 
     def _student(self, w, st):
         w.text(ascii_short(f"update(): {st.name}", self.chars))
@@ -109,6 +124,8 @@ class Panel:
         ctl = self.ctl
         if ctl.student:
             self._verdict(gui, ctl.student)
+        if ctl.chart.shown:
+            self._legend(gui)
         if ctl.banner:
             with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
                 text = ascii_short(ctl.banner, 10**6)  # GGUI's font draws only ASCII

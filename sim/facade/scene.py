@@ -42,7 +42,7 @@ class Scene(Exchange, Sums):
         self.x, self.v, self.pin = self.states[0].x, self.states[0].v, model.pin  # the state of record
         self.k, self.c, self.m = model.k, model.c, model.m
         self.net, self.gravity, self.damped = model.net, model.gravity, model.damped
-        self.sums = fs.scalar(runtime.real(), 4)  # reductions: kinetic, spring, gravity energy; max stretch
+        self.sums = fs.scalar(runtime.real(), 5)  # kinetic, spring, gravity energy; max stretch; damper power
         self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
         self.record = fs.scalar(runtime.real(), RECORD)  # energies(): a frame's energy each, read back once a block
         self.peak = fs.scalar(runtime.real())  # energies(): the largest stretch of any frame

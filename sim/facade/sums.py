@@ -1,11 +1,18 @@
-"""A scene's sums, from one launch: its energy (kinetic, spring, gravity), its largest stretch and whether every
-coordinate is finite (the window's read-outs, the health check, the studies' energy records). Scene derives from
-Sums; its fields sums, bad, record and peak are the scene's (scene.py)."""
+"""A scene's sums, from one launch: its energy (kinetic, spring, gravity), the power its dampers and drag take out,
+its largest stretch and whether every coordinate is finite (the window's read-outs and energy chart, the health
+check, the studies' energy records). Scene derives from Sums; its fields sums, bad, record and peak are the
+scene's (scene.py)."""
+
+from collections import namedtuple
 
 import taichi as ti
 
 from ..frontend import data_oriented
-from ..physics import terms
+from ..physics import forces, terms
+
+# the last launch's energy by part, and the rate at which the dampers and air drag take energy out (W, ≥ 0);
+# the sphere's friction is not in it (a velocity-level change at the contact, not a force)
+Parts = namedtuple("Parts", "kinetic spring gravity damper_power")
 
 
 @data_oriented
@@ -22,11 +29,19 @@ class Sums:
         """(all coordinates finite, largest stretch, energy) from one launch."""
         return self.measured(self._measure())  # one launch that returns its sums: a field read costs a launch each
 
-    @staticmethod
-    def measured(s):
-        """measure()'s answer from a launch's returned sums (_measure, Scene._take)."""
+    def measured(self, s):
+        """measure()'s answer from a launch's returned sums (_measure, Scene._take); its parts are kept for
+        parts()."""
         # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
+        self.last_parts = Parts(float(s[0]), float(s[1]), float(s[2]), float(s[5]))
         return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
+
+    def parts(self):
+        """The energy by part and the dampers' power (Parts) of the last measure(): the launch the window's
+        health check made this frame, or a new one when none was made yet."""
+        if getattr(self, "last_parts", None) is None:
+            self.measure()
+        return self.last_parts
 
     @ti.func
     def _spring_energy(self, i, j, rest):
@@ -34,9 +49,12 @@ class Sums:
         length = d.norm()
         ti.atomic_add(self.sums[1], 0.5 * self.model.k[None] * (length - rest) ** 2)
         ti.atomic_max(self.sums[3], length / rest)
+        if ti.static(self.model.damped):  # the damper's power: its force against the relative velocity
+            dv = self.v[i] - self.v[j]
+            ti.atomic_add(self.sums[4], dv.dot(forces.damping_times(d, self.model.c[None], dv, self.model.axial)))
 
     @ti.kernel
-    def _measure(self) -> ti.types.vector(5, ti.f64):  # f64 whatever the fields: a sum read back whole
+    def _measure(self) -> ti.types.vector(6, ti.f64):  # f64 whatever the fields: a sum read back whole
         return self._sums()
 
     @ti.func
@@ -44,7 +62,7 @@ class Sums:
         """The state's sums and whether a coordinate is not finite, as one f64 vector (measured())."""
         self.bad[None] = 0
         self._sum()
-        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None]], ti.f64)
+        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None], self.sums[4]], ti.f64)
 
     @ti.kernel
     def _measure_into(self, q: ti.i32):
@@ -72,7 +90,7 @@ class Sums:
 
     @ti.func
     def _sum(self):
-        for q in ti.static(range(4)):  # unrolled: a top-level loop here would be a parallel launch
+        for q in ti.static(range(5)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
         # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (measured
         # on the 128² drape: docs/performance.md)
@@ -86,6 +104,8 @@ class Sums:
                 ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
                 for term in ti.static(terms.on(self.model, "energy")):
                     ti.atomic_add(self.sums[2], term.energy(self.model, self.x[i], m))
+                for term in ti.static(terms.on(self.model, "damping")):  # air drag's power: m v·(-∂a/∂v v)
+                    ti.atomic_add(self.sums[4], m * self.v[i].dot(term.damping(self.model, self.v[i])))
                 if ti.static(self.net):
                     r, q = i // self.model.nj, i % self.model.nj
                     for o in ti.static(self.model.half):
