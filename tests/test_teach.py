@@ -73,3 +73,33 @@ def test_slow_motion_is_the_same_motion_bit_for_bit():
     ctl.key("t")
     ctl.key("t")
     assert ctl.slow == 1
+
+
+def test_the_period_is_measured_from_the_motion():
+    """Task 3: p1's period from its velocity's zero crossings beside 2π·√(m/k); the handout's start swings p1
+    through p0 at five times the rest length, so the measured one is longer, and with k four times as large
+    both halve (the motion's shape is the same). A larger dt shifts the measured one, not the formula's."""
+    ctl = Controller("3", settings=F64)
+
+    def measured():
+        ctl.reset()
+        for _ in range(int(round(2.0 / ctl.scenes[0].dt))):
+            ctl.step()
+        line = ctl.period.line(ctl.scenes[0])
+        assert line.startswith("period ") and "2pi sqrt(m/k)" in line, line
+        return ctl.period.crossings.period, float(line.split()[-2])
+
+    t300, formula300 = measured()
+    assert formula300 == pytest.approx(2 * np.pi * np.sqrt(1 / 300), rel=1e-3)
+    assert 1.05 * formula300 < t300 < 1.3 * formula300, (t300, formula300)
+    ctl.set("k", 1200.0)
+    t1200, formula1200 = measured()
+    assert formula1200 == pytest.approx(formula300 / 2, rel=1e-3) and t1200 == pytest.approx(t300 / 2, rel=0.02)
+    ctl.set("k", 300.0)
+    ctl.set("dt", 0.04)
+    t_dt, formula_dt = measured()
+    assert formula_dt == formula300 and abs(t_dt - t300) > 0.005 * t300, (t_dt, t300)
+    ctl.set_task("6")  # a chain: the lowest mode's period, timed from its bounce
+    for _ in range(240):
+        ctl.step()
+    assert ctl.period.line(ctl.scenes[0]).startswith("lowest mode's period ") and ctl.period.crossings.period > 0

@@ -15,6 +15,7 @@ from sim.facade.run import Diverged, check
 from ..draw.view import view_for
 from .energy import EnergyLog
 from .mouse import Mouse
+from .period import PeriodWatch
 from .stage import Stage
 
 METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
@@ -62,6 +63,7 @@ class Controller:
         self.banner_from_file = False  # the banner is the student's file's: a good save clears it
         self.mouse = Mouse()
         self.chart = EnergyLog()  # the energy chart's samples (app/window/energy.py)
+        self.period = PeriodWatch()  # the period measured from the motion (app/window/period.py)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
@@ -214,6 +216,7 @@ class Controller:
                 self.banner = f"{sc.cfg.integrator} failed at dt={sc.dt:.4g} s — press r to reset. {exc}"
                 return
         self.chart.record(self.scenes)  # the parts that the checks' launches just summed
+        self.period.add(self.scenes[0])
 
     # ---- mouse (app/window/mouse.py) ----------------------------------------------------------------------
     def left_press(self, px):

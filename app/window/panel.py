@@ -54,6 +54,9 @@ class Panel:
             speed = "full speed" if ctl.slow == 1 else f"speed 1/{ctl.slow} (t)"
             w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps   {speed}")
             w.text(f"energy {ctl.energy():.5g}")
+            timed = ctl.period.line(sc)
+            if timed:
+                w.text(ascii_short(timed, self.chars))
             h, est = ctl.meter()
             stable = est.stable_dt
             colour = OK if h <= 0.8 * stable else WARN if h <= stable else FAIL
