@@ -13,13 +13,25 @@ pytestmark = [
 ]
 
 
-def test_the_chart_in_a_duel_and_slow_motion_in_the_window(display, tmp_path):
+def near(img, px, colour_test):
+    """How many of the pixels px (x right, y up from the bottom-left) have a pixel that passes within 2 px."""
+    h, w = img.shape[:2]
+    hits = 0
+    for x, y in px:
+        row, col = int(round(h - y)), int(round(x))
+        if 2 <= row < h - 2 and 2 <= col < w - 2:
+            patch = img[row - 2 : row + 3, col - 2 : col + 3].reshape(-1, 3)
+            hits += bool(colour_test(patch).any())
+    return hits
+
+
+def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_path):
     import imageio.v3 as iio
 
     shot = tmp_path / "chart.png"
     args = ["--task", "5", "--compare", "explicit-euler,semi-implicit-euler", "--set", "substeps=32"]
     proc, env, wid, stats = start_demo(display, tmp_path, *args, "--frames", "300", "--screenshot", str(shot))
-    for key in ("e", "t", "t"):  # the chart on, then a quarter of full speed
+    for key in ("e", "a", "t", "t"):  # the chart on, velocity arrows, then a quarter of full speed
         xdo(env, "key", "--window", wid, key)
     out, err = proc.communicate(timeout=240)
     assert proc.returncode == 0, err
@@ -40,3 +52,9 @@ def test_the_chart_in_a_duel_and_slow_motion_in_the_window(display, tmp_path):
     black = (inside.max(axis=2) < 60).sum()  # explicit Euler's total
     red, green = ((r > 150) & (g < 80) & (b < 80)).sum(), ((g > 110) & (r < 80) & (b < 100)).sum()
     assert background > 0.5 and min(orange, black, red, green) > 40, (background, orange, black, red, green)
+
+    arrows = data["arrows"]
+    assert arrows["mode"] == "velocity" and all(3 <= len(t) <= 5 for t in arrows["tips_px"]), arrows  # p0 is fixed
+    dark = near(img, arrows["tips_px"][0], lambda p: p.max(axis=1) < 80)
+    orange_tips = near(img, arrows["tips_px"][1], lambda p: (p[:, 0] > 200) & (p[:, 1] > 90) & (p[:, 2] < 80))
+    assert dark >= 3 and orange_tips >= 3, (dark, orange_tips, arrows)

@@ -9,8 +9,8 @@ import taichi as ti
 from sim import runtime
 
 from .drawing import BLACK
+from .drawing import DUEL as ORANGE
 
-ORANGE = (0.95, 0.5, 0.0)  # the duel's second scene (app/window/loop.py draws it in this colour)
 PARTS = (  # (column, colour, the legend's words)
     ("kinetic", (0.85, 0.1, 0.1), "kinetic"),
     ("spring", (0.1, 0.6, 0.2), "spring"),

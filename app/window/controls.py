@@ -13,6 +13,7 @@ from sim import INTEGRATORS
 from sim.facade.run import Diverged, check
 
 from ..draw.view import view_for
+from .arrows import ArrowMode
 from .energy import EnergyLog
 from .mouse import Mouse
 from .period import PeriodWatch
@@ -32,6 +33,7 @@ CONTROLS = (
     ("s", "one frame while paused"),
     ("t", "slow motion: full, 1/2, 1/4, 1/8 speed (the same dt)"),
     ("e", "energy chart on/off (a duel: each method's total in its colour)"),
+    ("a", "arrows: velocity, then force, then none"),
     ("r", "reset the task"),
     ("g", "gravity on/off"),
     ("d", "damper on/off"),
@@ -64,6 +66,7 @@ class Controller:
         self.mouse = Mouse()
         self.chart = EnergyLog()  # the energy chart's samples (app/window/energy.py)
         self.period = PeriodWatch()  # the period measured from the motion (app/window/period.py)
+        self.arrows = ArrowMode()  # velocity or force arrows on the knots (app/window/arrows.py)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
@@ -120,6 +123,8 @@ class Controller:
             self.help = not self.help
         elif name == "e":
             self.chart.shown = not self.chart.shown
+        elif name == "a":
+            self.arrows.next()
         elif name == "p":
             self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method

@@ -94,13 +94,13 @@ class Window:
         return True
 
     def drawings(self):
-        from ..draw.drawing import BLACK, Drawing
+        from ..draw.drawing import BLACK, DUEL, Drawing
 
         key = (tuple(id(sc) for sc in self.ctl.scenes), id(self.ctl.view))
         if self._drawings_for != key:
             for old in getattr(self, "_drawings", []):
                 old.destroy()  # free its fields: a lesson switches scenes many times
-            colours = (BLACK, (0.95, 0.5, 0.0))
+            colours = (BLACK, DUEL)
             self._drawings = [
                 Drawing(sc, self.ctl.view, c, self.knot_style) for sc, c in zip(self.ctl.scenes, colours, strict=False)
             ]
@@ -136,6 +136,22 @@ class Window:
         self._chart.add(self.window.get_canvas(), log, self.ctl.left / self.size[0], self.size[1])
         self.stats["chart_frames"] = self.stats.get("chart_frames", 0) + 1
 
+    def arrows(self):
+        """The velocity or force arrows (the `a` key) in each scene's colour (app/draw/arrows.py)."""
+        from ..draw.arrows import Arrows
+        from ..draw.drawing import BLACK, DUEL
+        from .arrows import MOST_KNOTS
+
+        found = self.ctl.arrows.vectors(self.ctl.scenes)
+        if not found:
+            return
+        if not hasattr(self, "_arrows"):  # one buffer a scene: GGUI reads each at show()
+            self._arrows = [Arrows(MOST_KNOTS), Arrows(MOST_KNOTS)]
+        canvas, view = self.window.get_canvas(), self.ctl.view
+        colours = (BLACK, DUEL)[: len(found)]
+        tips = [a.add(canvas, view, x, vec, c) for a, (x, vec), c in zip(self._arrows, found, colours, strict=True)]
+        self.stats["arrows"] = {"mode": self.ctl.arrows.mode, "tips_px": [t.tolist() for t in tips]}
+
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
         from ..draw.chart import box as chart_box
         from ..draw.drawing import draw_all
@@ -157,6 +173,7 @@ class Window:
             draw_all(self.window, self.drawings())
             self.ring()
             self.energy_chart()
+            self.arrows()
             marks.append(time.perf_counter())
             self.panel.draw(self.fps)
             marks.append(time.perf_counter())

@@ -4,6 +4,7 @@ it holds no state of its own."""
 
 from sim import TASK_TITLES
 
+from ..draw.drawing import DUEL
 from .controls import CONTROLS
 
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
@@ -85,10 +86,11 @@ class Panel:
                 ctl.key("c")
             if ctl.compare:
                 w.text(f"black {'your update()' if ctl.student else ctl.integrator}", color=(0.8, 0.8, 0.8))
-                w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
+                w.text(f"orange {ctl.compare}", color=DUEL)
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
             ctl.chart.shown = w.checkbox("energy chart (e)", ctl.chart.shown)
+            w.text(f"arrows (a): {ctl.arrows.mode or 'off'}")
             w.text("h: help")
         self._dialogs(gui)
 

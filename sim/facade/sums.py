@@ -21,6 +21,10 @@ class Sums:
         """Kinetic + spring + gravity potential energy of the active knots."""
         return self.measure()[2]
 
+    def forces(self):
+        """The net force on each knot, m·a at the state as it is (fixed and held knots: 0): the window's arrows."""
+        return self.m[None] * self.accel()
+
     def health(self):
         """(all coordinates finite, largest spring length / rest length)."""
         return self.measure()[:2]
