@@ -93,6 +93,7 @@ def run(args):
     from .draw.gui import open_window
 
     settings = scene_settings(args)
+    here = os.getcwd()  # where `o` records to: opening the window moves the process into a private folder
     try:
         window = open_window("Biyooooooooon!", size, show=True)
     except RuntimeError as exc:
@@ -109,6 +110,7 @@ def run(args):
         panel_px = PANEL[2] * size[0]
         ctl = Controller(task, integrator, args.config, settings, compare, size, student=student, panel_px=panel_px)
         ctl.paused = args.paused
+        ctl.recorder.folder = here
         for key in filter(None, args.keys.split(",")):  # as if typed (a screenshot's chart, slow motion)
             ctl.key(key)
         if student:

@@ -1,11 +1,16 @@
-"""The energy chart and slow motion in a real window under Xvfb, driven by the keys a teacher presses (issue 37):
-one run of task 5 in a duel, its --stats and its screenshot."""
+"""The energy chart, the arrows, slow motion and recording in a real window under Xvfb, driven by the keys a
+teacher presses (issue 37): one run of task 5 in a duel, in a folder of its own (where `o` records), its --stats,
+its screenshot and its two recordings."""
 
 import json
+import os
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
-from test_window import NEEDS, start_demo, xdo
+from test_window import DEMO, NEEDS, find_window, xdo
 
 pytestmark = [
     pytest.mark.skipif(bool(NEEDS), reason=f"needs {', '.join(NEEDS)} (scripts/setup.sh installs them)"),
@@ -27,12 +32,27 @@ def near(img, px, colour_test):
 
 def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_path):
     import imageio.v3 as iio
+    import imageio_ffmpeg
 
-    shot = tmp_path / "chart.png"
+    shot, stats = tmp_path / "chart.png", tmp_path / "stats.json"
     args = ["--task", "5", "--compare", "explicit-euler,semi-implicit-euler", "--set", "substeps=32"]
-    proc, env, wid, stats = start_demo(display, tmp_path, *args, "--frames", "300", "--screenshot", str(shot))
-    for key in ("e", "a", "t", "t"):  # the chart on, velocity arrows, then a quarter of full speed
+    args += ["--frames", "200", "--screenshot", str(shot), "--stats", str(stats)]
+    env = dict(os.environ, DISPLAY=display, ENABLE_TAICHI_HEADER_PRINT="0")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "app", "demo", *args],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    DEMO["proc"] = proc
+    wid = find_window(env)
+    time.sleep(1.0)
+    # the chart on, velocity arrows, a quarter of full speed; a short recording, then one until the window closes
+    for key, wait in (("e", 0), ("a", 0), ("t", 0), ("t", 0), ("o", 0.6), ("o", 0.3), ("o", 0)):
         xdo(env, "key", "--window", wid, key)
+        time.sleep(wait)
     out, err = proc.communicate(timeout=240)
     assert proc.returncode == 0, err
     data = json.loads(stats.read_text())
@@ -58,3 +78,14 @@ def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_p
     dark = near(img, arrows["tips_px"][0], lambda p: p.max(axis=1) < 80)
     orange_tips = near(img, arrows["tips_px"][1], lambda p: (p[:, 0] > 200) & (p[:, 1] > 90) & (p[:, 2] < 80))
     assert dark >= 3 and orange_tips >= 3, (dark, orange_tips, arrows)
+
+    rec = data["recorded"]
+    assert rec["error"] is None and len(rec["saved"]) == 2, rec
+    assert sorted(str(p) for p in tmp_path.glob("*.mp4")) == sorted(rec["saved"]), rec  # nothing staged is left
+    for path in rec["saved"]:
+        probe = subprocess.run([imageio_ffmpeg.get_ffmpeg_exe(), "-i", path], capture_output=True, text=True)
+        assert "Video: h264" in probe.stderr and "yuv420p" in probe.stderr, probe.stderr[-800:]
+    frames = list(imageio_ffmpeg.read_frames(rec["saved"][-1]))[1:]  # the first item is the video's metadata
+    assert len(frames) == rec["frames"] > 10, (len(frames), rec)
+    last = np.frombuffer(frames[-1], np.uint8).reshape(h, w, 3).astype(int)
+    assert np.abs(last - img).mean() < 4.0  # the last frame recorded is the one drawn (H.264 is lossy)

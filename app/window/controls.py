@@ -17,6 +17,7 @@ from .arrows import ArrowMode
 from .energy import EnergyLog
 from .mouse import Mouse
 from .period import PeriodWatch
+from .record import Recorder
 from .stage import Stage
 
 METER_EVERY = 0.4  # s of wall time between refreshes of the stability meter in the window
@@ -34,6 +35,7 @@ CONTROLS = (
     ("t", "slow motion: full, 1/2, 1/4, 1/8 speed (the same dt)"),
     ("e", "energy chart on/off (a duel: each method's total in its colour)"),
     ("a", "arrows: velocity, then force, then none"),
+    ("o", "record the window to MP4 in this folder / stop and save"),
     ("r", "reset the task"),
     ("g", "gravity on/off"),
     ("d", "damper on/off"),
@@ -67,6 +69,7 @@ class Controller:
         self.chart = EnergyLog()  # the energy chart's samples (app/window/energy.py)
         self.period = PeriodWatch()  # the period measured from the motion (app/window/period.py)
         self.arrows = ArrowMode()  # velocity or force arrows on the knots (app/window/arrows.py)
+        self.recorder = Recorder()  # the window's frames to MP4 (app/window/record.py; the window feeds it)
         self._metered = -math.inf  # when the stability meter last ran (monotonic s)
         self._meter_cost = 0.0  # and how long it took (s)
         self.load_task()
@@ -125,6 +128,8 @@ class Controller:
             self.chart.shown = not self.chart.shown
         elif name == "a":
             self.arrows.next()
+        elif name == "o":
+            self.record()
         elif name == "p":
             self.fold_panel(self.panel)
         elif name == "c":  # a student's file is compared with the answer key, the reference with the next method
@@ -132,6 +137,13 @@ class Controller:
         elif name == "v" and self.student:
             self.student.start_verdict()
         return True
+
+    def record(self):
+        """Start recording, or stop and save (at the scene's frame rate: played back, full speed is real time)."""
+        if self.recorder.on:
+            self.recorder.stop()
+        else:
+            self.recorder.start(self.task, int(min(60, max(10, round(1 / self.scenes[0].dt)))))
 
     @property
     def left(self):

@@ -148,8 +148,8 @@ class Window:
         if not hasattr(self, "_arrows"):  # one buffer a scene: GGUI reads each at show()
             self._arrows = [Arrows(MOST_KNOTS), Arrows(MOST_KNOTS)]
         canvas, view = self.window.get_canvas(), self.ctl.view
-        colours = (BLACK, DUEL)[: len(found)]
-        tips = [a.add(canvas, view, x, vec, c) for a, (x, vec), c in zip(self._arrows, found, colours, strict=True)]
+        drawn = zip(self._arrows[: len(found)], found, (BLACK, DUEL)[: len(found)], strict=True)
+        tips = [a.add(canvas, view, x, vec, c) for a, (x, vec), c in drawn]
         self.stats["arrows"] = {"mode": self.ctl.arrows.mode, "tips_px": [t.tolist() for t in tips]}
 
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
@@ -179,6 +179,8 @@ class Window:
             marks.append(time.perf_counter())
             if screenshot and frames == max_frames - 1:
                 image = frame_rgb(self.window)  # the scene as drawn (the panel is added by show)
+            if self.ctl.recorder.on:
+                self.ctl.recorder.add(image if image is not None else frame_rgb(self.window))
             self.window.show()
             now = time.perf_counter()
             marks.append(now)
@@ -195,6 +197,10 @@ class Window:
             if max_frames and frames >= max_frames:
                 break
         self.stats["frames"] = frames
+        rec = self.ctl.recorder
+        if rec.on:  # closing the window ends the recording and saves it
+            rec.stop()
+        self.stats["recorded"] = {"saved": rec.saved, "frames": rec.frames, "error": rec.error}
         self.stats["fixed_at_exit"] = [int(i) for i in self.ctl.scenes[0].pinned().nonzero()[0]]
         self.stats["task_at_exit"], self.stats["integrator_at_exit"] = self.ctl.task, self.ctl.integrator
         if self.ctl.scenes[0].n <= 1000:

@@ -2,6 +2,8 @@
 switches, and the dialogs (a divergence's banner, the help). It draws what the controller holds and calls it back;
 it holds no state of its own."""
 
+import os
+
 from sim import TASK_TITLES
 
 from ..draw.drawing import DUEL
@@ -91,6 +93,11 @@ class Panel:
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
             ctl.chart.shown = w.checkbox("energy chart (e)", ctl.chart.shown)
             w.text(f"arrows (a): {ctl.arrows.mode or 'off'}")
+            rec = ctl.recorder
+            if rec.on:
+                w.text(f"REC {rec.frames / rec.fps:.1f} s (o: stop)", color=FAIL)
+            elif rec.error or rec.last:
+                w.text(ascii_short(rec.error or f"saved {os.path.basename(rec.last)}", self.chars))
             w.text("h: help")
         self._dialogs(gui)
 
