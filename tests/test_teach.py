@@ -27,7 +27,7 @@ def test_the_energy_chart_separates_the_methods():
     assert ctl.params["damper"] is False
     ctl.set("substeps", 32)  # the panel's slider
     explicit, semi = totals(ctl, 60)
-    assert len(explicit) == 61 <= SAMPLES and ctl.chart.series[0].rows[-1][0] == pytest.approx(1.0)
+    assert len(explicit) == 61 <= SAMPLES and ctl.chart.series[0].column("t")[-1] == pytest.approx(1.0)
     e0 = abs(explicit[0])
     assert explicit[-1] - explicit[0] > 0.3 * e0 and np.all(np.diff(explicit) > 0), explicit[::10]
     assert np.max(np.abs(semi - semi[0])) < 0.03 * e0, semi[::10]

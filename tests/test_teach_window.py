@@ -67,7 +67,7 @@ def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_p
     x0, y0, x1, y1 = chart["box"]  # canvas coordinates, y up
     inside = img[int((1 - y1) * h) + 3 : int((1 - y0) * h) - 3, int(x0 * w) + 3 : int(x1 * w) - 3]
     r, g, b = inside[..., 0], inside[..., 1], inside[..., 2]
-    background = (np.abs(inside - 245) <= 3).all(axis=2).mean()
+    background = (inside >= 250).all(axis=2).mean()  # white: the scene's own background
     orange = ((r > 200) & (g > 90) & (g < 170) & (b < 80)).sum()  # semi-implicit Euler's total
     black = (inside.max(axis=2) < 60).sum()  # explicit Euler's total
     red, green = ((r > 150) & (g < 80) & (b < 80)).sum(), ((g > 110) & (r < 80) & (b < 100)).sum()

@@ -1,7 +1,12 @@
 """The energy chart on the canvas (app/window/energy.py holds its data): a strip of the last frames at the bottom
 right of the free area, the main scene's kinetic, spring and gravitational energy, the energy its dampers took
-out and its total, and in a duel the second scene's total in its own colour. One lines call for all curves;
-drawn on the canvas, so a screenshot (--screenshot) has it."""
+out and its total, and in a duel the second scene's total in its own colour. Drawn on the canvas, so that a
+screenshot (--screenshot) and a recording have it; the legend is imgui's, beside it (app/window/panel.py).
+
+Kept cheap, for the window's frame rate with the chart on (docs/window.md): each curve is drawn through at most
+POINTS of its samples, all lines are one lines call on one buffer of segment ends (GGUI's indexed lines cost
+several times as much on lavapipe), its colours are uploaded again only while the chart fills, and there is no
+filled background (a triangles call of its own)."""
 
 import numpy as np
 import taichi as ti
@@ -21,6 +26,8 @@ GREY = (0.6, 0.6, 0.6)
 BOX = (0.02, 0.02, 0.72, 0.30)  # x0, y0, x1, y1 of the chart: x in the free area's width, y in the window's
 ZERO = 1.0 / 3.0  # energy 0 a third of the way up: energies are mostly positive, gravity's may not be
 LEGEND_X = (0.73, 0.99)  # the legend's window at the chart's right, in the free area's width
+POINTS = 100  # a curve's points at most (the chart is a few hundred pixels wide)
+CURVES = 6  # four parts and two totals
 
 
 def box(left_frac):
@@ -37,52 +44,46 @@ def legend_box(left_frac):
 
 
 class Chart:
-    """The chart's vertex buffers (fixed size: the curves of SAMPLES points, the frame and the zero line)."""
+    """The chart's buffer of segment ends: the frame, the zero line and the curves (POINTS each)."""
 
     def __init__(self, samples):
         self.samples = samples
-        self.most = 2 * (6 * (samples - 1) + 5)  # segment ends: six curves, a frame of four and the zero line
+        self.most = 2 * (5 + CURVES * (POINTS - 1))
         self.fields = runtime.FieldSet()
         self.verts = self.fields.vector(2, ti.f32, self.most)
         self.colors = self.fields.vector(3, ti.f32, self.most)
-        self.back = self.fields.vector(2, ti.f32, 6)
         self.fields.finalize()
-        self._box = None
+        self._counts = None  # the segments of each line the colours were uploaded for
 
     def add(self, canvas, log, left_frac, height_px):
         """Queue the chart of `log` (an EnergyLog) on the canvas."""
-        if not log.series or not log.series[0].rows:
+        if not log.series or not log.series[0].n:
             return
-        x0, y0, x1, y1 = b = box(left_frac)
-        if self._box != b:  # a light background behind the curves: two triangles
-            self.back.from_numpy(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y0], [x1, y1], [x0, y1]], np.float32))
-            self._box = b
-        canvas.triangles(self.back, color=(0.96, 0.96, 0.96))
+        x0, y0, x1, y1 = box(left_frac)
         zero, span = y0 + ZERO * (y1 - y0), (1.0 - ZERO) * (y1 - y0)  # energy 0, and the scale's height
-        segs, cols = [], []
-
-        def line(xs, ys, colour):
-            pts = np.stack([xs, ys], axis=1)
-            segs.append(np.stack([pts[:-1], pts[1:]], axis=1).reshape(-1, 2))
-            cols.append(np.broadcast_to(colour, (2 * (len(pts) - 1), 3)))
-
-        line(np.array([x0, x1, x1, x0, x0]), np.array([y0, y0, y1, y1, y0]), GREY)
-        line(np.array([x0, x1]), np.array([zero, zero]), GREY)  # zero
+        low = -ZERO / (1.0 - ZERO)
         scale = log.scale()
         curves = [(log.series[0], name, colour) for name, colour, _ in PARTS]
         curves += [(s, "total", c) for s, c in zip(log.series, (BLACK, ORANGE), strict=False)]
+        lines = [np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]]), np.array([[x0, zero], [x1, zero]])]
+        colours = [GREY, GREY]
         for series, name, colour in curves:
             ys = series.column(name)
-            if len(ys) < 2:
-                continue
-            xs = x0 + (x1 - x0) * np.arange(len(ys)) / (self.samples - 1)
-            line(xs, zero + span * np.clip(ys / scale, -ZERO / (1.0 - ZERO), 1.0), colour)
-        v, c = np.concatenate(segs), np.concatenate(cols)
-        out_v = np.full((self.most, 2), -1.0, np.float32)  # unused ends: off the canvas
-        out_c = np.zeros((self.most, 3), np.float32)
-        out_v[: len(v)], out_c[: len(c)] = v, c
-        self.verts.from_numpy(out_v)
-        self.colors.from_numpy(out_c)
+            at = np.unique(np.linspace(0, len(ys) - 1, min(len(ys), POINTS)).astype(int))
+            xs = x0 + (x1 - x0) * at / (self.samples - 1)
+            lines.append(np.stack([xs, zero + span * np.clip(ys[at] / scale, low, 1.0)], axis=1))
+            colours.append(colour)
+        ends = np.concatenate([np.stack([p[:-1], p[1:]], axis=1).reshape(-1, 2) for p in lines])
+        v = np.full((self.most, 2), -1.0, np.float32)  # unused ends: off the canvas
+        v[: len(ends)] = ends
+        self.verts.from_numpy(v)
+        counts = [len(p) - 1 for p in lines]
+        if self._counts != counts:  # the colours change only while the chart fills
+            c = np.zeros((self.most, 3), np.float32)
+            each = [np.broadcast_to(k, (2 * n, 3)) for n, k in zip(counts, colours, strict=True)]
+            c[: len(ends)] = np.concatenate(each)
+            self.colors.from_numpy(c)
+            self._counts = counts
         canvas.lines(self.verts, width=2.0 / height_px, per_vertex_color=self.colors)
 
     def destroy(self):

@@ -10,11 +10,13 @@ COLUMNS = ("t", "kinetic", "spring", "gravity", "taken", "total")
 
 
 class Series:
-    """One scene's samples since its reset, as rows of COLUMNS, and the chart's fixed scale for them."""
+    """One scene's samples since its reset, as rows of COLUMNS (the last 2 × SAMPLES in a NumPy array), and the
+    chart's fixed scale for them."""
 
     def __init__(self, scene):
         self.scene, self.frame = scene, None
-        self.rows, self.taken, self.power, self.scale = [], 0.0, 0.0, None
+        self.rows, self.n = np.empty((2 * SAMPLES, len(COLUMNS))), 0
+        self.taken, self.power, self.scale = 0.0, 0.0, None
 
     def add(self, sc):
         """The scene's sample of this frame (once a frame; a frame counted back is a reset: start afresh)."""
@@ -23,19 +25,21 @@ class Series:
         if self.frame is not None and sc.frame < self.frame:
             self.__init__(sc)
         p = sc.parts()
-        if self.rows:  # what the dampers took since the last sample: their power, averaged over its ends
-            self.taken += 0.5 * (self.power + p.damper_power) * (sc.time - self.rows[-1][0])
+        if self.n:  # what the dampers took since the last sample: their power, averaged over its ends
+            self.taken += 0.5 * (self.power + p.damper_power) * (sc.time - self.rows[self.n - 1, 0])
         self.power, self.frame = p.damper_power, sc.frame
         total = p.kinetic + p.spring + p.gravity + self.taken
-        self.rows.append((sc.time, p.kinetic, p.spring, p.gravity, self.taken, total))
-        if len(self.rows) > 2 * SAMPLES:
-            del self.rows[:SAMPLES]
+        if self.n == len(self.rows):  # full: keep the last SAMPLES
+            self.rows[:SAMPLES] = self.rows[SAMPLES:]
+            self.n = SAMPLES
+        self.rows[self.n] = (sc.time, p.kinetic, p.spring, p.gravity, self.taken, total)
+        self.n += 1
         if self.scale is None:  # fixed at the start: a total that climbs or falls leaves it visibly
-            self.scale = 1.5 * max(max(abs(v) for v in self.rows[0][1:]), 1e-12)
+            self.scale = 1.5 * max(float(np.max(np.abs(self.rows[0, 1:]))), 1e-12)
 
     def column(self, name):
         """The last SAMPLES values of one column, oldest first."""
-        return np.array([r[COLUMNS.index(name)] for r in self.rows[-SAMPLES:]])
+        return self.rows[max(0, self.n - SAMPLES) : self.n, COLUMNS.index(name)].copy()
 
 
 class EnergyLog:
