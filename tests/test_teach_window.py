@@ -57,6 +57,7 @@ def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_p
     assert proc.returncode == 0, err
     data = json.loads(stats.read_text())
     assert data["slow"] == 4 and data["scene_frames_at_exit"] < 0.5 * data["frames"], data["frames"]
+    assert data["period_line"].startswith("lowest mode's period "), data["period_line"]
     chart = data["chart"]
     assert chart["shown"] and data["chart_frames"] > 0
     explicit, semi = (np.array(chart["totals"][m]) for m in ("explicit-euler", "semi-implicit-euler"))

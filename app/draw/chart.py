@@ -22,12 +22,15 @@ PARTS = (  # (column, colour, the legend's words)
     ("gravity", (0.15, 0.35, 0.9), "gravity"),
     ("taken", (0.55, 0.35, 0.2), "taken by dampers"),
 )
+COLUMNS = ("t", "kinetic", "spring", "gravity", "taken", "total")  # a sample's values (app/window/energy.py)
 GREY = (0.6, 0.6, 0.6)
 BOX = (0.02, 0.02, 0.72, 0.30)  # x0, y0, x1, y1 of the chart: x in the free area's width, y in the window's
 ZERO = 1.0 / 3.0  # energy 0 a third of the way up: energies are mostly positive, gravity's may not be
 LEGEND_X = (0.73, 0.99)  # the legend's window at the chart's right, in the free area's width
 POINTS = 100  # a curve's points at most (the chart is a few hundred pixels wide)
 CURVES = 6  # four parts and two totals
+# segment ends of the frame (as fractions of the box), then the zero line's two (placed in add())
+FRAME = ((0, 0), (1, 0), (1, 0), (1, 1), (1, 1), (0, 1), (0, 1), (0, 0), (0, 0), (1, 0))
 
 
 def box(left_frac):
@@ -48,7 +51,7 @@ class Chart:
 
     def __init__(self, samples):
         self.samples = samples
-        self.most = 2 * (5 + CURVES * (POINTS - 1))
+        self.most = len(FRAME) + 2 * CURVES * (POINTS - 1)
         self.fields = runtime.FieldSet()
         self.verts = self.fields.vector(2, ti.f32, self.most)
         self.colors = self.fields.vector(3, ti.f32, self.most)
@@ -57,33 +60,31 @@ class Chart:
 
     def add(self, canvas, log, left_frac, height_px):
         """Queue the chart of `log` (an EnergyLog) on the canvas."""
-        if not log.series or not log.series[0].n:
+        first = log.series[0] if log.series else None
+        if first is None or not first.n:
             return
         x0, y0, x1, y1 = box(left_frac)
         zero, span = y0 + ZERO * (y1 - y0), (1.0 - ZERO) * (y1 - y0)  # energy 0, and the scale's height
-        low = -ZERO / (1.0 - ZERO)
-        scale = log.scale()
-        curves = [(log.series[0], name, colour) for name, colour, _ in PARTS]
-        curves += [(s, "total", c) for s, c in zip(log.series, (BLACK, ORANGE), strict=False)]
-        lines = [np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]]), np.array([[x0, zero], [x1, zero]])]
-        colours = [GREY, GREY]
-        for series, name, colour in curves:
-            ys = series.column(name)
-            at = np.unique(np.linspace(0, len(ys) - 1, min(len(ys), POINTS)).astype(int))
-            xs = x0 + (x1 - x0) * at / (self.samples - 1)
-            lines.append(np.stack([xs, zero + span * np.clip(ys[at] / scale, low, 1.0)], axis=1))
-            colours.append(colour)
-        ends = np.concatenate([np.stack([p[:-1], p[1:]], axis=1).reshape(-1, 2) for p in lines])
+        parts = first.window()[:, [COLUMNS.index(name) for name, _, _ in PARTS] + [COLUMNS.index("total")]]
+        totals = [s.window()[:, COLUMNS.index("total")] for s in log.series[1:2]]
+        ys = np.column_stack([parts, *totals]) if totals and len(totals[0]) == len(parts) else parts
+        at = np.unique(np.linspace(0, len(ys) - 1, min(len(ys), POINTS)).astype(int))
+        xs = x0 + (x1 - x0) * at / (self.samples - 1)
+        ys = zero + span * np.clip(ys[at] / log.scale(), -ZERO / (1.0 - ZERO), 1.0)  # (points, curves)
+        curves = np.stack([np.broadcast_to(xs[:, None], ys.shape), ys], axis=2)  # (points, curves, 2)
+        ends = np.stack([curves[:-1], curves[1:]], axis=2).transpose(1, 0, 2, 3).reshape(-1, 2)
         v = np.full((self.most, 2), -1.0, np.float32)  # unused ends: off the canvas
-        v[: len(ends)] = ends
+        v[: len(FRAME)] = [(x0 + f * (x1 - x0), y0 + g * (y1 - y0)) for f, g in FRAME]
+        v[len(FRAME) - 2 : len(FRAME)] = [(x0, zero), (x1, zero)]
+        v[len(FRAME) : len(FRAME) + len(ends)] = ends
         self.verts.from_numpy(v)
-        counts = [len(p) - 1 for p in lines]
-        if self._counts != counts:  # the colours change only while the chart fills
+        if self._counts != ys.shape:  # the colours change only while the chart fills
             c = np.zeros((self.most, 3), np.float32)
-            each = [np.broadcast_to(k, (2 * n, 3)) for n, k in zip(counts, colours, strict=True)]
-            c[: len(ends)] = np.concatenate(each)
+            c[: len(FRAME)] = GREY
+            each = [colour for _, colour, _ in PARTS] + [BLACK, ORANGE][: ys.shape[1] - len(PARTS)]
+            c[len(FRAME) : len(FRAME) + len(ends)] = np.repeat(each, 2 * (ys.shape[0] - 1), axis=0)
             self.colors.from_numpy(c)
-            self._counts = counts
+            self._counts = ys.shape
         canvas.lines(self.verts, width=2.0 / height_px, per_vertex_color=self.colors)
 
     def destroy(self):

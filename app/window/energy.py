@@ -5,8 +5,9 @@ launch that the window's health check makes each frame (sim/facade/sums.py, Scen
 
 import numpy as np
 
+from ..draw.chart import COLUMNS
+
 SAMPLES = 300  # the chart shows this many frames of the scenes, the newest at its right edge
-COLUMNS = ("t", "kinetic", "spring", "gravity", "taken", "total")
 
 
 class Series:
@@ -37,9 +38,13 @@ class Series:
         if self.scale is None:  # fixed at the start: a total that climbs or falls leaves it visibly
             self.scale = 1.5 * max(float(np.max(np.abs(self.rows[0, 1:]))), 1e-12)
 
+    def window(self):
+        """The last SAMPLES rows, oldest first (a view: valid until the next add)."""
+        return self.rows[max(0, self.n - SAMPLES) : self.n]
+
     def column(self, name):
         """The last SAMPLES values of one column, oldest first."""
-        return self.rows[max(0, self.n - SAMPLES) : self.n, COLUMNS.index(name)].copy()
+        return self.window()[:, COLUMNS.index(name)].copy()
 
 
 class EnergyLog:

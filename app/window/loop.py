@@ -209,6 +209,7 @@ class Window:
             self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
         self.stats["slow"], self.stats["scene_frames_at_exit"] = self.ctl.slow, self.ctl.scenes[0].frame
+        self.stats["period_line"] = self.ctl.period.line(self.ctl.scenes[0])  # as the panel shows it
         self.stats["chart"] = {  # the chart's data at exit: each scene's method and its totals
             "shown": self.ctl.chart.shown,
             "box": list(chart_box(self.ctl.left / self.size[0])),

@@ -144,7 +144,7 @@ class Panel:
                 b.text(text[:110], color=FAIL)
                 b.text(text[110:220], color=FAIL)
         if ctl.help:
-            with gui.sub_window("controls", 0.3, 0.2, 0.5, 0.6) as h:
+            with gui.sub_window("controls", 0.3, 0.08, 0.6, 0.84) as h:
                 for k, v in CONTROLS:
                     h.text(f"{k:<16} {v}")
 
