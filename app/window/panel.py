@@ -54,8 +54,8 @@ class Panel:
                 if w.button("next integrator"):
                     ctl.key("Tab")
             sc = ctl.scenes[0]
-            speed = "full speed" if ctl.slow == 1 else f"speed 1/{ctl.slow} (t)"
-            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps   {speed}")
+            speed = "" if ctl.slow == 1 else f"   speed 1/{ctl.slow}"  # full speed says nothing: each glyph costs
+            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps{speed}")
             w.text(f"energy {ctl.energy():.5g}")
             timed = ctl.period.line(sc)
             if timed:
@@ -91,8 +91,8 @@ class Panel:
                 w.text(f"orange {ctl.compare}", color=DUEL)
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
-            ctl.chart.shown = w.checkbox("energy chart (e)", ctl.chart.shown)
-            w.text(f"arrows (a): {ctl.arrows.mode or 'off'}")
+            if ctl.arrows.mode:  # the chart and arrows are keys (e, a; the help lists them): no widget while off
+                w.text(f"arrows: {ctl.arrows.mode} (a)")
             rec = ctl.recorder
             if rec.on:
                 w.text(f"REC {rec.frames / rec.fps:.1f} s (o: stop)", color=FAIL)

@@ -8,19 +8,20 @@ MOST_KNOTS = 1000  # larger scenes (the drape) have no one mode to time: the sta
 
 class PeriodWatch:
     def __init__(self):
-        self.scene, self.frame, self.crossings = None, None, period.Crossings()
+        self.scene, self.cfg, self.frame, self.crossings = None, None, None, period.Crossings()
 
     def add(self, sc):
         if sc.cfg.motion != "physics" or sc.n > MOST_KNOTS:
             self.scene = None
             return
-        if sc is not self.scene or sc.frame < (self.frame or 0):
-            self.scene, self.crossings = sc, period.Crossings()
+        if sc is not self.scene or sc.frame < (self.frame or 0) or sc.cfg is not self.cfg:
+            self.scene, self.cfg, self.crossings = sc, sc.cfg, period.Crossings()
+            self.signal = period.Signal(sc.cfg)
         elif sc.frame == self.frame:
             return
         self.frame = sc.frame
         x, v = sc.state()
-        self.crossings.add(sc.time, period.signal(sc.cfg, x, v))
+        self.crossings.add(sc.time, self.signal(x, v))
 
     def line(self, sc):
         """The panel's line, or None where no period is timed."""
