@@ -94,13 +94,13 @@ class Window:
         return True
 
     def drawings(self):
-        from ..draw.drawing import BLACK, Drawing
+        from ..draw.drawing import BLACK, DUEL, Drawing
 
         key = (tuple(id(sc) for sc in self.ctl.scenes), id(self.ctl.view))
         if self._drawings_for != key:
             for old in getattr(self, "_drawings", []):
                 old.destroy()  # free its fields: a lesson switches scenes many times
-            colours = (BLACK, (0.95, 0.5, 0.0))
+            colours = (BLACK, DUEL)
             self._drawings = [
                 Drawing(sc, self.ctl.view, c, self.knot_style) for sc, c in zip(self.ctl.scenes, colours, strict=False)
             ]
@@ -123,7 +123,37 @@ class Window:
             ring = self.stats.setdefault("ring", {"frames": 0})
             ring.update(knot=int(knot), px=[float(c) for c in px], frames=ring["frames"] + 1)
 
+    def energy_chart(self):
+        """The energy chart over the scene (the `e` key), drawn on the canvas (app/draw/chart.py)."""
+        log = self.ctl.chart
+        if not log.shown:
+            return
+        if getattr(self, "_chart", None) is None:
+            from ..draw.chart import Chart
+            from .energy import SAMPLES
+
+            self._chart = Chart(SAMPLES)
+        self._chart.add(self.window.get_canvas(), log, self.ctl.left / self.size[0], self.size[1])
+        self.stats["chart_frames"] = self.stats.get("chart_frames", 0) + 1
+
+    def arrows(self):
+        """The velocity or force arrows (the `a` key) in each scene's colour (app/draw/arrows.py)."""
+        from ..draw.arrows import Arrows
+        from ..draw.drawing import BLACK, DUEL
+        from .arrows import MOST_KNOTS
+
+        found = self.ctl.arrows.vectors(self.ctl.scenes)
+        if not found:
+            return
+        if not hasattr(self, "_arrows"):  # one buffer a scene: GGUI reads each at show()
+            self._arrows = [Arrows(MOST_KNOTS), Arrows(MOST_KNOTS)]
+        canvas, view = self.window.get_canvas(), self.ctl.view
+        drawn = zip(self._arrows[: len(found)], found, (BLACK, DUEL)[: len(found)], strict=True)
+        tips = [a.add(canvas, view, x, vec, c) for a, (x, vec), c in drawn]
+        self.stats["arrows"] = {"mode": self.ctl.arrows.mode, "tips_px": [t.tolist() for t in tips]}
+
     def loop(self, max_frames=0, stats_path=None, screenshot=None):
+        from ..draw.chart import box as chart_box
         from ..draw.drawing import draw_all
         from ..draw.gui import frame_rgb
 
@@ -142,11 +172,15 @@ class Window:
             marks.append(time.perf_counter())
             draw_all(self.window, self.drawings())
             self.ring()
+            self.energy_chart()
+            self.arrows()
             marks.append(time.perf_counter())
             self.panel.draw(self.fps)
             marks.append(time.perf_counter())
             if screenshot and frames == max_frames - 1:
                 image = frame_rgb(self.window)  # the scene as drawn (the panel is added by show)
+            if self.ctl.recorder.on:
+                self.ctl.recorder.add(image if image is not None else frame_rgb(self.window))
             self.window.show()
             now = time.perf_counter()
             marks.append(now)
@@ -163,6 +197,10 @@ class Window:
             if max_frames and frames >= max_frames:
                 break
         self.stats["frames"] = frames
+        rec = self.ctl.recorder
+        if rec.on:  # closing the window ends the recording and saves it
+            rec.stop()
+        self.stats["recorded"] = {"saved": rec.saved, "frames": rec.frames, "error": rec.error}
         self.stats["fixed_at_exit"] = [int(i) for i in self.ctl.scenes[0].pinned().nonzero()[0]]
         self.stats["task_at_exit"], self.stats["integrator_at_exit"] = self.ctl.task, self.ctl.integrator
         if self.ctl.scenes[0].n <= 1000:
@@ -170,6 +208,13 @@ class Window:
             self.stats["x_at_exit"] = x.tolist()
             self.stats["knots_px_at_exit"] = self.ctl.view.project(x).tolist()  # x right, y up, from bottom-left
         self.stats["free_area_px"] = [self.ctl.left, self.size[0]]
+        self.stats["slow"], self.stats["scene_frames_at_exit"] = self.ctl.slow, self.ctl.scenes[0].frame
+        self.stats["period_line"] = self.ctl.period.line(self.ctl.scenes[0])  # as the panel shows it
+        self.stats["chart"] = {  # the chart's data at exit: each scene's method and its totals
+            "shown": self.ctl.chart.shown,
+            "box": list(chart_box(self.ctl.left / self.size[0])),
+            "totals": {s.scene.cfg.integrator: s.column("total").tolist() for s in self.ctl.chart.series},
+        }
 
         # median frame time per task: compile and switch hiccups do not count
         def median_fps(by):

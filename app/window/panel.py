@@ -2,8 +2,11 @@
 switches, and the dialogs (a divergence's banner, the help). It draws what the controller holds and calls it back;
 it holds no state of its own."""
 
+import os
+
 from sim import TASK_TITLES
 
+from ..draw.drawing import DUEL
 from .controls import CONTROLS
 
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
@@ -51,8 +54,12 @@ class Panel:
                 if w.button("next integrator"):
                     ctl.key("Tab")
             sc = ctl.scenes[0]
-            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps")
+            speed = "" if ctl.slow == 1 else f"   speed 1/{ctl.slow}"  # full speed says nothing: each glyph costs
+            w.text(f"t = {sc.time:.2f} s   {fps:.0f} fps{speed}")
             w.text(f"energy {ctl.energy():.5g}")
+            timed = ctl.period.line(sc)
+            if timed:
+                w.text(ascii_short(timed, self.chars))
             h, est = ctl.meter()
             stable = est.stable_dt
             colour = OK if h <= 0.8 * stable else WARN if h <= stable else FAIL
@@ -81,11 +88,31 @@ class Panel:
                 ctl.key("c")
             if ctl.compare:
                 w.text(f"black {'your update()' if ctl.student else ctl.integrator}", color=(0.8, 0.8, 0.8))
-                w.text(f"orange {ctl.compare}", color=(0.95, 0.5, 0.0))
+                w.text(f"orange {ctl.compare}", color=DUEL)
                 w.text(f"max distance {ctl.distance():.4g}")
             ctl.paused = w.checkbox("paused (space)", ctl.paused)
+            if ctl.arrows.mode:  # the chart and arrows are keys (e, a; the help lists them): no widget while off
+                w.text(f"arrows: {ctl.arrows.mode} (a)")
+            rec = ctl.recorder
+            if rec.on:
+                w.text(f"REC {rec.frames / rec.fps:.1f} s (o: stop)", color=FAIL)
+            elif rec.error or rec.last:
+                w.text(ascii_short(rec.error or f"saved {os.path.basename(rec.last)}", self.chars))
             w.text("h: help")
         self._dialogs(gui)
+
+    def _legend(self, gui):
+        """The energy chart's colours and its fixed scale, in a window at the chart's right (app/draw/chart.py)."""
+        from ..draw.chart import ORANGE, PARTS, legend_box
+
+        ctl = self.ctl
+        with gui.sub_window("energy", *legend_box(ctl.left / ctl.size[0])) as w:
+            for _, colour, words in PARTS:
+                w.text(words, color=colour)
+            w.text(ascii_short(f"total {ctl.integrator}", self.chars), color=(0.8, 0.8, 0.8))
+            if ctl.compare:
+                w.text(ascii_short(f"total {ctl.compare}", self.chars), color=ORANGE)
+            w.text(f"top {ctl.chart.scale():.3g}")
 
     def _student(self, w, st):
         w.text(ascii_short(f"update(): {st.name}", self.chars))
@@ -109,13 +136,15 @@ class Panel:
         ctl = self.ctl
         if ctl.student:
             self._verdict(gui, ctl.student)
+        if ctl.chart.shown:
+            self._legend(gui)
         if ctl.banner:
             with gui.sub_window("diverged", 0.3, 0.02, 0.68, 0.16) as b:
                 text = ascii_short(ctl.banner, 10**6)  # GGUI's font draws only ASCII
                 b.text(text[:110], color=FAIL)
                 b.text(text[110:220], color=FAIL)
         if ctl.help:
-            with gui.sub_window("controls", 0.3, 0.2, 0.5, 0.6) as h:
+            with gui.sub_window("controls", 0.3, 0.08, 0.6, 0.84) as h:
                 for k, v in CONTROLS:
                     h.text(f"{k:<16} {v}")
 
