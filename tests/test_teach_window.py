@@ -3,14 +3,12 @@ teacher presses (issue 37): one run of task 5 in a duel, in a folder of its own 
 its screenshot and its two recordings."""
 
 import json
-import os
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
-from test_window import DEMO, NEEDS, find_window, xdo
+from test_window import NEEDS, start_demo, xdo
 
 pytestmark = [
     pytest.mark.skipif(bool(NEEDS), reason=f"needs {', '.join(NEEDS)} (scripts/setup.sh installs them)"),
@@ -30,29 +28,38 @@ def near(img, px, colour_test):
     return hits
 
 
+def _recorded_bytes(folder):
+    """The bytes under `folder` but the test's own files: a recording being staged, or saved."""
+    own = {"stats.json", "chart.png"}
+    return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file() and p.name not in own)
+
+
+def wait_for(condition, proc, timeout=120):
+    """Poll `condition` until it holds; fails if the window ends first or `timeout` s pass."""
+    end = time.monotonic() + timeout
+    while not condition():
+        assert proc.poll() is None and time.monotonic() < end, "the window ended (or timed out) first"
+        time.sleep(0.1)
+
+
 def test_the_chart_arrows_and_slow_motion_in_a_duel_in_the_window(display, tmp_path):
     import imageio.v3 as iio
     import imageio_ffmpeg
 
-    shot, stats = tmp_path / "chart.png", tmp_path / "stats.json"
+    shot = tmp_path / "chart.png"
     args = ["--task", "5", "--compare", "explicit-euler,semi-implicit-euler", "--set", "substeps=32"]
-    args += ["--frames", "200", "--screenshot", str(shot), "--stats", str(stats)]
-    env = dict(os.environ, DISPLAY=display, ENABLE_TAICHI_HEADER_PRINT="0")
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "app", "demo", *args],
-        cwd=tmp_path,
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    DEMO["proc"] = proc
-    wid = find_window(env)
-    time.sleep(1.0)
-    # the chart on, velocity arrows, a quarter of full speed; a short recording, then one until the window closes
-    for key, wait in (("e", 0), ("a", 0), ("t", 0), ("t", 0), ("o", 0.6), ("o", 0.3), ("o", 0)):
+    args += ["--frames", "300", "--screenshot", str(shot)]
+    proc, env, wid, stats = start_demo(display, tmp_path, *args, cwd=tmp_path)  # `o` records into its folder
+    # the chart on, velocity arrows, a quarter of full speed; a short recording, then one until the window closes.
+    # Each `o` only once the one before has shown in the folder: keys that arrive while the scenes compile are all
+    # read in one frame, and a recording started and stopped in one frame has no frame to save
+    for key in ("e", "a", "t", "t"):
         xdo(env, "key", "--window", wid, key)
-        time.sleep(wait)
+    xdo(env, "key", "--window", wid, "o")
+    wait_for(lambda: _recorded_bytes(tmp_path) > 20_000, proc)  # the first recording's frames are coming
+    xdo(env, "key", "--window", wid, "o")
+    wait_for(lambda: list(tmp_path.glob("*.mp4")), proc)  # stopped: moved into place
+    xdo(env, "key", "--window", wid, "o")
     out, err = proc.communicate(timeout=240)
     assert proc.returncode == 0, err
     data = json.loads(stats.read_text())

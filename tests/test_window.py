@@ -59,12 +59,13 @@ def close_with(proc, env, wid, key):
     return out, err
 
 
-def start_demo(display, tmp_path, *args):
+def start_demo(display, tmp_path, *args, cwd=ROOT):
+    """The demo with `args` on the display, its --stats in tmp_path; (process, env, window id, stats path)."""
     env = dict(os.environ, DISPLAY=display, ENABLE_TAICHI_HEADER_PRINT="0")
     stats = tmp_path / "stats.json"
     proc = subprocess.Popen(
         [sys.executable, "-m", "app", "demo", *args, "--stats", str(stats)],
-        cwd=ROOT,
+        cwd=cwd,
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,

@@ -4,9 +4,9 @@ update(position, velocity, fixed), which the child runs once per frame on the st
 
 Saving the file reloads it: a new child loads and compiles the saved file and runs one frame of the current state
 as a smoke test while the old one goes on driving the scene; only a file that loads, answers in time and gives
-finite numbers replaces it, and its constants as written become the panel's (a save is the file's word: the
-sliders' values before it are dropped). The sliders k, c, m, |g|, dt and the gravity and damper switches replace
-the file's constants of those names the same way (a recompile in a new child); substeps do not apply to a file.
+finite numbers replaces it, and its constants as written become the panel's (a save is the file's word). The
+sliders k, c, m, |g|, dt and the gravity and damper switches replace the file's constants of those names the same
+way (a recompile in a new child); substeps do not apply to a file.
 After each load of the file the checker runs in the background, and the panel shows its items."""
 
 import json
@@ -161,10 +161,8 @@ class Student:
 
     def take_written(self):
         """The file's constants as written, once after each load that read them (None otherwise)."""
-        if not self.new_written:
-            return None
-        self.new_written = False
-        return self.written
+        fresh, self.new_written = self.new_written, False
+        return self.written if fresh else None
 
     def _save_waits(self):
         """A save seen and not yet loaded (nor failed): its constants as written come next."""
