@@ -9,12 +9,9 @@ several times as much on lavapipe), its colours are uploaded again only while th
 filled background (a triangles call of its own)."""
 
 import numpy as np
-import taichi as ti
 
-from sim import runtime
-
-from .drawing import BLACK
-from .drawing import DUEL as ORANGE
+from .colours import BLACK
+from .colours import DUEL as ORANGE
 
 PARTS = (  # (column, colour, the legend's words)
     ("kinetic", (0.85, 0.1, 0.1), "kinetic"),
@@ -50,6 +47,10 @@ class Chart:
     """The chart's buffer of segment ends: the frame, the zero line and the curves (POINTS each)."""
 
     def __init__(self, samples):
+        import taichi as ti  # here, not at the top: the window's controls read COLUMNS, and doctor imports them
+
+        from sim import runtime
+
         self.samples = samples
         self.most = len(FRAME) + 2 * CURVES * (POINTS - 1)
         self.fields = runtime.FieldSet()

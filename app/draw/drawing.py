@@ -15,11 +15,9 @@ from sim.frontend import data_oriented
 from sim.setup import topology
 from sim.step import plan as plans
 
+from .colours import BLACK, BLUE, DUEL, RED, WHITE  # noqa: F401 (their names here too)
 from .view import View3D
 
-WHITE, BLACK = (1.0, 1.0, 1.0), (0.0, 0.0, 0.0)
-RED, BLUE = (0.9, 0.05, 0.05), (0.05, 0.2, 0.95)
-DUEL = (0.95, 0.5, 0.0)  # the duel's second scene: its lines, arrows and energy total
 KNOT_PX = 7.0
 KNOT_STYLES = ("squares", "spheres")
 SURFACE_KNOTS = 1024

@@ -6,7 +6,7 @@ import os
 
 from sim import TASK_TITLES
 
-from ..draw.drawing import DUEL
+from ..draw.colours import DUEL
 from .controls import CONTROLS
 
 PANEL = (0.0, 0.0, 0.27, 1.0)  # x, y, width, height as fractions of the window, top-left origin
