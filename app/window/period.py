@@ -1,9 +1,10 @@
 """The period the panel shows: measured from the main scene's motion each frame of it (sim/theory/period.py), afresh
-when the scene changes or resets; for the one spring of task 3, beside 2π·√(m/k) at the constants it runs."""
+when the scene changes or resets; for the one spring of task 3, beside 2π·√(m/k) at the constants it runs. The
+motion's signal comes with the sums that the window's health check launches each frame (Scene.parts)."""
 
 from sim.theory import period
 
-MOST_KNOTS = 1000  # larger scenes (the drape) have no one mode to time: the state is not read back for it
+MOST_KNOTS = 1000  # larger scenes (the drape) have no one mode to time
 
 
 class PeriodWatch:
@@ -16,12 +17,10 @@ class PeriodWatch:
             return
         if sc is not self.scene or sc.frame < (self.frame or 0) or sc.cfg is not self.cfg:
             self.scene, self.cfg, self.crossings = sc, sc.cfg, period.Crossings()
-            self.signal = period.Signal(sc.cfg)
         elif sc.frame == self.frame:
             return
         self.frame = sc.frame
-        x, v = sc.state()
-        self.crossings.add(sc.time, self.signal(x, v))
+        self.crossings.add(sc.time, sc.parts().signal)
 
     def line(self, sc):
         """The panel's line, or None where no period is timed."""

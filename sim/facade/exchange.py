@@ -71,7 +71,7 @@ class Exchange:
         return self.measured(self._take(x, v, int(keep)))
 
     @ti.kernel
-    def _take(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), keep: ti.i32) -> ti.types.vector(6, ti.f64):
+    def _take(self, xa: ti.types.ndarray(), va: ti.types.ndarray(), keep: ti.i32) -> ti.types.vector(8, ti.f64):
         ti.loop_config(serialize=True)  # a copy: waking the thread pool costs more
         for i in range(self.n):
             if keep:

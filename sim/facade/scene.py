@@ -20,7 +20,7 @@ from ..setup.topology import FIXED
 from ..step import plan as plans
 from ..step.integrators import Explicit
 from ..step.lanes import Lanes
-from ..theory import stability
+from ..theory import period, stability
 from ..theory.meter import Meter
 from .exchange import Exchange
 from .sums import Sums
@@ -42,7 +42,10 @@ class Scene(Exchange, Sums):
         self.x, self.v, self.pin = self.states[0].x, self.states[0].v, model.pin  # the state of record
         self.k, self.c, self.m = model.k, model.c, model.m
         self.net, self.gravity, self.damped = model.net, model.gravity, model.damped
-        self.sums = fs.scalar(runtime.real(), 5)  # kinetic, spring, gravity energy; max stretch; damper power
+        # kinetic, spring, gravity energy; max stretch; damper power; the free knots' velocity along `axis`, and
+        # how many they are (the period's signal, sim/theory/period.py)
+        self.sums = fs.scalar(runtime.real(), 7)
+        self.axis = fs.vector(cfg.dim, runtime.real(), 1)  # the period's axis at [0]: period.axis(cfg)
         self.bad = fs.scalar(ti.i32)  # a non-finite coordinate was seen
         self.record = fs.scalar(runtime.real(), RECORD)  # energies(): a frame's energy each, read back once a block
         self.peak = fs.scalar(runtime.real())  # energies(): the largest stretch of any frame
@@ -104,6 +107,7 @@ class Scene(Exchange, Sums):
 
     def set_params(self, k=None, c=None, m=None, g=None, l0=None):
         self.model.set_params(self.cfg, k, c, m, g, l0)
+        self.axis[0] = period.axis(self.cfg)
         self.primed = False
 
     def reset(self):

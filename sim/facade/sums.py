@@ -12,7 +12,8 @@ from ..physics import forces, terms
 
 # the last launch's energy by part, and the rate at which the dampers and air drag take energy out (W, ≥ 0);
 # the sphere's friction is not in it (a velocity-level change at the contact, not a force)
-Parts = namedtuple("Parts", "kinetic spring gravity damper_power")
+# signal: the free knots' mean velocity along the period's axis, whose zero crossings time the period
+Parts = namedtuple("Parts", "kinetic spring gravity damper_power signal")
 
 
 @data_oriented
@@ -37,7 +38,8 @@ class Sums:
         """measure()'s answer from a launch's returned sums (_measure, Scene._take); its parts are kept for
         parts()."""
         # summed as Python floats: a diverged scene's terms overflow NumPy's f32 with a RuntimeWarning
-        self.last_parts = Parts(float(s[0]), float(s[1]), float(s[2]), float(s[5]))
+        signal = float(s[6]) / float(s[7]) if s[7] > 0 else 0.0
+        self.last_parts = Parts(float(s[0]), float(s[1]), float(s[2]), float(s[5]), signal)
         return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
 
     def parts(self):
@@ -58,7 +60,7 @@ class Sums:
             ti.atomic_add(self.sums[4], dv.dot(forces.damping_times(d, self.model.c[None], dv, self.model.axial)))
 
     @ti.kernel
-    def _measure(self) -> ti.types.vector(6, ti.f64):  # f64 whatever the fields: a sum read back whole
+    def _measure(self) -> ti.types.vector(8, ti.f64):  # f64 whatever the fields: a sum read back whole
         return self._sums()
 
     @ti.func
@@ -66,7 +68,8 @@ class Sums:
         """The state's sums and whether a coordinate is not finite, as one f64 vector (measured())."""
         self.bad[None] = 0
         self._sum()
-        return ti.Vector([self.sums[0], self.sums[1], self.sums[2], self.sums[3], self.bad[None], self.sums[4]], ti.f64)
+        sums = [self.sums[q] for q in ti.static(range(7))]
+        return ti.Vector([sums[0], sums[1], sums[2], sums[3], self.bad[None], sums[4], sums[5], sums[6]], ti.f64)
 
     @ti.kernel
     def _measure_into(self, q: ti.i32):
@@ -94,7 +97,7 @@ class Sums:
 
     @ti.func
     def _sum(self):
-        for q in ti.static(range(5)):  # unrolled: a top-level loop here would be a parallel launch
+        for q in ti.static(range(7)):  # unrolled: a top-level loop here would be a parallel launch
             self.sums[q] = 0.0
         # serial on the CPU at any size: two threads' atomic adds to the same sums cost more than the loop (measured
         # on the 128² drape: docs/performance.md)
@@ -106,6 +109,9 @@ class Sums:
             if i < self.active:
                 m = self.m[None]
                 ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
+                if self.pin[i] == 0:  # a free knot (topology.FREE): the period's signal
+                    ti.atomic_add(self.sums[5], self.v[i].dot(self.axis[0]))
+                    ti.atomic_add(self.sums[6], 1.0)
                 for term in ti.static(terms.on(self.model, "energy")):
                     ti.atomic_add(self.sums[2], term.energy(self.model, self.x[i], m))
                 for term in ti.static(terms.on(self.model, "damping")):  # air drag's power: m v·(-∂a/∂v v)

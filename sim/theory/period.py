@@ -21,28 +21,18 @@ def one_spring(cfg):
     return cfg.active == 2 and len(cfg.fixed_indices) == 1
 
 
-class Signal:
-    """The velocity whose zero crossings time the period, signal(x, v): the one spring's free end along the
-    spring, the spring's direction kept on the side of its start (the handout's start swings p1 through p0, where
-    the direction turns over); else the free knots' mean velocity along gravity (or along y without it), the
-    lowest mode's bounce. What it needs of the config is worked out once."""
-
-    def __init__(self, cfg):
-        self.free = np.setdiff1d(np.arange(cfg.active), cfg.fixed_indices)
-        self.one = one_spring(cfg)
-        if self.one:
-            self.i, self.j = int(self.free[0]), int(cfg.fixed_indices[0])
-            start = topology.start_positions(cfg)
-            self.d0 = start[self.i] - start[self.j]
-        g = np.asarray(cfg.g, float)
-        self.axis = g / np.linalg.norm(g) if np.linalg.norm(g) > 0 else np.eye(cfg.dim)[1]
-
-    def __call__(self, x, v):
-        if self.one:
-            d = x[self.i] - x[self.j]
-            e = d / max(float(np.linalg.norm(d)), 1e-30)
-            return float(v[self.i] @ (e if e @ self.d0 >= 0 else -e))
-        return float(v[self.free].mean(axis=0) @ self.axis) if len(self.free) else 0.0
+def axis(cfg):
+    """The direction along which the free knots' mean velocity times the period (the scene's sums add it up each
+    launch, sim/facade/sums.py): for the one spring, its start direction, along which the handout's start swings
+    p1 (through p0 and back); else gravity's (the lowest mode's bounce), or y without gravity."""
+    if one_spring(cfg):
+        free = int(np.setdiff1d(np.arange(cfg.active), cfg.fixed_indices)[0])
+        start = topology.start_positions(cfg)
+        d = start[free] - start[int(cfg.fixed_indices[0])]
+    else:
+        d = np.asarray(cfg.g, float)
+    norm = float(np.linalg.norm(d))
+    return d / norm if norm > 0 else np.eye(cfg.dim)[1]
 
 
 class Crossings:
