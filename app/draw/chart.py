@@ -25,6 +25,7 @@ BOX = (0.02, 0.02, 0.72, 0.30)  # x0, y0, x1, y1 of the chart: x in the free are
 ZERO = 1.0 / 3.0  # energy 0 a third of the way up: energies are mostly positive, gravity's may not be
 LEGEND_X = (0.73, 0.99)  # the legend's window at the chart's right, in the free area's width
 POINTS = 100  # a curve's points at most (the chart is a few hundred pixels wide)
+EVERY = 3  # window frames between two uploads of the curves at most, while samples come (Chart.add)
 CURVES = 6  # four parts and two totals
 # segment ends of the frame (as fractions of the box), then the zero line's two (placed in add())
 FRAME = ((0, 0), (1, 0), (1, 0), (1, 1), (1, 1), (0, 1), (0, 1), (0, 0), (0, 0), (1, 0))
@@ -58,12 +59,25 @@ class Chart:
         self.colors = self.fields.vector(3, ti.f32, self.most)
         self.fields.finalize()
         self._counts = None  # the segments of each line the colours were uploaded for
+        self._calls, self._uploaded, self._drawn = 0, 0, None  # add()'s calls; the last upload's, and what it drew
 
     def add(self, canvas, log, left_frac, height_px):
-        """Queue the chart of `log` (an EnergyLog) on the canvas."""
+        """Queue the chart of `log` (an EnergyLog) on the canvas. Its curves are worked out and uploaded again at
+        most every EVERY calls while the samples only grow (each point stands for a few samples anyway: POINTS of
+        SAMPLES); at once when the chart's scenes, scale or place change, or the scene resets."""
         first = log.series[0] if log.series else None
         if first is None or not first.n:
             return
+        self._calls += 1
+        what = (tuple(id(s) for s in log.series), log.scale(), left_frac)
+        same = self._drawn is not None and self._drawn[0] == what and first.frame >= self._drawn[1]  # no reset
+        if not (same and (first.frame == self._drawn[1] or self._calls - self._uploaded < EVERY)):
+            self._upload(log, first, left_frac)
+            self._drawn, self._uploaded = (what, first.frame), self._calls
+        canvas.lines(self.verts, width=2.0 / height_px, per_vertex_color=self.colors)
+
+    def _upload(self, log, first, left_frac):
+        """The frame, the zero line and each curve's segment ends into the buffer (colours while the chart fills)."""
         x0, y0, x1, y1 = box(left_frac)
         zero, span = y0 + ZERO * (y1 - y0), (1.0 - ZERO) * (y1 - y0)  # energy 0, and the scale's height
         parts = first.window()[:, [COLUMNS.index(name) for name, _, _ in PARTS] + [COLUMNS.index("total")]]
@@ -86,7 +100,6 @@ class Chart:
             c[len(FRAME) : len(FRAME) + len(ends)] = np.repeat(each, 2 * (ys.shape[0] - 1), axis=0)
             self.colors.from_numpy(c)
             self._counts = ys.shape
-        canvas.lines(self.verts, width=2.0 / height_px, per_vertex_color=self.colors)
 
     def destroy(self):
         self.fields.destroy()
