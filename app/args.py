@@ -77,6 +77,14 @@ def input_path(text):
 FLAGS = ("dt", "substeps", "precision", "arch")  # the scene flags that are settings (--integrator: scene_config)
 
 
+def compare_pair(text, distinct=True):
+    """The two integrators of --compare A,B; distinct: the two must differ (a replay page's two runs)."""
+    names = [s.strip() for s in text.split(",")]
+    if len(names) != 2 or any(n not in INTEGRATORS for n in names) or (distinct and names[0] == names[1]):
+        raise UsageError(f"--compare: {text[:80]!r} is not two methods A,B; allowed: two of {', '.join(INTEGRATORS)}")
+    return names
+
+
 def scene_settings(args):
     """The scene settings that `args` gives: the key=value sets, then the flags (None: not given). The one way the
     command line becomes settings; the window adds its task and its integrator (Tab changes it)."""

@@ -8,9 +8,7 @@ import argparse
 import os
 import sys
 
-from sim import INTEGRATORS
-
-from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config, scene_settings
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, compare_pair, input_path, scene_config, scene_settings
 from .window.controls import CONTROLS, Controller
 from .window.panel import PANEL
 from .window.stage import TASKS
@@ -77,14 +75,8 @@ def run(args):
     if task not in TASKS:
         raise UsageError(f"--task: {task!r} is not a task; allowed: {', '.join(TASKS)}")
     integrator, compare = args.integrator, None
-    if args.compare:
-        names = [s.strip() for s in args.compare.split(",")]
-        bad = [n for n in names if n not in INTEGRATORS]
-        if len(names) != 2 or bad:
-            raise UsageError(
-                f"--compare: {args.compare[:80]!r} is not two methods A,B; allowed: {', '.join(INTEGRATORS)}"
-            )
-        integrator, compare = names
+    if args.compare:  # the same method twice is a duel too (its two scenes stay alike)
+        integrator, compare = compare_pair(args.compare, distinct=False)
 
     # bad settings fail here, before a window opens or the fallback says a word
     first = scene_config(args, default_task=task, integrator=integrator)

@@ -14,7 +14,7 @@ import time
 
 from sim.setup.settings import ConfigError
 
-from .args import SETTINGS_EPILOG, UsageError, add_scene_args, input_path, scene_config
+from .args import SETTINGS_EPILOG, UsageError, add_scene_args, compare_pair, input_path, scene_config
 from .files.paths import check_file, check_folder
 from .video import write_all
 
@@ -167,13 +167,9 @@ def run(args):
 
 def parse_compare(text, formats):
     """None, or the two integrators of --compare A,B (a page's side by side runs)."""
-    from sim.setup.settings import INTEGRATORS
-
     if text is None:
         return None
-    names = [s.strip() for s in text.split(",")]
-    if len(names) != 2 or any(n not in INTEGRATORS for n in names) or names[0] == names[1]:
-        raise UsageError(f"--compare: {text[:80]!r} is not two methods A,B; allowed: two of {', '.join(INTEGRATORS)}")
+    names = compare_pair(text)
     if "html" not in formats:
         raise UsageError("--compare: only with --format html; allowed: --format html --compare A,B")
     return names

@@ -98,6 +98,13 @@ def failing(result):
     return {t["id"]: t for t in result["tests"] if t["status"] != "pass"}
 
 
+def failing_items(tmp_path, task, text):
+    """The failing items of a check of `text` as task `task`'s file (the seed follows the text, not the name)."""
+    path = tmp_path / "sub.py"
+    path.write_text(text)
+    return failing(check(task, str(path)))
+
+
 def shrunk(result):
     assert "shrink_error" not in result, result["shrink_error"]
     said = failing(result).get("item.behaviour")
@@ -159,9 +166,7 @@ def test_one_constant_alone_is_named_not_all_of_them(tmp_path, task):
 def test_averaged_springs_are_not_called_half_of_k(tmp_path, task):
     """Shape 4: the forces of a middle knot's two springs averaged read as k = 150 there, but the ends (one
     spring) feel 300: the cause named is the sum, not k."""
-    path = tmp_path / "avg.py"
-    path.write_text(averaged(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, averaged(task))
     assert said["item.spring.law"]["cause"] == "spring.k.by_degree", said["item.spring.law"]
     assert "half the handout" not in said["item.spring.law"]["message"]
 
@@ -278,27 +283,21 @@ def position_dt_twice(task):
 
 @pytest.mark.parametrize("task", tier((3, 4), {3}))
 def test_a_pin_test_on_another_point_is_not_called_not_done(tmp_path, task):
-    path = tmp_path / "pin0.py"
-    path.write_text(wrong_pin_index(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, wrong_pin_index(task))
     (only,) = said.values()
     assert only["cause"] == "moved_nothing" and "not done" not in only["message"], only
 
 
 @pytest.mark.parametrize("task", tier((4, 5, 6), {4}))
 def test_one_end_without_a_spring_names_that_end(tmp_path, task):
-    path = tmp_path / "end.py"
-    path.write_text(last_without_acc(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, last_without_acc(task))
     assert said["item.spring.segments"]["cause"] == "spring.end", said
     assert said["item.spring.segments"]["message"].startswith("p5, an end point, feels no spring")
 
 
 @pytest.mark.parametrize("task", tier((6, 7), {6}))
 def test_a_damper_not_divided_by_m_is_not_called_the_springs(tmp_path, task):
-    path = tmp_path / "fd.py"
-    path.write_text(damper_after_mass(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, damper_after_mass(task))
     assert said["item.mass"]["cause"] == "mass.unused.damper", said["item.mass"]
 
 
@@ -378,9 +377,7 @@ def test_a_term_scaled_by_dt_is_named_with_its_power(tmp_path, case):
     it grows tenfold, and its own item says so. The update and the other terms pass: with the term as it is at
     the written dt, the frame is the handout's update."""
     task, term, how = case
-    path = tmp_path / "scaled.py"
-    path.write_text(scaled_by_dt(task, term, how))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, scaled_by_dt(task, term, how))
     item = {"gravity": "item.gravity", "damper": "item.damper"}.get(term, "item.spring.structural" if task == 8
                                                                      else "item.spring.law")  # fmt: skip
     word = {"* dt": "multiplied by dt", "/ dt": "divided by dt"}[how]
@@ -426,9 +423,7 @@ def velocity_replaced(task):
 def test_a_velocity_replaced_is_not_called_a_damper(tmp_path, task):
     """Δv/dt = a − v/dt reads as a damper on the knot's own velocity of exactly 1/dt: the update item names it,
     and no damper item fails."""
-    path = tmp_path / "replaced.py"
-    path.write_text(velocity_replaced(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, velocity_replaced(task))
     update = "item.update.net" if task == 8 else "item.update"
     assert said[update]["cause"] == "update.v_forgotten" and set(said) == {update, "item.behaviour"}, said
 
@@ -447,9 +442,7 @@ def position_literal(task):
 def test_a_literal_in_the_position_step_alone_is_named_alone(tmp_path, task):
     """The positions move by the written dt while the velocity follows the checker's: the constants item names
     the literal, and neither the forces nor the update's dt are blamed."""
-    path = tmp_path / "literal.py"
-    path.write_text(position_literal(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, position_literal(task))
     assert said["item.constants"]["cause"] == "constants.literal" and "1/60" in said["item.constants"]["message"]
     assert set(said) == {"item.constants", "item.behaviour"}, said
 
@@ -466,9 +459,7 @@ def velocity_from_a_copy(task):
 @pytest.mark.parametrize("task", tier((4, 5, 6), {5}))
 def test_a_velocity_kept_by_the_file_is_not_blamed_on_acc(tmp_path, task):
     """The memory is in the file's own copy of v, not in acc: the message names both places, neither alone."""
-    path = tmp_path / "vold.py"
-    path.write_text(velocity_from_a_copy(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, velocity_from_a_copy(task))
     assert said["item.forces"]["cause"] == "forces.memory", said
     assert "a velocity or position kept" in said["item.forces"]["message"], said["item.forces"]
 
@@ -490,9 +481,8 @@ def spring_pushes_along_x_at_l0(task):
 def test_the_damper_acts_when_two_knots_meet(tmp_path, task):
     """At l = 0 only the spring's direction is undefined: a damper dropped there fails the meeting item, and a
     spring given some direction there does not."""
-    path = tmp_path / "guard.py"
-    path.write_text(damper_inside_the_guard(task))
-    said = failing(check(task, str(path)))
+    said = failing_items(tmp_path, task, damper_inside_the_guard(task))
     assert said["item.meet"]["cause"] == "meet.damper" and "p2 on p1" in said["item.meet"]["message"], said
+    path = tmp_path / "right.py"
     path.write_text(spring_pushes_along_x_at_l0(task))
     assert check(task, str(path))["status"] == "pass"

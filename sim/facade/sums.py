@@ -9,6 +9,7 @@ import taichi as ti
 
 from ..frontend import data_oriented
 from ..physics import forces, terms
+from ..setup.topology import FREE
 
 # the last launch's energy by part, and the rate at which the dampers and air drag take energy out (W, ≥ 0);
 # the sphere's friction is not in it (a velocity-level change at the contact, not a force)
@@ -43,8 +44,8 @@ class Sums:
         return s[4] == 0, float(s[3]), float(s[0]) + float(s[1]) + float(s[2])
 
     def parts(self):
-        """The energy by part and the dampers' power (Parts) of the last measure(): the launch the window's
-        health check made this frame, or a new one when none was made yet."""
+        """The energy by part, the dampers' power and the period's signal (Parts) of the last measure(): the
+        launch the window's health check made this frame, or a new one when none was made yet."""
         if getattr(self, "last_parts", None) is None:
             self.measure()
         return self.last_parts
@@ -68,8 +69,8 @@ class Sums:
         """The state's sums and whether a coordinate is not finite, as one f64 vector (measured())."""
         self.bad[None] = 0
         self._sum()
-        sums = [self.sums[q] for q in ti.static(range(7))]
-        return ti.Vector([sums[0], sums[1], sums[2], sums[3], self.bad[None], sums[4], sums[5], sums[6]], ti.f64)
+        s = [self.sums[q] for q in ti.static(range(7))]
+        return ti.Vector([s[0], s[1], s[2], s[3], self.bad[None], s[4], s[5], s[6]], ti.f64)
 
     @ti.kernel
     def _measure_into(self, q: ti.i32):
@@ -109,7 +110,7 @@ class Sums:
             if i < self.active:
                 m = self.m[None]
                 ti.atomic_add(self.sums[0], 0.5 * m * self.v[i].norm_sqr())
-                if self.pin[i] == 0:  # a free knot (topology.FREE): the period's signal
+                if self.pin[i] == FREE:  # the period's signal: the free knots' velocity along the axis
                     ti.atomic_add(self.sums[5], self.v[i].dot(self.axis[0]))
                     ti.atomic_add(self.sums[6], 1.0)
                 for term in ti.static(terms.on(self.model, "energy")):
