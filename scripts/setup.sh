@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Idempotent set-up: system packages for software Vulkan, a virtual screen, the sandbox and the browser the
-# report tests drive (when missing and installable),
+# Idempotent set-up: system packages for software Vulkan, a virtual screen, the sandbox, the browser the
+# report tests drive and a Japanese font for the window's verdict (when missing and installable),
 # then .venv/ with biyon installed. Quick the second time: it reinstalls only when pyproject.toml changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool bubblewrap chromium)
+want=(mesa-vulkan-drivers libvulkan1 xvfb xdotool bubblewrap chromium fonts-ipafont-gothic)
 missing=()
 if command -v dpkg-query >/dev/null 2>&1; then
   for pkg in "${want[@]}"; do
