@@ -251,8 +251,8 @@ def test_the_sliders_replace_the_files_constants(tmp_path):
 
 @pytest.mark.slow  # the everyday tier keeps the reload, the stuck file and the sandbox
 def test_the_verdict_is_in_english_for_the_panel_and_in_lang_for_the_terminal(tmp_path, capsys):
-    """The untouched template: the background checker's items (English, the panel's font has no Japanese) and
-    its summary in Japanese on the terminal."""
+    """The untouched template: the background checker's items in English (the panel's font has no Japanese) and
+    in Japanese (the box drawn as text), and its summary in Japanese on the terminal."""
     student = Student.open(os.path.join(ROOT, "exercises", "task4.py"), "4", "cpu", "f64", lang="ja")
     try:
         student.start_verdict()
@@ -269,6 +269,9 @@ def test_the_verdict_is_in_english_for_the_panel_and_in_lang_for_the_terminal(tm
     assert all(i["short"].isascii() and i["short"] for i in items), items  # the panel's names
     first = next(i for i in items if i["status"] != "pass")
     assert first["message"].isascii() and "not done yet" in first["message"], first
+    local = student.verdict.local  # the same items in Japanese, for the box drawn as text (app/window/textbox.py)
+    assert [i["status"] for i in local] == [i["status"] for i in items], (local, items)
+    assert all(any(ord(ch) > 0x3000 for ch in i["name"] + i["message"]) for i in local), local
     said = capsys.readouterr().out
     assert "task4.py" in said and any(ord(ch) > 0x3000 for ch in said), said
 

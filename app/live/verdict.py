@@ -1,6 +1,7 @@
 """The live window's background checker: Verdict starts `python -m app.live.verdict TASK FILE OUT.json LANG`, which
 checks the file as `biyon check` does (the checker's own sandbox runs it) and writes, at the end and whole, its
-items in English (the panel) and its summary in LANG (the terminal)."""
+items in English (the panel's imgui box) and in LANG (the box drawn as text images, app/window/textbox.py), and
+its summary in LANG (the terminal)."""
 
 import json
 import os
@@ -11,11 +12,13 @@ import tempfile
 
 class Verdict:
     """`biyon check` on the file, in a background process of low priority (app/live/verdict.py): the checker's own
-    sandbox runs the file; the window reads the English items when it is done, the terminal gets the full text."""
+    sandbox runs the file; the window reads the items, in English and in LANG (`local`), when it is done, the
+    terminal gets the full text."""
 
     def __init__(self, task, path, lang):
         self.task, self.path, self.lang = task, path, lang
         self.proc, self.out, self.items, self.status, self.summary = None, None, [], "not run", None
+        self.local = []  # the items in LANG: status, name, message
 
     def start(self):
         self.stop()
@@ -52,8 +55,10 @@ class Verdict:
             os.unlink(self.out)
         except (OSError, ValueError):
             self.status, self.items = "error", [dict(status="error", name="the checker", message=err[-200:] or "?")]
+            self.local = self.items
             return f"the checker did not finish: {err[-300:]}"
         self.items, self.status, self.summary = data["english"], data["status"], data["summary"]
+        self.local = data["items"]
         return "\n".join(data["lines"])
 
     def stop(self):
@@ -79,9 +84,11 @@ def main(task, path, out, lang):
     english = []
     result = check(int(task), path, lang=lang, english=english)
     passed = sum(t["status"] == "pass" for t in result["tests"])
+    local = [{key: t[key] for key in ("status", "name", "message")} for t in result["tests"]]
     data = {
         "status": result["status"],
         "english": english,
+        "items": local or [dict(status=result["status"], name="", message=result.get("message", ""))],
         "summary": f"{passed}/{len(result['tests'])} pass" if result["tests"] else result["status"],
         "lines": summary_lines(result, os.path.basename(path), lang),
     }
