@@ -239,20 +239,25 @@ def test_a_students_file_is_live_in_the_window(display, tmp_path):
     assert live["verdict"] != "not run"  # the checker started after the good loads
 
 
-def test_the_verdict_rings_the_knot_where_the_file_differs(display, tmp_path):
-    """A student's file that fails: once its verdict is in, the window rings the knot that the shrunk
-    counterexample names, where that knot is now (the screenshot's orange ring around its pixel)."""
+def test_the_verdict_rings_the_knot_and_is_drawn_in_japanese(display, tmp_path):
+    """A student's file that fails, with --lang ja: once its verdict is in, the window rings the knot that the
+    shrunk counterexample names, where that knot is now (the screenshot's orange ring around its pixel), and the
+    verdict's box at the window's right is the Japanese text image, pixel for pixel what Pillow draws of its lines
+    (GGUI's own font has none: app/window/textbox.py), with no imgui window over it."""
     import imageio.v3 as iio
     import numpy as np
+    from test_text import japanese_font
 
+    from app.draw import text
+
+    japanese_font()  # or a failure where scripts/setup.sh could have installed one, a skip that says why elsewhere
     mine = tmp_path / "mine4.py"
     solution = open(os.path.join(ROOT, "exercises", "solutions", "task4.py")).read()
     # a middle knot's two springs averaged: the chain hangs lower, and stays in the view
     mine.write_text(solution.replace("acc[i] = f / m", "acc[i] = f / m / ti.select((i > 0) & (i < n - 1), 2.0, 1.0)"))
     shot = tmp_path / "ring.png"
-    proc, env, wid, stats = start_demo(
-        display, tmp_path, "--task", "4", "--solution", str(mine), "--frames", "1500", "--screenshot", str(shot)
-    )
+    args = ["--task", "4", "--solution", str(mine), "--lang", "ja", "--frames", "1500", "--screenshot", str(shot)]
+    proc, env, wid, stats = start_demo(display, tmp_path, *args)
     out, err = proc.communicate(timeout=240)
     assert proc.returncode == 0, err
     data = json.loads(stats.read_text())
@@ -265,3 +270,19 @@ def test_the_verdict_rings_the_knot_where_the_file_differs(display, tmp_path):
     on = [img[int(round(row - 11 * np.sin(t))), int(round(col + 11 * np.cos(t)))] for t in a]
     orange = [p for p in on if p[0] > 150 and 30 < p[1] < 140 and p[2] < 90]
     assert len(orange) >= 10, on  # most of the circle is drawn (a spring or a knot may cross it)
+
+    box = data["textbox"]
+    said = [t for t, _ in box["lines"]]
+    assert said[0].startswith("8/10 合格") and any(t.startswith("不合格 ") for t in said), said
+    left, top, width, height = box["box_px"]
+    assert left + width == 960 and top == 0 and width == round(0.27 * 960)  # where the English box would be
+    lines = [(t, tuple(c)) for t, c in box["lines"]]
+    coverage, colour = text.rasterize(
+        lines, text.load(box["font"], box["font_px"]), width, box["line_px"], box["pad_px"]
+    )
+    bg = np.array(box["background"])
+    want = np.rint(255 * (bg + (colour - bg) * coverage[..., None]))
+    got = img[top : top + height, left : left + width]
+    assert got.shape == want.shape and (coverage > 0).sum() > 2000, (got.shape, want.shape)
+    wrong = np.abs(got - want).max(axis=2) > 3
+    assert wrong.sum() <= 0.001 * wrong.size, np.argwhere(wrong)[:10]  # every text pixel, and nothing over them

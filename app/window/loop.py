@@ -7,6 +7,7 @@ import time
 import weakref
 
 from .panel import Panel
+from .textbox import TextBox
 
 # a frame, in order: events + the substeps (+ meter, divergence check), vertex buffers, the imgui panel, render
 PHASES = ("physics", "buffers", "panel", "show")
@@ -20,6 +21,9 @@ class Window:
 
         self.ti, self.window, self.ctl, self.size, self.knot_style = ti, window, ctl, size, knot_style
         self.panel = Panel(window, ctl, *size)
+        student = ctl.student
+        self.textbox = TextBox(size, student.lang, student.say) if student else None  # the verdict in Japanese
+        self.panel.verdict_drawn = bool(self.textbox and self.textbox.on)
         self.fps, self._last = 0.0, time.perf_counter()
         self.stats = {"frames": 0, "fps_by_task": {}, "switch_s": [], "compiling": [], "plans": {}}
         self._drawings_for = None
@@ -174,6 +178,8 @@ class Window:
             self.ring()
             self.energy_chart()
             self.arrows()
+            if self.panel.verdict_drawn:  # after the scene: over it, where the panel's English box would be
+                self.textbox.draw(self.window.get_canvas(), self.ctl.student.verdict)
             marks.append(time.perf_counter())
             self.panel.draw(self.fps)
             marks.append(time.perf_counter())
@@ -226,6 +232,7 @@ class Window:
             fps = median_fps(checker)
             self.stats["live"].update(fps_checking=fps.get("checking"), fps_idle=fps.get("idle"))
             self.stats["banner"] = self.ctl.banner
+            self.stats["textbox"] = self.textbox.shown  # the Japanese verdict as drawn last (None: not drawn)
         self.stats["frame_ms_by_task"] = {  # median ms of each phase of a frame (see PHASES)
             t: {p: 1000 * sorted(d)[len(d) // 2] for p, d in split.items()}
             for t, split in phases.items()

@@ -20,6 +20,7 @@ class Panel:
         self.window, self.ctl = window, ctl
         self.chars = max(20, int((PANEL[2] * width_px - 18) / CHAR_PX))  # a line of the panel's width
         self.line_h = LINE_PX / height_px  # a text line as a fraction of the window's height
+        self.verdict_drawn = False  # the verdict drawn on the canvas instead (app/window/textbox.py): no imgui box
 
     def covers(self, px, size):
         """Whether a click at px falls on the panel (or, folded, on its small unfold button)."""
@@ -134,7 +135,7 @@ class Panel:
 
     def _dialogs(self, gui):
         ctl = self.ctl
-        if ctl.student:
+        if ctl.student and not self.verdict_drawn:  # imgui's windows lie over the canvas: none over the text
             self._verdict(gui, ctl.student)
         if ctl.chart.shown:
             self._legend(gui)
