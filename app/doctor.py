@@ -42,9 +42,11 @@ INSTALL_HINT = {
 def add_parser(sub):
     p = sub.add_parser(
         "doctor",
-        help="say what works here (Python, Taichi, Vulkan/GGUI, display, sandbox, ffmpeg) and what to do",
+        help="say what works here (Python, Taichi, Vulkan/GGUI, display, sandbox, ffmpeg, a Japanese font) and what "
+        "to do",
         description="Check this machine for biyon: Python, Taichi and the arch that auto picks, Vulkan and GGUI "
-        "(a 1-pixel headless window), a display, the checker's sandbox (bubblewrap) and ffmpeg (MP4). "
+        "(a 1-pixel headless window), a display, the checker's sandbox (bubblewrap), ffmpeg (MP4) and a font that "
+        "draws the window's verdict in Japanese. "
         "Exit 0 when the live window can open, 1 when it cannot.",
     )
     p.set_defaults(run=run)
@@ -173,12 +175,30 @@ def check_ffmpeg():
     return "--", "ffmpeg", why, "pip install imageio-ffmpeg (MP4 needs it; GIF and PNG do not)"
 
 
+def check_japanese():
+    """A font with Japanese for the window's verdict (app/draw/text.py: Pillow, no Taichi)."""
+    try:
+        from .draw.text import ENV, japanese_font
+
+        path, chosen = japanese_font(), os.environ.get(ENV, "").strip()
+    except Exception as exc:  # Pillow missing or broken: the English box stays
+        path, why = None, f"cannot look ({type(exc).__name__}: {str(exc)[:80]})"
+    else:
+        why = "no Japanese font: the window's verdict is in English"
+        if chosen and chosen.lower() != "none":
+            why = f"{ENV}={chosen} draws no Japanese: the window's verdict is in English"
+    if path:
+        return "ok", "japanese", f"the verdict window draws Japanese with {path} (Pillow)", ""
+    hint = "install fonts-ipafont-gothic or fonts-noto-cjk" if sys.platform == "linux" else "install a Japanese font"
+    return "--", "japanese", why, hint + " (or set BIYON_JA_FONT to a font file)"
+
+
 def run(args):
     rows = [check_python()]
     rows.append(check_taichi())
     taichi_ok = rows[-1][0] == "ok"
     rows.append(check_ggui() if taichi_ok else ("!!", "vulkan+ggui", "not tried (Taichi does not start)", ""))
-    rows += [check_display(), check_sandbox(), check_ffmpeg()]
+    rows += [check_display(), check_sandbox(), check_ffmpeg(), check_japanese()]
     for mark, name, what, hint in rows:
         print(f"{mark} {name:<12} {what}" + (f"; {hint}" if hint else ""))
     window = all(mark == "ok" for mark, name, *_ in rows if name in ("python", "taichi", "vulkan+ggui", "display"))
