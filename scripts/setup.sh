@@ -38,6 +38,8 @@ done
 stamp=$(sha256sum pyproject.toml | cut -c1-16)
 if [ "$(cat .venv/.biyon-stamp 2>/dev/null)" != "$stamp" ] || [ ! -x .venv/bin/biyon ]; then
   echo "setup: installing biyon into .venv" >&2
-  .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+  # --no-compile: pip would byte-compile every installed module (most never imported); Python compiles and
+  # caches the ones that are, on their first import
+  .venv/bin/python -m pip install -q --no-compile --disable-pip-version-check -e '.[test]'
   echo "$stamp" > .venv/.biyon-stamp
 fi
