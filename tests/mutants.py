@@ -336,6 +336,20 @@ IMPROVED_EULER_7 = (
 )
 
 
+def kind(mutant):
+    """The mistake without its task: "k ×2", "spring sign"."""
+    return mutant.id.split(" ", 1)[1]
+
+
+def drawn(mutants):
+    """The suite's draw of the corpus: each kind of mistake on the first and the last task that has it (a kind on
+    one task, there). The whole corpus is a study, `python tests/mutants.py` (docs/checker.md)."""
+    tasks = {}
+    for m in mutants:
+        tasks.setdefault(kind(m), []).append(m.task)
+    return [m for m in mutants if m.task in (min(tasks[kind(m)]), max(tasks[kind(m)]))]
+
+
 def alternatives():
     """(id, task, text) of correct files that must pass."""
     out = [("task6 numpy update()", 6, NUMPY_TASK6)]

@@ -319,10 +319,14 @@ def _parse(argvs):
 
 
 def test_the_corpus_counts_in_the_docs_are_what_tests_mutants_holds():
-    """docs/checker.md's and exercises/README.md's counts of mutants and correct alternatives are tests/mutants.py's
-    today: scripts/doc_counts.py generates the line, and --write puts it into both."""
+    """docs/checker.md's and exercises/README.md's counts of mutants and correct alternatives, and of the suite's
+    draw of them, are tests/mutants.py's today: scripts/doc_counts.py generates the lines, and --write puts them
+    into both."""
     counts = runpy.run_path(os.path.join(ROOT, "scripts", "doc_counts.py"))
     line = counts["line"]()
     assert re.fullmatch(r"\*\*1\d\d mutants of the reference solutions and \d correct alternatives\*\*", line)
+    draw = counts["draw_line"]()
+    assert re.fullmatch(r"\*\*\d+ of them in the suite's draw\*\*", draw)
     for path in counts["DOCS"]:
         assert counts["written"](path) == [line], path
+        assert counts["written"](path, counts["DRAW"]) == [draw], path

@@ -1,12 +1,13 @@
 """The mutation corpus (tests/mutants.py): every mutant of the reference solutions fails, with its own items and
-no other; every correct alternative passes. The whole corpus is slow (about 180 files); one mutant of each kind
-runs in the fast tier."""
+no other; every correct alternative passes. The suite runs a draw of it, each kind of mistake on the first and
+the last task that has it (mutants.drawn); the whole corpus is a study, `python tests/mutants.py`
+(docs/checker.md). A few mutants run in the fast tier."""
 
 import os
 
 import pytest
 from conftest import tier
-from mutants import alternatives, corpus, judge
+from mutants import alternatives, corpus, drawn, judge
 
 from exercises.checker import check
 
@@ -45,7 +46,7 @@ def test_mutant_fails_with_its_own_items(tmp_path, mutant):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mutant", [m for m in CORPUS if m.id not in FAST], ids=lambda m: m.id)
+@pytest.mark.parametrize("mutant", [m for m in drawn(CORPUS) if m.id not in FAST], ids=lambda m: m.id)
 def test_every_mutant_fails_with_its_own_items(tmp_path, mutant):
     result = _run(tmp_path, mutant.task, mutant.text)
     assert judge(mutant, result) == "", [(t["id"], t["message"]) for t in result["tests"] if t["status"] != "pass"]
