@@ -2,8 +2,7 @@
 cannot load another (docs/window.md), so the lines are drawn by Pillow in a font that has Japanese, and the image
 becomes a mesh: one quad (two triangles) per horizontal run of pixels of one coverage level (and the same run in
 the rows below it), coloured as the text's colour over the box's background, after an opaque quad of that
-background. `biyon doctor` asks
-japanese_font() before it knows whether Taichi starts, so nothing here imports it."""
+background. `biyon doctor` asks japanese_font() before it knows whether Taichi starts, so nothing here imports it."""
 
 import functools
 import os
