@@ -38,8 +38,12 @@ done
 stamp=$(sha256sum pyproject.toml | cut -c1-16)
 if [ "$(cat .venv/.biyon-stamp 2>/dev/null)" != "$stamp" ] || [ ! -x .venv/bin/biyon ]; then
   echo "setup: installing biyon into .venv" >&2
-  # --no-compile: pip would byte-compile every installed module (most never imported); Python compiles and
-  # caches the ones that are, on their first import
+  # pip byte-compiles one file at a time: --no-compile, then compileall on every core. The byte code matters
+  # where PYTHONDONTWRITEBYTECODE is set (as on the machines this project is tested on): Python then caches
+  # nothing it compiles, and every process that imports Taichi, NumPy or Matplotlib compiles them again
   .venv/bin/python -m pip install -q --no-compile --disable-pip-version-check -e '.[test]'
+  .venv/bin/python -m compileall -q -j 0 "$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')" >/dev/null 2>&1 || true
   echo "$stamp" > .venv/.biyon-stamp
 fi
+# biyon's own modules, compiled again where they changed (a file that does not compile is Python's to report)
+.venv/bin/python -m compileall -q -j 0 app sim exercises >/dev/null 2>&1 || true
