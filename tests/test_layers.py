@@ -59,7 +59,8 @@ def test_an_import_against_a_contract_fails_the_lint_naming_it(tmp_path, rel, li
 
 def test_what_runs_in_the_sandbox_imports_only_the_stdlib_taichi_and_numpy():
     copied = ["exercises/" + n for n in os.listdir(os.path.join(ROOT, "exercises")) if n.startswith("task")]
-    copied += ["exercises/solutions/" + n for n in os.listdir(os.path.join(ROOT, "exercises", "solutions"))]
+    solutions = os.listdir(os.path.join(ROOT, "exercises", "solutions"))
+    copied += ["exercises/solutions/" + n for n in solutions if n.endswith(".py")]
     assert "exercises/task8.py" in copied and "exercises/solutions/task8.py" in copied
     wrong = []
     for rel in list(CHILD) + copied:
