@@ -77,8 +77,12 @@ def pytest_runtest_setup(item):
 EXPECTED_ORDER = {m.name: m.order for m in REGISTRY}
 
 
-# the modules whose tests run longest start first, so that no worker is left with one of them at the end
-FIRST = ("test_newcomer.py", "test_charts.py", "test_contact.py", "test_meter.py", "test_lanes.py")
+# the modules that hold the longest tests (over about 15 s in a fresh clone's run) start first, so that no worker
+# is left with one of them at the end: pytest-xdist deals each worker a run of the list and steals from their ends
+FIRST = (
+    "test_newcomer.py", "test_charts.py", "test_lanes.py", "test_render.py", "test_window.py",
+    "test_teach_window.py", "test_report.py", "test_replay.py", "test_contact.py", "test_meter.py", "test_bench.py",
+)  # fmt: skip
 
 
 def pytest_collection_modifyitems(config, items):
@@ -157,6 +161,36 @@ def shared_folder(tmp_path_factory, name, fill):
             fill(folder)  # raises on failure: then the next worker tries again, and fails the same way
             (folder / ".filled").touch()
     return folder
+
+
+_RUN = {}  # this run's tmp_path_factory (the session fixture below), for checked()
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _the_runs_temp(tmp_path_factory):
+    _RUN["temp"] = tmp_path_factory
+
+
+def checked(task, path):
+    """check(task, path) in this process, once a run for each task and text: tests that check the same text (a
+    corpus mutant and a hint's, a class's file and a shrink's) share one check, read back from the run's temp
+    folder. A check is a function of the task and the text (its seed follows the text, its messages name no path:
+    test_shrink's ten checks of one file hold that). A test of timeouts, seeds or repeated checks calls check()."""
+    import hashlib
+    import json
+
+    from exercises.checker import check
+
+    with open(path, "rb") as fh:
+        text = fh.read()
+    key = hashlib.sha256(f"{task}\n".encode() + text).hexdigest()[:20]
+
+    def fill(folder):
+        with open(folder / "result.json", "w", encoding="utf-8") as fh:
+            json.dump(check(task, str(path)), fh)
+
+    with open(shared_folder(_RUN["temp"], f"check-{key}", fill) / "result.json", encoding="utf-8") as fh:
+        return json.load(fh)
 
 
 def folder_flags():

@@ -5,7 +5,7 @@ import json
 import os
 
 import pytest
-from conftest import ROOT, biyon, tier
+from conftest import ROOT, biyon, checked, tier
 
 from exercises.checker import check
 
@@ -35,7 +35,7 @@ def failing(result):
 
 @pytest.mark.parametrize("task", tier(range(1, 9), {3, 8}))
 def test_reference_solution_passes(task):
-    result = check(task, os.path.join(SOLUTIONS, f"task{task}.py"))
+    result = checked(task, os.path.join(SOLUTIONS, f"task{task}.py"))
     assert result["status"] == "pass", failing(result)
     assert result["version"] == 3 and all(t["task_id"] == task for t in result["tests"])
 
@@ -154,7 +154,7 @@ MISTAKES = [
 @pytest.mark.parametrize("case", tier(MISTAKES, MISTAKES[:2]), ids=[m[0] for m in MISTAKES])
 def test_known_mistake_gets_its_hint(tmp_path, case):
     _, task, old, new, status, check_name, words = case
-    result = check(task, write(tmp_path, mutate(task, old, new)))
+    result = checked(task, write(tmp_path, mutate(task, old, new)))
     assert result["status"] == status, result
     named = [t for t in result["tests"] if check_name in t["name"]]
     assert named, [t["name"] for t in result["tests"]]
@@ -199,7 +199,7 @@ def update(position: ti.template(), velocity: ti.template(), fixed: ti.template(
 def test_true_two_stage_heun_is_accepted_with_a_note(tmp_path):
     text = solution(7)
     text = text[: text.index("@ti.kernel")] + TWO_STAGE_HEUN
-    result = check(7, write(tmp_path, text))
+    result = checked(7, write(tmp_path, text))
     assert result["status"] == "pass", failing(result)
     step = next(t for t in result["tests"] if "modified Euler" in t["name"])
     assert "true two-stage Heun" in step["message"] and "more accurate" in step["message"]

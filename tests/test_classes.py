@@ -7,9 +7,7 @@ import os
 import re
 
 import pytest
-from conftest import ROOT, tier
-
-from exercises.checker import check
+from conftest import ROOT, checked, tier
 
 CHAIN = (4, 5, 6, 7)
 
@@ -170,7 +168,7 @@ def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
     name, task, make, item, cause = case
     path = tmp_path / f"{name.replace(' ', '_')}.py"
     path.write_text(make(task))
-    result = check(task, str(path))
+    result = checked(task, str(path))
     got = failing(result, item)
     assert result["status"] == "fail" and got == {(item, cause)}, (result["status"], got)
     assert "shrink_error" not in result, result["shrink_error"]
@@ -179,7 +177,7 @@ def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
 def test_a_resized_net_is_named_in_the_message(tmp_path):
     path = tmp_path / "ni.py"
     path.write_text(solution(8).replace("* NJ + j", "* NI + j"))
-    result = check(8, str(path))
+    result = checked(8, str(path))
     line = next(t["message"] for t in result["tests"] if t["status"] == "fail")
     assert "7×12 net" in line and "should be" in line, line
     want, got = re.search(r"should be (\(.*?\)), found (\(.*?\))", line).groups()
@@ -189,7 +187,7 @@ def test_a_resized_net_is_named_in_the_message(tmp_path):
 def test_a_constant_changed_alone_is_named_in_the_message(tmp_path):
     path = tmp_path / "hidden.py"
     path.write_text(hidden_literal(5))
-    line = next(t["message"] for t in check(5, str(path))["tests"] if t["status"] == "fail")
+    line = next(t["message"] for t in checked(5, str(path))["tests"] if t["status"] == "fail")
     assert "k alone changed to 411" in line and "should be" in line, line
 
 
@@ -209,7 +207,7 @@ def test_task2_turns_a_dragged_point_from_where_it_is(tmp_path):
     path.write_text(text)
     # it also turns the pinned points (its loop has no fixed[i] == 0): the pins item says so, at the point that
     # differs most (a pinned one that moved, or a free one turned from the copy, as the draw has it)
-    got = failing(check(2, str(path)))
+    got = failing(checked(2, str(path)))
     assert ("item.turn.state", "turn.snaps_back") in got and len(got) == 2, got
     assert {c for i, c in got if i == "item.turn.pins"} <= {"turn.pin_moved", "turn.pin_free"}, got
 
@@ -218,5 +216,5 @@ def test_velocities_in_the_force_loop_without_a_damper_are_no_mistake(tmp_path):
     """Task 5 has no damper: a velocity changed early is felt by no force, so the frame is the answer key's."""
     path = tmp_path / "early.py"
     path.write_text(velocity_in_loop(5))
-    result = check(5, str(path))
+    result = checked(5, str(path))
     assert result["status"] == "pass", failing(result)

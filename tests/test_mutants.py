@@ -6,10 +6,8 @@ the last task that has it (mutants.drawn); the whole corpus is a study, `python 
 import os
 
 import pytest
-from conftest import tier
+from conftest import checked, tier
 from mutants import alternatives, corpus, drawn, judge
-
-from exercises.checker import check
 
 CORPUS = corpus()
 FAST = {
@@ -36,7 +34,7 @@ EVERYDAY_ALTERNATIVES = [a for a in alternatives() if a[0] in {"task7 velocity V
 def _run(tmp_path, task, text):
     path = tmp_path / "sub.py"
     path.write_text(text)
-    return check(task, str(path))
+    return checked(task, str(path))
 
 
 @pytest.mark.parametrize("mutant", tier([m for m in CORPUS if m.id in FAST], EVERYDAY), ids=lambda m: m.id)

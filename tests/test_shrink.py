@@ -10,7 +10,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import ROOT, tier
+from conftest import ROOT, checked, tier
 
 from exercises.checker import check
 from exercises.checker.results import seed_of
@@ -102,7 +102,7 @@ def failing_items(tmp_path, task, text):
     """The failing items of a check of `text` as task `task`'s file (the seed follows the text, not the name)."""
     path = tmp_path / "sub.py"
     path.write_text(text)
-    return failing(check(task, str(path)))
+    return failing(checked(task, str(path)))
 
 
 def shrunk(result):
@@ -142,7 +142,7 @@ def test_the_smallest_situation_locates_the_mistake(tmp_path, case):
     name, task, make, want = case
     path = tmp_path / "f.py"
     path.write_text(make(task))
-    result = check(task, str(path))
+    result = checked(task, str(path))
     line = shrunk(result)
     assert re.search(want, line), line
     assert "smallest situation found" in line and "should be" in line, line
@@ -158,7 +158,7 @@ def test_one_constant_alone_is_named_not_all_of_them(tmp_path, task):
     """Shape 3: a literal in place of k shows with k alone changed, not with every constant changed at once."""
     path = tmp_path / "k.py"
     path.write_text(hidden_k(task))
-    line = shrunk(check(task, str(path)))
+    line = shrunk(checked(task, str(path)))
     assert "k alone changed to 411" in line and "constants changed" not in line, line
 
 
@@ -175,7 +175,7 @@ def test_a_length_measured_once_is_not_called_a_wrong_k(tmp_path):
     """Shape 4: l fixed at import makes the force −k(L − l0)/L·d, a spring of another k *and* rest 0: both said."""
     path = tmp_path / "once.py"
     path.write_text(length_at_import(3))
-    result = check(3, str(path))
+    result = checked(3, str(path))
     said = failing(result)
     assert said["item.spring.law"]["cause"] == "spring.k_rest", said["item.spring.law"]
     assert "rest length 0" in said["item.spring.law"]["message"]
@@ -186,7 +186,7 @@ def test_a_mirrored_star_is_not_called_a_turn(tmp_path):
     """Shapes 4 and 6: a mirror is orthogonal but no turn; the point shown is one that differs."""
     path = tmp_path / "mirror.py"
     path.write_text(mirrored(2))
-    result = check(2, str(path))
+    result = checked(2, str(path))
     assert failing(result)["item.turn.matrix"]["cause"] == "turn.mirrored", failing(result)
     assert_numbers_differ(result)
 
@@ -200,7 +200,7 @@ def test_the_pin_hint_names_only_code_the_file_has(tmp_path, make, cause):
     """Shape 5: "1 − fixed[i] moves it backwards" is said only of a file that has 1 − fixed[i]."""
     path = tmp_path / "pin.py"
     path.write_text(make(4))
-    said = failing(check(4, str(path)))
+    said = failing(checked(4, str(path)))
     assert said["item.fixed"]["cause"] == cause, said["item.fixed"]
 
 
@@ -208,7 +208,7 @@ def test_task2_pins_a_point(tmp_path):
     """Task 2 probes pins too (1 and the mouse's 2): a file that turns every point fails, and says which."""
     path = tmp_path / "nopin.py"
     path.write_text(changed(solution(2), "        if fixed[i] == 0:\n", "        if True:\n"))
-    said = failing(check(2, str(path)))
+    said = failing(checked(2, str(path)))
     assert set(said) == {"item.turn.pins"}, said
     assert re.search(r"p\d is pinned \(fixed = [12]\)", said["item.turn.pins"]["message"])
 
@@ -307,7 +307,7 @@ def test_a_file_that_follows_no_method_is_shown_the_handouts_answer(tmp_path, ta
     in a frame from rest (forward Euler's would not, and "should not change" would be false)."""
     path = tmp_path / "dt2.py"
     path.write_text(position_dt_twice(task))
-    line = shrunk(check(task, str(path)))
+    line = shrunk(checked(task, str(path)))
     assert "should not" not in line and "0.0167 times as much" in line, line
 
 
@@ -330,7 +330,7 @@ def test_a_rest_length_measured_on_the_first_call_is_named(tmp_path, task):
     measures there is wrong; the shrink finds that the file takes the first state for the rest state."""
     path = tmp_path / "first.py"
     path.write_text(rest_on_first_call(task))
-    line = shrunk(check(task, str(path)))
+    line = shrunk(checked(task, str(path)))
     assert "first called with as the rest state" in line, line
 
 
@@ -351,7 +351,7 @@ def test_the_first_call_is_named_only_where_the_file_shows_it(tmp_path, make, ta
     does with those rest lengths, not of every file whose forces vanish somewhere."""
     path = tmp_path / "f.py"
     path.write_text(make(task))
-    result = check(task, str(path))
+    result = checked(task, str(path))
     assert all("first called with" not in t["message"] for t in result["tests"]), failing(result)
 
 
@@ -390,7 +390,7 @@ def test_a_term_off_by_a_factor_is_not_read_as_scaled(tmp_path):
     """The control: gravity twice as large is measured at the second dt too, and stays 'twice'."""
     path = tmp_path / "twice.py"
     path.write_text(changed(solution(5), "acc[i] = f / m + ti.Vector(g)", "acc[i] = f / m + 2 * ti.Vector(g)"))
-    said = failing(check(5, str(path)))
+    said = failing(checked(5, str(path)))
     assert said["item.gravity"]["cause"] == "gravity.size.twice", said
 
 
@@ -406,7 +406,7 @@ def test_a_loop_written_for_six_points_fails_on_a_longer_chain(tmp_path, task):
     app reaches. The check runs a chain of nine points last, and the smallest situation is said there."""
     path = tmp_path / "six.py"
     path.write_text(six_points_only(task))
-    result = check(task, str(path))
+    result = checked(task, str(path))
     assert set(failing(result)) == {"item.behaviour"}, failing(result)
     assert "a chain of 9 points" in shrunk(result)
 
@@ -485,4 +485,4 @@ def test_the_damper_acts_when_two_knots_meet(tmp_path, task):
     assert said["item.meet"]["cause"] == "meet.damper" and "p2 on p1" in said["item.meet"]["message"], said
     path = tmp_path / "right.py"
     path.write_text(spring_pushes_along_x_at_l0(task))
-    assert check(task, str(path))["status"] == "pass"
+    assert checked(task, str(path))["status"] == "pass"
