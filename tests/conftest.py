@@ -77,20 +77,40 @@ def pytest_runtest_setup(item):
 EXPECTED_ORDER = {m.name: m.order for m in REGISTRY}
 
 
-# the modules that hold the longest tests (over about 15 s in a fresh clone's run) start first, so that no worker
-# is left with one of them at the end: pytest-xdist deals each worker a run of the list and steals from their ends
-FIRST = (
-    "test_newcomer.py", "test_charts.py", "test_lanes.py", "test_render.py", "test_window.py",
-    "test_teach_window.py", "test_report.py", "test_replay.py", "test_contact.py", "test_meter.py", "test_bench.py",
-)  # fmt: skip
+# The modules that hold the longest tests (over about 15 s), with their rough worker-seconds in a fresh clone's
+# run (the junit's sums at 36140e0): the order's only input, so that each worker starts with its share of them.
+LONG = {
+    "test_lanes.py": 190, "test_newcomer.py": 155, "test_charts.py": 150, "test_window.py": 85, "test_meter.py": 80,
+    "test_report.py": 65, "test_render.py": 60, "test_replay.py": 35, "test_contact.py": 25, "test_bench.py": 25,
+    "test_teach_window.py": 20,
+}  # fmt: skip
 
 
+@pytest.hookimpl(trylast=True)  # after -m and -k have deselected: the runs are cut from what runs
 def pytest_collection_modifyitems(config, items):
-    def rank(item):
-        name = os.path.basename(str(item.fspath))
-        return FIRST.index(name) if name in FIRST else len(FIRST)
-
-    items.sort(key=rank)  # stable: the order inside each module stays
+    """pytest-xdist's work stealing deals each of W workers a run of the list (the first len/W tests, the next,
+    ...) and then moves tests from the end of a worker's run to an idle one. So each run starts with its share of
+    the long modules (the longest first, each to the least loaded run) and goes on with its share of the others,
+    in their order: no worker is left with a long test at the end, and none runs them all one after another."""
+    workers = max(1, int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1")))
+    modules = {}
+    for item in items:
+        modules.setdefault(os.path.basename(str(item.fspath)), []).append(item)
+    runs, load = [[] for _ in range(workers)], [0] * workers
+    for name in sorted((n for n in modules if n in LONG), key=lambda n: -LONG[n]):
+        k = load.index(min(load))
+        runs[k] += modules[name]
+        load[k] += LONG[name]
+    rest = [item for name, group in modules.items() if name not in LONG for item in group]
+    left = len(items)
+    for k, run in enumerate(runs):
+        size = left // (workers - k)  # the length of the k-th worker's run, as the scheduler cuts them
+        take = max(0, size - len(run))
+        run += rest[:take]
+        rest = rest[take:]
+        left -= len(run)
+    runs[-1] += rest
+    items[:] = [item for run in runs for item in run]
 
 
 # BIYON_TIMELINE=FILE: each test's worker, end time and CPU seconds so far appended there (where a run's wall
