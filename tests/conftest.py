@@ -141,6 +141,15 @@ def tier(values, fast, spread=False):
     return out
 
 
+def per_task(tasks, fast):
+    """tier() of one case on several tasks: the whole suite runs it on the first and the last (mutants.ends) and
+    on those in `fast`, the everyday tier on those in `fast`; BIYON_EVERY_TASK=1 on every task."""
+    from mutants import ends
+
+    kept = set(ends(tasks, lambda t: 0, lambda t: t)) | set(fast)
+    return tier([t for t in tasks if t in kept], fast)
+
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 

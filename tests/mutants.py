@@ -341,13 +341,25 @@ def kind(mutant):
     return mutant.id.split(" ", 1)[1]
 
 
-def drawn(mutants):
-    """The suite's draw of the corpus: each kind of mistake on the first and the last task that has it (a kind on
-    one task, there). The whole corpus is a study, `python tests/mutants.py` (docs/checker.md)."""
+# BIYON_EVERY_TASK=1: the suite runs every case of a per-task list on every task it fits, not only the ends
+EVERY_TASK = os.environ.get("BIYON_EVERY_TASK") == "1"
+
+
+def ends(cases, kind_of, task_of):
+    """The suite's draw of a list of cases by kind and task: each kind on the first and the last task that has
+    it (a kind on one task, there), in the list's order; every case with BIYON_EVERY_TASK=1."""
     tasks = {}
-    for m in mutants:
-        tasks.setdefault(kind(m), []).append(m.task)
-    return [m for m in mutants if m.task in (min(tasks[kind(m)]), max(tasks[kind(m)]))]
+    for c in cases:
+        tasks.setdefault(kind_of(c), []).append(task_of(c))
+    if EVERY_TASK:
+        return list(cases)
+    return [c for c in cases if task_of(c) in (min(tasks[kind_of(c)]), max(tasks[kind_of(c)]))]
+
+
+def drawn(mutants):
+    """The suite's draw of the corpus: each kind of mistake on the first and the last task that has it (ends).
+    The whole corpus is a study, `python tests/mutants.py` (docs/checker.md)."""
+    return ends(mutants, kind, lambda m: m.task)
 
 
 def alternatives():

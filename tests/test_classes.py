@@ -1,13 +1,15 @@
-"""Issue 22's classes of mistakes, each applied to every task it fits (not one instance each): the file fails with
-its own item and cause, and no other item fails. Plus the situations the app reaches that the old probes did not
-(a knot held by the mouse, a dragged point, task 1's update(), a resized net) and the mistake that is no mistake
-(velocities changed in the force loop, with no damper to feel them)."""
+"""Issue 22's classes of mistakes, each applied to the first and the last task it fits (not one instance each;
+BIYON_EVERY_TASK=1: to every task it fits): the file fails with its own item and cause, and no other item fails.
+Plus the situations the app reaches that the old probes did not (a knot held by the mouse, a dragged point, task 1's
+update(), a resized net) and the mistake that is no mistake (velocities changed in the force loop, with no damper to
+feel them)."""
 
 import os
 import re
 
 import pytest
 from conftest import ROOT, checked, tier
+from mutants import ends
 
 CHAIN = (4, 5, 6, 7)
 
@@ -163,7 +165,11 @@ def failing(result, item=None):
     return out
 
 
-@pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])
+# each class on the first and the last task it fits (mutants.ends), and the fast tier's
+DRAWN = [c for c in CASES if c in ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1]) or c[0] in FAST]
+
+
+@pytest.mark.parametrize("case", tier(DRAWN, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])
 def test_each_class_fails_with_its_own_cause_and_no_other(tmp_path, case):
     name, task, make, item, cause = case
     path = tmp_path / f"{name.replace(' ', '_')}.py"

@@ -1,7 +1,8 @@
 """Issue 36: the checker explains any mistake. Each of the six shapes that its files took, by class (a family of
-mistakes applied to every task it fits): the smallest situation where the file differs is found in the check's own
-child, said in the handout's terms with the numbers that differ, and only a cause that the file shows is named.
-Plus the seed: the same file gets the same verdict and the same messages."""
+mistakes applied to the first and the last task it fits; BIYON_EVERY_TASK=1: to every one): the smallest situation
+where the file differs is found in the check's own child, said in the handout's terms with the numbers that differ,
+and only a cause that the file shows is named. Plus the seed: the same file gets the same verdict and the same
+messages."""
 
 import json
 import os
@@ -10,7 +11,8 @@ import subprocess
 import sys
 
 import pytest
-from conftest import ROOT, checked, tier
+from conftest import ROOT, checked, per_task, tier
+from mutants import ends
 
 from exercises.checker import check
 from exercises.checker.results import seed_of
@@ -132,6 +134,7 @@ LOCATED = [
     ("kept velocity", (4, 5), kept_velocity, r"keeps something from one call to the next"),
 ]
 CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
+CASES = ends(CASES, lambda c: c[0], lambda c: c[1])  # each class on its first and last task
 FAST = {("stretched only", 4), ("speeds damper", 8), ("averaged", 6), ("kept velocity", 4)}
 
 
@@ -153,7 +156,7 @@ def test_the_smallest_situation_locates_the_mistake(tmp_path, case):
     assert result["counterexample"]["knot"] >= 0 and result["counterexample"]["message"] == line
 
 
-@pytest.mark.parametrize("task", tier((4, 5, 6, 7, 8), {5}))
+@pytest.mark.parametrize("task", per_task((4, 5, 6, 7, 8), {5}))
 def test_one_constant_alone_is_named_not_all_of_them(tmp_path, task):
     """Shape 3: a literal in place of k shows with k alone changed, not with every constant changed at once."""
     path = tmp_path / "k.py"
@@ -162,7 +165,7 @@ def test_one_constant_alone_is_named_not_all_of_them(tmp_path, task):
     assert "k alone changed to 411" in line and "constants changed" not in line, line
 
 
-@pytest.mark.parametrize("task", tier((4, 6), {4}))
+@pytest.mark.parametrize("task", per_task((4, 6), {4}))
 def test_averaged_springs_are_not_called_half_of_k(tmp_path, task):
     """Shape 4: the forces of a middle knot's two springs averaged read as k = 150 there, but the ends (one
     spring) feel 300: the cause named is the sum, not k."""
@@ -281,27 +284,27 @@ def position_dt_twice(task):
     return re.sub(r"(position\[\w+\] \+?= ?(?:position\[\w+\] \+ )?velocity\[\w+\] \* dt)", r"\1 * dt", solution(task))
 
 
-@pytest.mark.parametrize("task", tier((3, 4), {3}))
+@pytest.mark.parametrize("task", per_task((3, 4), {3}))
 def test_a_pin_test_on_another_point_is_not_called_not_done(tmp_path, task):
     said = failing_items(tmp_path, task, wrong_pin_index(task))
     (only,) = said.values()
     assert only["cause"] == "moved_nothing" and "not done" not in only["message"], only
 
 
-@pytest.mark.parametrize("task", tier((4, 5, 6), {4}))
+@pytest.mark.parametrize("task", per_task((4, 5, 6), {4}))
 def test_one_end_without_a_spring_names_that_end(tmp_path, task):
     said = failing_items(tmp_path, task, last_without_acc(task))
     assert said["item.spring.segments"]["cause"] == "spring.end", said
     assert said["item.spring.segments"]["message"].startswith("p5, an end point, feels no spring")
 
 
-@pytest.mark.parametrize("task", tier((6, 7), {6}))
+@pytest.mark.parametrize("task", per_task((6, 7), {6}))
 def test_a_damper_not_divided_by_m_is_not_called_the_springs(tmp_path, task):
     said = failing_items(tmp_path, task, damper_after_mass(task))
     assert said["item.mass"]["cause"] == "mass.unused.damper", said["item.mass"]
 
 
-@pytest.mark.parametrize("task", tier((3, 4), {3}))
+@pytest.mark.parametrize("task", per_task((3, 4), {3}))
 def test_a_file_that_follows_no_method_is_shown_the_handouts_answer(tmp_path, task):
     """p += v·dt·dt: at the handout's dt the shrink compares with the handout's own method, whose position moves
     in a frame from rest (forward Euler's would not, and "should not change" would be false)."""
@@ -324,7 +327,7 @@ def rest_on_first_call(task):
     return changed(text, "force(position[i + 1]", "force(rest[i], position[i + 1]")
 
 
-@pytest.mark.parametrize("task", tier((4, 5, 6, 7), {6}))
+@pytest.mark.parametrize("task", per_task((4, 5, 6, 7), {6}))
 def test_a_rest_length_measured_on_the_first_call_is_named(tmp_path, task):
     """Item 5: a file loaded in the middle of a run. Its first call is from a moved state, so the rest length it
     measures there is wrong; the shrink finds that the file takes the first state for the rest state."""
@@ -367,6 +370,7 @@ def scaled_by_dt(task, term, how):
 
 SCALED = [(5, "gravity", "* dt"), (8, "gravity", "* dt"), (6, "gravity", "/ dt"), (6, "damper", "* dt"),
           (7, "damper", "* dt"), (8, "damper", "* dt"), (5, "spring", "* dt")]  # fmt: skip
+SCALED = ends(SCALED, lambda c: c[1:], lambda c: c[0])
 
 
 @pytest.mark.parametrize(
@@ -400,7 +404,7 @@ def six_points_only(task):
     return changed(text, "if i < n - 1:", "if i < 5:")
 
 
-@pytest.mark.parametrize("task", tier((4, 5, 6, 7), {4}))
+@pytest.mark.parametrize("task", per_task((4, 5, 6, 7), {4}))
 def test_a_loop_written_for_six_points_fails_on_a_longer_chain(tmp_path, task):
     """Other sizes: the window runs the file's own `position`, so a chain of another length is a situation the
     app reaches. The check runs a chain of nine points last, and the smallest situation is said there."""
@@ -419,7 +423,7 @@ def velocity_replaced(task):
     return changed(solution(task), f"velocity[{i}] += acc[{i}] * dt", f"velocity[{i}] = acc[{i}] * dt")
 
 
-@pytest.mark.parametrize("task", tier((3, 4, 5, 6, 8), {4}))
+@pytest.mark.parametrize("task", per_task((3, 4, 5, 6, 8), {4}))
 def test_a_velocity_replaced_is_not_called_a_damper(tmp_path, task):
     """Δv/dt = a − v/dt reads as a damper on the knot's own velocity of exactly 1/dt: the update item names it,
     and no damper item fails."""
@@ -438,7 +442,7 @@ def position_literal(task):
     return changed(solution(task), f"position[{i}] += velocity[{i}] * dt", f"position[{i}] += velocity[{i}] / 60.0")
 
 
-@pytest.mark.parametrize("task", tier((3, 4, 5, 6, 7, 8), {5}))
+@pytest.mark.parametrize("task", per_task((3, 4, 5, 6, 7, 8), {5}))
 def test_a_literal_in_the_position_step_alone_is_named_alone(tmp_path, task):
     """The positions move by the written dt while the velocity follows the checker's: the constants item names
     the literal, and neither the forces nor the update's dt are blamed."""
@@ -456,7 +460,7 @@ def velocity_from_a_copy(task):
                    "            velocity[i] = vold[i] + acc[i] * dt\n            vold[i] = velocity[i]\n")  # fmt: skip
 
 
-@pytest.mark.parametrize("task", tier((4, 5, 6), {5}))
+@pytest.mark.parametrize("task", per_task((4, 5, 6), {5}))
 def test_a_velocity_kept_by_the_file_is_not_blamed_on_acc(tmp_path, task):
     """The memory is in the file's own copy of v, not in acc: the message names both places, neither alone."""
     said = failing_items(tmp_path, task, velocity_from_a_copy(task))
@@ -477,7 +481,7 @@ def spring_pushes_along_x_at_l0(task):
     return changed(solution(task), "e = d / l if l > 0 else d * 0", "e = d / l if l > 0 else ti.Vector([1.0, 0.0])")
 
 
-@pytest.mark.parametrize("task", tier((6, 7), {6}))
+@pytest.mark.parametrize("task", per_task((6, 7), {6}))
 def test_the_damper_acts_when_two_knots_meet(tmp_path, task):
     """At l = 0 only the spring's direction is undefined: a damper dropped there fails the meeting item, and a
     spring given some direction there does not."""
