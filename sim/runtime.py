@@ -11,6 +11,7 @@ import contextlib
 import ctypes
 import os
 import sys
+import time
 
 import taichi as ti
 
@@ -105,7 +106,8 @@ def cache_lock():
     """Held while Taichi reads its offline cache (ti.init) and writes it (ti.reset). Two processes that do either
     at the same moment fail Taichi's own lock, and the loser then runs with no cache at all (every kernel
     compiled cold) or drops what it compiled; so biyon's processes (a window, a check, parallel test workers)
-    take turns here first. Without fcntl (Windows) there is no turn to take."""
+    take turns here first, and clear the lock that a killed one left (clear_stale_lock). Without fcntl (Windows)
+    there is no turn to take."""
     try:
         import fcntl
     except ImportError:
@@ -120,10 +122,30 @@ def cache_lock():
         return
     with fh:
         fcntl.flock(fh, fcntl.LOCK_EX)
+        clear_stale_lock(folder)
         try:
             yield
         finally:
             fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+# Taichi holds its own lock file for one read or write of the cache, far less than this
+STALE_LOCK_S = 10.0
+
+
+def clear_stale_lock(folder):
+    """Remove Taichi's own lock (ticache.lock) when a process killed while it read or wrote the cache left it:
+    every later process then fails that lock, runs without the cache and stores nothing it compiled (each start
+    compiles cold, for good). Called under cache_lock(), so no biyon process holds it; another Taichi program
+    that shares the cache holds it for far less than STALE_LOCK_S. True when one was removed."""
+    path = os.path.join(folder, "ticache.lock")
+    try:
+        if time.time() - os.stat(path).st_mtime > STALE_LOCK_S:
+            os.remove(path)
+            return True
+    except OSError:  # none there (the usual case), or not ours to remove
+        pass
+    return False
 
 
 def real():

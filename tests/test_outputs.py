@@ -390,3 +390,30 @@ def test_a_message_names_what_is_there(tmp_path, args, says):
     (tmp_path / "f.txt").write_text("notes\n")
     code, _, err = run(tmp_path, *args)
     assert code == 2 and says.format(tmp=tmp_path) in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_lock_that_a_killed_run_left_in_taichis_cache_is_cleared(tmp_path):
+    """A run killed while Taichi read or wrote its offline cache leaves Taichi's own ticache.lock behind, and every
+    later run failed that lock: it compiled cold and stored nothing (seen in the suite after the kill test above).
+    The next biyon run clears such a lock (older than runtime.STALE_LOCK_S) and stores its kernels; a younger lock
+    (another Taichi program's, mid-write) it leaves alone."""
+    from sim import runtime
+
+    cache = tmp_path / "cache"
+    cache.mkdir()
+    lock = cache / "ticache.lock"
+    lock.touch()
+    old = time.time() - 2 * runtime.STALE_LOCK_S
+    os.utime(lock, (old, old))
+    env = dict(os.environ, TI_OFFLINE_CACHE_FILE_PATH=str(cache), ENABLE_TAICHI_HEADER_PRINT="0")
+    out = tmp_path / "t.npz"
+    run = [sys.executable, "-m", "app", "trace", "--task", "4", "--frames", "2", "--arch", "cpu", "--out", str(out)]
+    r = subprocess.run(run, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "Lock" not in r.stdout + r.stderr, (r.stdout + r.stderr)[-2000:]
+    assert not lock.exists() and any(n.endswith(".tic") for n in os.listdir(cache)), os.listdir(cache)
+
+    lock.touch()  # now: a lock another program holds
+    r = subprocess.run(run, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert lock.exists()
