@@ -26,7 +26,7 @@ def line():
 def draw_line():
     import mutants
 
-    return f"**{len(mutants.drawn(mutants.corpus()))} of them in the suite's draw**"
+    return f"**{len(mutants.drawn(mutants.corpus(), every=False))} of them in the suite's draw**"
 
 
 def written(path, pattern=PATTERN):

@@ -345,21 +345,21 @@ def kind(mutant):
 EVERY_TASK = os.environ.get("BIYON_EVERY_TASK") == "1"
 
 
-def ends(cases, kind_of, task_of):
+def ends(cases, kind_of, task_of, every=None):
     """The suite's draw of a list of cases by kind and task: each kind on the first and the last task that has
-    it (a kind on one task, there), in the list's order; every case with BIYON_EVERY_TASK=1."""
+    it (a kind on one task, there), in the list's order; every case with `every` (default: BIYON_EVERY_TASK=1)."""
+    if EVERY_TASK if every is None else every:
+        return list(cases)
     tasks = {}
     for c in cases:
         tasks.setdefault(kind_of(c), []).append(task_of(c))
-    if EVERY_TASK:
-        return list(cases)
     return [c for c in cases if task_of(c) in (min(tasks[kind_of(c)]), max(tasks[kind_of(c)]))]
 
 
-def drawn(mutants):
+def drawn(mutants, every=None):
     """The suite's draw of the corpus: each kind of mistake on the first and the last task that has it (ends).
     The whole corpus is a study, `python tests/mutants.py` (docs/checker.md)."""
-    return ends(mutants, kind, lambda m: m.task)
+    return ends(mutants, kind, lambda m: m.task, every)
 
 
 def alternatives():
