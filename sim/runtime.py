@@ -137,15 +137,13 @@ def clear_stale_lock(folder):
     """Remove Taichi's own lock (ticache.lock) when a process killed while it read or wrote the cache left it:
     every later process then fails that lock, runs without the cache and stores nothing it compiled (each start
     compiles cold, for good). Called under cache_lock(), so no biyon process holds it; another Taichi program
-    that shares the cache holds it for far less than STALE_LOCK_S. True when one was removed."""
+    that shares the cache holds it for far less than STALE_LOCK_S."""
     path = os.path.join(folder, "ticache.lock")
     try:
         if time.time() - os.stat(path).st_mtime > STALE_LOCK_S:
             os.remove(path)
-            return True
     except OSError:  # none there (the usual case), or not ours to remove
         pass
-    return False
 
 
 def real():

@@ -166,7 +166,8 @@ def failing(result, item=None):
 
 
 # each class on the first and the last task it fits (mutants.ends), and the fast tier's
-DRAWN = [c for c in CASES if c in ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1]) or c[0] in FAST]
+ENDS = ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1])
+DRAWN = [c for c in CASES if c in ENDS or c[0] in FAST]
 
 
 @pytest.mark.parametrize("case", tier(DRAWN, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])
