@@ -11,6 +11,10 @@ import sys
 import pytest
 
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
+# NumPy's OpenBLAS starts a thread a CPU and lets them spin-wait after every call: each worker here has its share
+# of the CPUs (as Taichi's threads below), so one BLAS thread, here and in every command the tests start (set before
+# NumPy loads; the checker's sandboxed child has a clean environment of its own)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 # A shell's background job (how CI runners and scripts often start the suite) begins with Ctrl-C ignored, and its
 # children inherit that: a Python child then installs no KeyboardInterrupt handler, and the tests of what Ctrl-C
 # does would see a program that cannot be interrupted. A Python handler here becomes the default in each child.

@@ -177,6 +177,8 @@ def child_env(work, token):
         "TMPDIR": work,
         "LANG": "C.UTF-8",
         "ENABLE_TAICHI_HEADER_PRINT": "0",
+        # the child does no linear algebra: NumPy's OpenBLAS would start a thread a CPU that spin at its import
+        "OPENBLAS_NUM_THREADS": "1",
         "TI_OFFLINE_CACHE_FILE_PATH": os.path.join(work, "ticache"),
         "BIYON_CHECK_RUN": token,
     }
