@@ -146,11 +146,11 @@ def tier(values, fast, spread=False):
 
 
 def per_task(tasks, fast):
-    """tier() of one case on several tasks: the whole suite runs it on the first and the last (mutants.ends) and
-    on those in `fast`, the everyday tier on those in `fast`; BIYON_EVERY_TASK=1 on every task."""
-    from mutants import ends
+    """tier() of one case on several tasks: the whole suite runs it on the last (the longest chain, or the net)
+    and on those in `fast`, the everyday tier on those in `fast`; BIYON_EVERY_TASK=1 on every task."""
+    from mutants import EVERY_TASK
 
-    kept = set(ends(tasks, lambda t: 0, lambda t: t)) | set(fast)
+    kept = set(tasks) if EVERY_TASK else {max(tasks)} | set(fast)
     return tier([t for t in tasks if t in kept], fast)
 
 

@@ -346,18 +346,21 @@ EVERY_TASK = os.environ.get("BIYON_EVERY_TASK") == "1"
 
 
 def ends(cases, kind_of, task_of, every=None):
-    """The suite's draw of a list of cases by kind and task: each kind on the first and the last task that has
-    it (a kind on one task, there), in the list's order; every case with `every` (default: BIYON_EVERY_TASK=1)."""
+    """The suite's draw of a list of cases by kind and task: each kind on one task, the first that has it and the
+    last by turns (the kinds in the list's order: the even ones first, the odd ones last; a kind on one task,
+    there), so that both ends of the course are drawn and no kind twice; every case with `every` (default:
+    BIYON_EVERY_TASK=1)."""
     if EVERY_TASK if every is None else every:
         return list(cases)
     tasks = {}
     for c in cases:
         tasks.setdefault(kind_of(c), []).append(task_of(c))
-    return [c for c in cases if task_of(c) in (min(tasks[kind_of(c)]), max(tasks[kind_of(c)]))]
+    pick = {k: (min if n % 2 == 0 else max)(ts) for n, (k, ts) in enumerate(tasks.items())}
+    return [c for c in cases if task_of(c) == pick[kind_of(c)]]
 
 
 def drawn(mutants, every=None):
-    """The suite's draw of the corpus: each kind of mistake on the first and the last task that has it (ends).
+    """The suite's draw of the corpus: each kind of mistake on one task, its first and its last by turns (ends).
     The whole corpus is a study, `python tests/mutants.py` (docs/checker.md)."""
     return ends(mutants, kind, lambda m: m.task, every)
 

@@ -1,4 +1,4 @@
-"""Issue 22's classes of mistakes, each applied to the first and the last task it fits (not one instance each;
+"""Issue 22's classes of mistakes, each applied to one task it fits, the first or the last by turns (mutants.ends;
 BIYON_EVERY_TASK=1: to every task it fits): the file fails with its own item and cause, and no other item fails.
 Plus the situations the app reaches that the old probes did not (a knot held by the mouse, a dragged point, task 1's
 update(), a resized net) and the mistake that is no mistake (velocities changed in the force loop, with no damper to
@@ -165,7 +165,7 @@ def failing(result, item=None):
     return out
 
 
-# each class on the first and the last task it fits (mutants.ends), and the fast tier's
+# each class on one task it fits, the first or the last by turns (mutants.ends), and the fast tier's
 ENDS = ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1])
 DRAWN = [c for c in CASES if c in ENDS or c[0] in FAST]
 

@@ -5,6 +5,7 @@ import os
 import numpy as np
 import pytest
 from conftest import tier
+from mutants import EVERY_TASK
 
 from sim import build, methods
 from sim.facade.scene import Scene
@@ -44,8 +45,17 @@ def _pair(task, settings, serial=False):
     return on(cfg, plans.LANES, plans.SERIAL if serial else plans.FLOW), on(cfg, plans.KNOTS, plans.PARALLEL)
 
 
-@pytest.mark.parametrize("serial", tier([False, True], {False}), ids=["parallel", "serial"])
-@pytest.mark.parametrize("case", tier(list(CASES), {"undamped-euler"}))
+# the serial sweep is the flow's numbers bit for bit (test_the_flow_gives_the_serial_sweep_bit_for_bit): the
+# per-knot step is its match on the net's narrowest lanes and on the drape's contact (every case with
+# BIYON_EVERY_TASK=1)
+SERIAL = list(CASES) if EVERY_TASK else ["drape-contact", "net-7-wide", "undamped-euler"]
+
+
+@pytest.mark.parametrize(
+    "case,serial",
+    tier([(c, False) for c in CASES] + [(c, True) for c in SERIAL], {("undamped-euler", False)}, spread=True),
+    ids=lambda v: v if isinstance(v, str) else ("serial" if v else "parallel"),
+)
 def test_lanes_match_the_per_knot_step(case, serial):
     task, settings = CASES[case]
     lanes, knots = _pair(task, settings, serial)
@@ -71,13 +81,20 @@ def test_lanes_match_the_per_knot_step(case, serial):
 
 
 EXPLICIT = [name for name, m in methods.METHODS.items() if m.kind != methods.IMPLICIT]
+# each kind of pass on the lanes, the method that uses most of it: a one-stage step with both velocities in the
+# position's (beta 1/2), RK stages with a weight of zero (midpoint) and with every tableau entry (Gill's), and
+# verlet's kept acceleration. The others are RK stages or one-stage steps with other numbers, and run on the lanes
+# in the tests around this one: forward Euler against the per-knot step (the undamped case), semi-implicit Euler
+# too (the f32 child), heun against the serial sweep (the flow's child); BIYON_EVERY_TASK=1 runs every method here
+PASS_KINDS = ("heun-seed", "midpoint", "rk-gill", "verlet")
 
 
-@pytest.mark.parametrize("method", tier(EXPLICIT, {"heun"}))  # a multi-stage RK, the cheapest
+@pytest.mark.parametrize("method", tier(EXPLICIT if EVERY_TASK else PASS_KINDS, {"midpoint"}))  # the cheapest RK
 def test_every_explicit_method_on_the_lanes(method):
-    """Each explicit method's stages on the lanes (issue 14), as the flow, against its per-knot stages, on the
-    drape's whole model (contact with friction, drag, the axial dashpot, a fixed and a held knot). The serial sweep
-    is the flow's numbers bit for bit, shown on each kind of pass below (one stage, RK stages, verlet's two)."""
+    """Each explicit method's kind of pass on the lanes (issue 14; PASS_KINDS, every method with
+    BIYON_EVERY_TASK=1), as the flow, against its per-knot stages, on the drape's whole model (contact with
+    friction, drag, the axial dashpot, a fixed and a held knot). The serial sweep is the flow's numbers bit for
+    bit, shown on each kind of pass below (one stage, RK stages, verlet's two)."""
     task, settings = CASES["drape-contact"]
     cfg = build(task, settings=dict(settings, integrator=method, precision="f64", arch="cpu"))
     knots = on(cfg, plans.KNOTS, plans.PARALLEL)

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 from conftest import scene, tier
+from mutants import EVERY_TASK
 
 from sim import methods as registry
 from sim.theory import stability
@@ -94,10 +95,13 @@ def test_the_drape_plans_at_most_75_substeps_and_stays_on_its_sphere():
 # (3000 frames put its RK2 and RK4 thresholds 5-6 % above the meter); the net's settle within 1 % by 3000
 LONG = {"6": 20000, "8": 5000}
 EXPLICIT = [m.name for m in registry.REGISTRY if m.explicit]
+# on the net, each stability function once: every 2-stage RK of order 2 has heun's (1 + z + z²/2), every 4-stage
+# of order 4 rk4's, so midpoint's and Gill's limits are theirs (they run on the chain; BIYON_EVERY_TASK=1: here too)
+SAME_LIMIT = () if EVERY_TASK else (("8", "midpoint"), ("8", "rk-gill"))
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("task,method", [(t, m) for t in ("6", "8") for m in EXPLICIT])
+@pytest.mark.parametrize("task,method", [(t, m) for t in ("6", "8") for m in EXPLICIT if (t, m) not in SAME_LIMIT])
 def test_the_meter_is_within_5_percent_of_where_energy_starts_to_grow(task, method):
     """From rest, over LONG[task] frames: no gain at 1/1.05 of the meter's step, and a first gain (scanning up by 1 %)
     by 1/0.95 of it; the scan stops at 1/0.94, a failure. The README's table has every method (from

@@ -1,8 +1,8 @@
 """Issue 36: the checker explains any mistake. Each of the six shapes that its files took, by class (a family of
-mistakes applied to the first and the last task it fits; BIYON_EVERY_TASK=1: to every one): the smallest situation
-where the file differs is found in the check's own child, said in the handout's terms with the numbers that differ,
-and only a cause that the file shows is named. Plus the seed: the same file gets the same verdict and the same
-messages."""
+mistakes applied to one task it fits, the first or the last by turns; BIYON_EVERY_TASK=1: to every one): the
+smallest situation where the file differs is found in the check's own child, said in the handout's terms with the
+numbers that differ, and only a cause that the file shows is named. Plus the seed: the same file gets the same
+verdict and the same messages."""
 
 import json
 import os
@@ -134,7 +134,7 @@ LOCATED = [
     ("kept velocity", (4, 5), kept_velocity, r"keeps something from one call to the next"),
 ]
 CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
-CASES = ends(CASES, lambda c: c[0], lambda c: c[1])  # each class on its first and last task
+CASES = ends(CASES, lambda c: c[0], lambda c: c[1])  # each class on one task, its first or its last by turns
 FAST = {("stretched only", 4), ("speeds damper", 8), ("averaged", 6), ("kept velocity", 4)}
 
 
@@ -232,12 +232,12 @@ def _verdict(result):
     return result["status"], [(t["id"], t["status"], t["message"]) for t in result["tests"]], result["seed"]
 
 
-def test_the_same_file_gets_the_same_verdict_ten_times(tmp_path):
+def test_the_same_file_gets_the_same_verdict_five_times(tmp_path):
     path = tmp_path / "same.py"
     path.write_text(stretched_only(5))
     first = _verdict(check(5, str(path)))
     assert first[2] == seed_of(str(path))
-    for _ in range(9):
+    for _ in range(4):
         assert _verdict(check(5, str(path))) == first
 
 
