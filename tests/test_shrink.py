@@ -133,9 +133,11 @@ LOCATED = [
     ("one stage off", (7,), one_stage_off, r"position after the frame should be"),
     ("kept velocity", (4, 5), kept_velocity, r"keeps something from one call to the next"),
 ]
-CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
-CASES = ends(CASES, lambda c: c[0], lambda c: c[1])  # each class on one task, its first or its last by turns
 FAST = {("stretched only", 4), ("speeds damper", 8), ("averaged", 6), ("kept velocity", 4)}
+CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
+# each class on one task, its first or its last by turns, and the fast tier's
+DRAWN = ends(CASES, lambda c: c[0], lambda c: c[1])
+CASES = [c for c in CASES if c in DRAWN or c[:2] in FAST]
 
 
 @pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[:2] in FAST}), ids=lambda c: f"{c[0]} {c[1]}")
