@@ -337,6 +337,49 @@ def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process
     assert stagings(out) == []
 
 
+FIRST_FRAME_CHILD = """
+import os, signal, sys
+import numpy.lib
+from app.args import on_sigterm
+from app.draw.gui import frame_rgb, open_window
+from sim import runtime
+runtime.init("cpu", "f64")
+signal.signal(signal.SIGTERM, on_sigterm)  # biyon's own: SIGTERM raises, and the way out cleans up
+try:
+    window = open_window("first frame", (64, 64), show=False)
+except RuntimeError as exc:
+    print("no-vulkan", exc)
+    os._exit(0)
+
+
+class AtTheFirstArray(numpy.lib.NumpyVersion):  # pybind11 runs this inside its call_once, on its first array
+    def __init__(self, version):
+        os.kill(os.getpid(), signal.SIGTERM)  # handled at the next line of Python: in there
+        super().__init__(version)
+
+
+numpy.lib.NumpyVersion = AtTheFirstArray
+try:
+    frame_rgb(window)
+except KeyboardInterrupt:
+    print("interrupted")
+    os._exit(143)
+print("not interrupted")
+os._exit(0)
+"""
+
+
+def test_a_sigterm_while_the_first_frame_is_read_exits_143_not_abort(tmp_path):
+    """A render's first frame read readies pybind11's NumPy API inside a std::call_once: a SIGTERM handled there
+    threw through pthread_once and aborted the process (SIGABRT, nothing on stderr; a random-moment run of
+    `render --solution` met it). The moment made certain: the signal arrives inside that call_once."""
+    run = subprocess.run([sys.executable, "-c", FIRST_FRAME_CHILD], cwd=tmp_path, env=dict(os.environ, PYTHONPATH=ROOT),
+                         capture_output=True, text=True, timeout=120)  # fmt: skip
+    if "no-vulkan" in run.stdout:
+        pytest.skip(f"no Vulkan for GGUI here: {run.stdout.strip()}")
+    assert run.returncode == 143 and "interrupted" in run.stdout, (run.returncode, run.stdout, run.stderr[-2000:])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_the_live_window_and_its_children_end_with_an_interrupt(tmp_path, display, sig):
