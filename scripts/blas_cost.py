@@ -10,23 +10,15 @@ Run it on an otherwise idle machine.
 
 import argparse
 import os
-import resource
 import statistics
-import subprocess
 import sys
+
+from import_cost import cpu_of  # this folder is the script's first on sys.path
 
 STARTS = {
     "check child": "import numpy, taichi as ti; ti.init(arch=ti.cpu, offline_cache=False, log_level=ti.ERROR)",
     "import numpy": "import numpy",
 }
-
-
-def cpu_of(argv, env):
-    """CPU seconds of one run of argv (its own and its threads')."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(argv, env=env, check=True, capture_output=True)
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main():
@@ -41,7 +33,7 @@ def main():
         cpu = {label: [] for label in envs}
         for _ in range(args.runs):
             for label, env in envs.items():
-                cpu[label].append(cpu_of(argv, env))
+                cpu[label].append(cpu_of(argv, None, env))
         print(f"{name:<14}" + "  ".join(f"{label}: {statistics.median(v):.3f} s" for label, v in cpu.items()))
 
 

@@ -345,18 +345,18 @@ def kind(mutant):
 EVERY_TASK = os.environ.get("BIYON_EVERY_TASK") == "1"
 
 
-def ends(cases, kind_of, task_of, every=None):
+def ends(cases, kind_of, task_of, every=None, keep=()):
     """The suite's draw of a list of cases by kind and task: each kind on one task, the first that has it and the
     last by turns (the kinds in the list's order: the even ones first, the odd ones last; a kind on one task,
-    there), so that both ends of the course are drawn and no kind twice; every case with `every` (default:
-    BIYON_EVERY_TASK=1)."""
+    there), so that both ends of the course are drawn and no kind twice, and the cases in `keep` (the fast
+    tier's); every case with `every` (default: BIYON_EVERY_TASK=1)."""
     if EVERY_TASK if every is None else every:
         return list(cases)
     tasks = {}
     for c in cases:
         tasks.setdefault(kind_of(c), []).append(task_of(c))
     pick = {k: (min if n % 2 == 0 else max)(ts) for n, (k, ts) in enumerate(tasks.items())}
-    return [c for c in cases if task_of(c) == pick[kind_of(c)]]
+    return [c for c in cases if task_of(c) == pick[kind_of(c)] or c in keep]
 
 
 def drawn(mutants, every=None):

@@ -166,8 +166,7 @@ def failing(result, item=None):
 
 
 # each class on one task it fits, the first or the last by turns (mutants.ends), and the fast tier's
-ENDS = ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1])
-DRAWN = [c for c in CASES if c in ENDS or c[0] in FAST]
+DRAWN = ends(CASES, lambda c: re.sub(r" \d$", "", c[0]), lambda c: c[1], keep=[c for c in CASES if c[0] in FAST])
 
 
 @pytest.mark.parametrize("case", tier(DRAWN, {c for c in CASES if c[0] in FAST}), ids=lambda c: c[0])

@@ -46,8 +46,8 @@ def _pair(task, settings, serial=False):
 
 
 # the serial sweep is the flow's numbers bit for bit (test_the_flow_gives_the_serial_sweep_bit_for_bit): the
-# per-knot step is its match on the net's narrowest lanes and on the drape's contact (every case with
-# BIYON_EVERY_TASK=1)
+# per-knot step is its match on the drape's contact, the net's narrowest lanes and an odd number of substeps
+# (every case with BIYON_EVERY_TASK=1)
 SERIAL = list(CASES) if EVERY_TASK else ["drape-contact", "net-7-wide", "undamped-euler"]
 
 

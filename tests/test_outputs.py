@@ -338,7 +338,7 @@ def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process
 
 
 FIRST_FRAME_CHILD = """
-import os, signal, sys
+import os, signal
 import numpy.lib
 from app.args import on_sigterm
 from app.draw.gui import frame_rgb, open_window

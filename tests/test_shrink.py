@@ -136,8 +136,7 @@ LOCATED = [
 FAST = {("stretched only", 4), ("speeds damper", 8), ("averaged", 6), ("kept velocity", 4)}
 CASES = [(name, t, make, want) for name, tasks, make, want in LOCATED for t in tasks]
 # each class on one task, its first or its last by turns, and the fast tier's
-DRAWN = ends(CASES, lambda c: c[0], lambda c: c[1])
-CASES = [c for c in CASES if c in DRAWN or c[:2] in FAST]
+CASES = ends(CASES, lambda c: c[0], lambda c: c[1], keep=[c for c in CASES if c[:2] in FAST])
 
 
 @pytest.mark.parametrize("case", tier(CASES, {c for c in CASES if c[:2] in FAST}), ids=lambda c: f"{c[0]} {c[1]}")
@@ -372,12 +371,11 @@ def scaled_by_dt(task, term, how):
 
 SCALED = [(5, "gravity", "* dt"), (8, "gravity", "* dt"), (6, "gravity", "/ dt"), (6, "damper", "* dt"),
           (7, "damper", "* dt"), (8, "damper", "* dt"), (5, "spring", "* dt")]  # fmt: skip
-SCALED = ends(SCALED, lambda c: c[1:], lambda c: c[0])
+SCALED_FAST = {(6, "damper", "* dt")}
+SCALED = ends(SCALED, lambda c: c[1:], lambda c: c[0], keep=SCALED_FAST)
 
 
-@pytest.mark.parametrize(
-    "case", tier(SCALED, {(6, "damper", "* dt")}, spread=False), ids=lambda c: " ".join(map(str, c))
-)
+@pytest.mark.parametrize("case", tier(SCALED, SCALED_FAST, spread=False), ids=lambda c: " ".join(map(str, c)))
 def test_a_term_scaled_by_dt_is_named_with_its_power(tmp_path, case):
     """At the measuring dt a term times dt is a millionth of itself and read as missing; measured at a second dt
     it grows tenfold, and its own item says so. The update and the other terms pass: with the term as it is at

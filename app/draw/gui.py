@@ -10,6 +10,8 @@ import sys
 import numpy as np
 import taichi as ti
 
+from ..files.staging import held_signals
+
 
 def open_window(title, size, show=True):
     """A GGUI window, or a RuntimeError naming the system packages when Vulkan is missing.
@@ -75,24 +77,15 @@ def _quiet_stderr():
             os.close(saved)
 
 
-_NUMPY_READY = []  # pybind11 has made its first NumPy array in this process
-
-
 def frame_rgb(window):
     """The window's current image as (H, W, 3) uint8, top row first (read each frame once).
 
-    The process's first read is made with SIGINT and SIGTERM held: pybind11 readies NumPy's C API on the first
-    array it makes, inside a std::call_once that imports NumPy's multiarray, and a Ctrl-C or SIGTERM handler
-    that raises during that import throws through pthread_once, which aborts the process (SIGABRT) instead of
-    the exit 130 / 143 with its outputs cleaned up."""
-    if _NUMPY_READY:
+    The read is made with SIGINT and SIGTERM held: pybind11 readies NumPy's C API on the first array it makes,
+    inside a std::call_once that runs Python (NumPy's version check), and a Ctrl-C or SIGTERM handler that
+    raises there throws through pthread_once, which aborts the process (SIGABRT) instead of the exit 130 / 143
+    with its outputs cleaned up. Holding them costs a few signal.signal calls against a frame's read."""
+    with held_signals():
         img = window.get_image_buffer_as_numpy()  # (W, H, 4) float, y up: a new array, worked on in place
-    else:
-        from ..files.staging import held_signals
-
-        with held_signals():
-            img = window.get_image_buffer_as_numpy()
-        _NUMPY_READY.append(True)
     np.clip(img, 0.0, 1.0, out=img)  # on the whole contiguous array, then bytes, then flipped and cut: the one
     img *= 255.0  # strided copy moves bytes, not floats
     img += 0.5
