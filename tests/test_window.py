@@ -265,11 +265,23 @@ def test_the_verdict_rings_the_knot_and_is_drawn_in_japanese(display, tmp_path):
     assert ring and ring["frames"] > 0, (data["live"].get("verdict"), err[-2000:])
     img = iio.imread(shot)[..., :3].astype(int)
     x, y = ring["px"]
-    row, col = img.shape[0] - y, x  # the window's pixels count up from the bottom
+    # the window's pixels count up from the bottom, and pixel i's centre is at i + 0.5
+    row, col = img.shape[0] - y - 0.5, x - 0.5
+
+    def is_orange(p):
+        return p[0] > 150 and 30 < p[1] < 140 and p[2] < 90
+
+    def orange_near(t):
+        """Orange within 2 px of the ring's radius along the ray at angle t: a 2 px line rasterised at a
+        sub-pixel centre lands a pixel either side of the exact radius."""
+        return any(is_orange(img[int(round(row - r * np.sin(t))), int(round(col + r * np.cos(t)))])
+                   for r in np.arange(9.0, 13.01, 0.5))  # fmt: skip
+
     a = np.linspace(0, 2 * np.pi, 16, endpoint=False)
-    on = [img[int(round(row - 11 * np.sin(t))), int(round(col + 11 * np.cos(t)))] for t in a]
-    orange = [p for p in on if p[0] > 150 and 30 < p[1] < 140 and p[2] < 90]
-    assert len(orange) >= 10, on  # most of the circle is drawn (a spring or a knot may cross it)
+    on = [orange_near(t) for t in a]
+    assert sum(on) >= 12, (on, x, y)  # most of the circle is drawn (a spring or a knot may cross it)
+    inside = [img[int(round(row - 5 * np.sin(t))), int(round(col + 5 * np.cos(t)))] for t in a]
+    assert sum(is_orange(p) for p in inside) <= 2, inside  # a ring around the knot, not a disc or a blot
 
     box = data["textbox"]
     said = [t for t, _ in box["lines"]]
