@@ -20,8 +20,50 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, turned into an exception so that temporary files are cleaned up on the way out."""
 
 
-def on_sigterm(signum, frame):
-    raise Terminated()
+def on_interrupt(signum, frame):
+    """SIGTERM raises Terminated and SIGINT KeyboardInterrupt, so that the way out cleans up; but where Python
+    would lose that exception or be left stuck by it, the signal is sent again and acted on a few lines later."""
+    if _no_place_to_raise(frame):
+        _again_soon(signum)
+        return
+    raise Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
+
+
+def _again_soon(signum):
+    """The signal again in a few ms, from a thread: sent from the handler itself, it would be handled at once,
+    inside the handler, for ever."""
+    import threading
+
+    again = threading.Timer(0.002, os.kill, (os.getpid(), signum))
+    again.daemon = True  # the process may end first: nothing to wait for
+    again.start()
+
+
+def _no_place_to_raise(frame):
+    """Inside a finalizer (`__del__`, run by the garbage collector at any line): Python prints "Exception ignored"
+    and the command runs on as if no signal came. Inside importlib's own code: raised between its lock's acquire
+    and its `with`, the import lock stays held, and the next import of another thread (the live child's
+    starter) waits for ever."""
+    if frame is not None and frame.f_code.co_filename.startswith("<frozen importlib"):
+        return True
+    while frame is not None:
+        if frame.f_code.co_name == "__del__":
+            return True
+        frame = frame.f_back
+    return False
+
+
+def interrupt_of(exc):
+    """The Ctrl-C or SIGTERM behind `exc`: itself, or the one that a native module turned into another error on
+    its way out (pybind11 makes an exception inside a module's init `ImportError('initialization failed')` from
+    it; an import's fallback that fails while it is handled has it as context); None when there is none."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return None
 
 
 def die_with_parent(parent, sig=signal.SIGKILL):

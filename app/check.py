@@ -163,7 +163,7 @@ def _folder(task, args, timeout, lang):
     from exercises.checker.sandbox import sandbox_kind
     from exercises.checker.texts import say
 
-    from .args import Terminated
+    from .args import Terminated, interrupt_of
 
     files = sorted(f for f in os.listdir(args.file) if f.endswith(".py") and os.path.isfile(os.path.join(args.file, f)))
     if not files:
@@ -201,8 +201,11 @@ def _folder(task, args, timeout, lang):
                 worst = max(worst, EXIT[result["status"]])
                 mark = say(f"status.{result['status']}", lang)
                 print(f"{name:<28} {mark:<6} {rows[-1][2]:>6}  {rows[-1][3][:90]}", flush=True)
-        except KeyboardInterrupt as exc:
-            code = 143 if isinstance(exc, Terminated) else 130
+        except BaseException as exc:  # an interrupt, also one that a native module wrapped (args.interrupt_of)
+            stop = interrupt_of(exc)
+            if stop is None:
+                raise
+            code = 143 if isinstance(stop, Terminated) else 130
             if rows:
                 _summary(stage, rows)
                 _grades(stage, entries, args.weight_map)

@@ -12,7 +12,7 @@ import warnings
 
 from sim.setup.settings import ConfigError
 
-from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, on_sigterm
+from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, interrupt_of, on_interrupt
 
 
 def build_parser():
@@ -30,7 +30,9 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
-    signal.signal(signal.SIGTERM, on_sigterm)
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(sig) is not signal.SIG_IGN:  # `biyon ... &` from a script: Ctrl-C is not ours
+            signal.signal(sig, on_interrupt)
     if not args.command:
         parser.print_help()
         return EXIT_BAD_INPUT
@@ -85,26 +87,33 @@ def _settle(code):
 
 
 def _run(args):
-    from sim.facade.run import Diverged
-
     try:
         return args.run(args) or 0
-    except ConfigError as exc:
-        print(f"biyon {args.command}: error: {exc}", file=sys.stderr)
+    except BaseException as exc:  # an interrupt first, also where a native module wrapped it in another error
+        stop = interrupt_of(exc)
+        if stop is None:
+            return _failed(args.command, exc)
+        print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
+        return 143 if isinstance(stop, Terminated) else EXIT_INTERRUPTED
+
+
+def _failed(command, exc):
+    """The exit code and one line for an error a user can act on; any other is raised again (a bug's traceback)."""
+    run = sys.modules.get("sim.facade.run")  # where a divergence comes from, once imported (it imports Taichi)
+    if isinstance(exc, ConfigError):
+        print(f"biyon {command}: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except Diverged as exc:
-        print(f"biyon {args.command}: {exc}; nothing written", file=sys.stderr)
+    if run is not None and isinstance(exc, run.Diverged):
+        print(f"biyon {command}: {exc}; nothing written", file=sys.stderr)
         return EXIT_DIVERGED
-    except BrokenPipeError:  # `biyon check DIR | head`: the reader left; say nothing more
+    if isinstance(exc, BrokenPipeError):  # `biyon check DIR | head`: the reader left; say nothing more
         with contextlib.suppress(OSError):
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
-    except OSError as exc:  # the disk filled, a folder vanished mid-run: still one line, and nothing partial
-        print(f"biyon {args.command}: error: {_cannot_write(exc)}; nothing written", file=sys.stderr)
+    if isinstance(exc, OSError):  # the disk filled, a folder vanished mid-run: still one line, and nothing partial
+        print(f"biyon {command}: error: {_cannot_write(exc)}; nothing written", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except KeyboardInterrupt as exc:
-        print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
-        return 143 if isinstance(exc, Terminated) else EXIT_INTERRUPTED
+    raise exc
 
 
 def _cannot_write(exc):

@@ -54,9 +54,10 @@ def fill(mount, leave=0):
             pass  # the disk is full
 
 
-def command(tmp, *args, temp=None, tag=None):
-    """Start `biyon ARGS` in `tmp` with TMPDIR=`temp` and this test's tag; returns the Popen."""
-    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0", PYTHONPATH=ROOT)
+def command(tmp, *args, temp=None, tag=None, site=None):
+    """Start `biyon ARGS` in `tmp` with TMPDIR=`temp` and this test's tag (and `site`, a folder whose
+    sitecustomize.py runs first); returns the Popen."""
+    env = dict(os.environ, ENABLE_TAICHI_HEADER_PRINT="0", PYTHONPATH=os.pathsep.join(filter(None, [site, ROOT])))
     if temp:
         env["TMPDIR"] = str(temp)
     if tag:
@@ -340,11 +341,11 @@ def test_an_interrupt_at_a_random_moment_leaves_nothing_in_tmpdir_and_no_process
 FIRST_FRAME_CHILD = """
 import os, signal
 import numpy.lib
-from app.args import on_sigterm
+from app.args import on_interrupt
 from app.draw.gui import frame_rgb, open_window
 from sim import runtime
 runtime.init("cpu", "f64")
-signal.signal(signal.SIGTERM, on_sigterm)  # biyon's own: SIGTERM raises, and the way out cleans up
+signal.signal(signal.SIGTERM, on_interrupt)  # biyon's own: SIGTERM raises, and the way out cleans up
 try:
     window = open_window("first frame", (64, 64), show=False)
 except RuntimeError as exc:
@@ -378,6 +379,105 @@ def test_a_sigterm_while_the_first_frame_is_read_exits_143_not_abort(tmp_path):
     if "no-vulkan" in run.stdout:
         pytest.skip(f"no Vulkan for GGUI here: {run.stdout.strip()}")
     assert run.returncode == 143 and "interrupted" in run.stdout, (run.returncode, run.stdout, run.stderr[-2000:])
+
+
+# sitecustomize.py for the tests below: __WHEN__ runs as Taichi's import reaches the module __AT__
+AT_AN_IMPORT = """
+import os, signal, sys
+
+
+class At:
+    def find_spec(self, name, path=None, target=None):
+        if name == __AT__:
+            sys.meta_path.remove(self)
+            when()
+
+
+def when():
+    __WHEN__
+
+
+sys.meta_path.insert(0, At())
+"""
+
+# pybind11's module init (PYBIND11_CATCH_INIT_EXCEPTIONS), as taichi_python's met a SIGTERM in it: the handler's
+# exception, raised in Python code that the init called, comes out as ImportError("initialization failed") from it
+IN_A_NATIVE_INIT = """try:
+        os.kill(os.getpid(), signal.SIGTERM)  # handled at the next line of Python: in the init
+        sum(range(10))
+    except BaseException as exc:
+        raise ImportError("initialization failed") from exc"""
+
+# the garbage collector runs a finalizer at any line; Python prints an exception raised in it and runs on
+IN_A_FINALIZER = """class Finalized:
+        def __del__(self):
+            os.kill(os.getpid(), signal.SIGTERM)  # handled at the next line of Python: in __del__
+            sum(range(10))
+
+    Finalized()"""
+
+
+HIDDEN = {"wrapped by a native module's init": ("taichi._lib.core.taichi_python", IN_A_NATIVE_INIT),
+          "inside a finalizer": ("taichi._lib", IN_A_FINALIZER)}  # fmt: skip
+
+
+@pytest.mark.parametrize("at,when", list(HIDDEN.values()), ids=list(HIDDEN))
+def test_a_sigterm_that_python_would_hide_still_exits_143(tmp_path, at, when):
+    """A SIGTERM handled where the exception it raises is not the one that arrives at the command: a native
+    module's init wraps it (the random-moment run of `render --solution` met one: exit 1 and a traceback), a
+    finalizer swallows it (exit 0: the kill lost). Either way: exit 143, one line, nothing left behind."""
+    site = tmp_path / "site"
+    site.mkdir()
+    (site / "sitecustomize.py").write_text(AT_AN_IMPORT.replace("__AT__", repr(at)).replace("__WHEN__", when))
+    temp, out = tmp_path / "tmp", tmp_path / "out"
+    temp.mkdir()
+    args = ["render", "--task", "4", "--solution", SOLUTION, "--frames", "120", "--out", str(out)]
+    proc = command(tmp_path, *args, temp=temp, site=str(site))
+    _, err = proc.communicate(timeout=240)
+    assert proc.returncode == 143, err[-3000:]
+    assert "Traceback" not in err and "Exception ignored" not in err, err[-3000:]
+    assert "interrupted" in err and os.listdir(temp) == [] and not out.exists(), (err, os.listdir(temp))
+
+
+def test_a_signal_in_importlibs_own_code_is_acted_on_after_it():
+    """Raised between importlib's acquire of the import lock and its `with`, the handler's exception leaves the
+    lock held, and the next import of any other thread waits for ever (a random-moment SIGTERM left `render
+    --solution` joining its live child's starter, stuck in find_spec). There the handler sends the signal again,
+    to be acted on past importlib's code; in the command's own code it raises."""
+    import importlib.machinery
+
+    from app.args import Terminated, on_interrupt
+
+    frames = []
+
+    class Look:
+        def find_spec(self, name, path=None, target=None):
+            frames.append(sys._getframe(1))  # importlib's _find_spec, the import lock held
+
+    sys.meta_path.insert(0, Look())
+    try:
+        importlib.machinery.PathFinder.invalidate_caches()
+        with contextlib.suppress(ImportError):
+            __import__("biyon_no_such_module")
+    finally:
+        sys.meta_path[:] = [f for f in sys.meta_path if not isinstance(f, Look)]
+    assert frames and frames[0].f_code.co_filename.startswith("<frozen importlib"), frames
+    sent = []
+    old = signal.signal(signal.SIGTERM, lambda num, frame: sent.append(num))
+    try:
+        try:
+            on_interrupt(signal.SIGTERM, frames[0])  # does not raise: sends it again
+        except KeyboardInterrupt:
+            pytest.fail("raised inside importlib's code")  # a failure, not the end of the whole run
+        for _ in range(100):  # the re-sent signal is taken by this process's handler at a line of Python
+            if sent:
+                break
+            time.sleep(0.01)
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    assert sent == [signal.SIGTERM]
+    with pytest.raises(Terminated):
+        on_interrupt(signal.SIGTERM, sys._getframe())
 
 
 @pytest.mark.slow
