@@ -20,13 +20,32 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, turned into an exception so that temporary files are cleaned up on the way out."""
 
 
+def catch_interrupts():
+    """Ctrl-C and SIGTERM become exceptions that the way out acts on (130, 143), and none of them is lost."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        if signal.getsignal(sig) is not signal.SIG_IGN:  # `biyon ... &` from a script: Ctrl-C is not ours
+            signal.signal(sig, on_interrupt)
+    sys.unraisablehook = on_unraisable
+
+
 def on_interrupt(signum, frame):
-    """SIGTERM raises Terminated and SIGINT KeyboardInterrupt, so that the way out cleans up; but where Python
-    would lose that exception or be left stuck by it, the signal is sent again and acted on a few lines later."""
-    if _no_place_to_raise(frame):
+    """SIGTERM raises Terminated and SIGINT KeyboardInterrupt, so that the way out cleans up. Inside importlib's
+    own code it does not: raised between its lock's acquire and its `with`, the import lock would stay held, and
+    the next import of another thread (the live child's starter) would wait for ever. There the signal comes
+    again a few ms later."""
+    if frame is not None and frame.f_code.co_filename.startswith("<frozen importlib"):
         _again_soon(signum)
         return
     raise Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
+
+
+def on_unraisable(unraisable):
+    """sys.unraisablehook: an interrupt raised where Python can only print it and run on (a finalizer, a weakref
+    callback, both run at any line by the garbage collector) comes again a few ms later, not lost."""
+    if isinstance(unraisable.exc_value, KeyboardInterrupt):
+        _again_soon(signal.SIGTERM if isinstance(unraisable.exc_value, Terminated) else signal.SIGINT)
+        return
+    sys.__unraisablehook__(unraisable)  # Python's own: it prints what it ignored
 
 
 def _again_soon(signum):
@@ -37,20 +56,6 @@ def _again_soon(signum):
     again = threading.Timer(0.002, os.kill, (os.getpid(), signum))
     again.daemon = True  # the process may end first: nothing to wait for
     again.start()
-
-
-def _no_place_to_raise(frame):
-    """Inside a finalizer (`__del__`, run by the garbage collector at any line): Python prints "Exception ignored"
-    and the command runs on as if no signal came. Inside importlib's own code: raised between its lock's acquire
-    and its `with`, the import lock stays held, and the next import of another thread (the live child's
-    starter) waits for ever."""
-    if frame is not None and frame.f_code.co_filename.startswith("<frozen importlib"):
-        return True
-    while frame is not None:
-        if frame.f_code.co_name == "__del__":
-            return True
-        frame = frame.f_back
-    return False
 
 
 def interrupt_of(exc):

@@ -12,7 +12,7 @@ import warnings
 
 from sim.setup.settings import ConfigError
 
-from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, interrupt_of, on_interrupt
+from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, catch_interrupts, interrupt_of
 
 
 def build_parser():
@@ -30,9 +30,7 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        if signal.getsignal(sig) is not signal.SIG_IGN:  # `biyon ... &` from a script: Ctrl-C is not ours
-            signal.signal(sig, on_interrupt)
+    catch_interrupts()
     if not args.command:
         parser.print_help()
         return EXIT_BAD_INPUT

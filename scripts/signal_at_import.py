@@ -1,6 +1,6 @@
 """SIGTERM at a random moment inside one module's import (docs/files.md): `biyon render --task 4 --solution`,
-a sitecustomize.py that arms a timer when the import of MODULE starts (uniform in 0..WITHIN s) and sends the
-process SIGTERM when it fires, N runs; the exit codes counted, a run alive after 30 s counted as a hang (and
+a sitecustomize.py that starts a timer thread when the import of MODULE starts (uniform in 0..WITHIN s), which
+sends the process SIGTERM, N runs; the exit codes counted, a run alive after 30 s counted as a hang (and
 killed with its children).
 
     .venv/bin/python scripts/signal_at_import.py [--at taichi._lib.core.taichi_python] [--within 0.04] [--runs 40]
@@ -20,16 +20,18 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOLUTION = os.path.join(ROOT, "exercises", "solutions", "task4.py")
 
+# the kill comes from a thread, as from outside: the handler then runs in the code the main thread is in
 ARM = """
-import os, random, signal, sys
+import os, random, signal, sys, threading
 
 
 class Arm:
     def find_spec(self, name, path=None, target=None):
         if name == {at!r}:
             sys.meta_path.remove(self)
-            signal.signal(signal.SIGALRM, lambda *a: os.kill(os.getpid(), signal.SIGTERM))
-            signal.setitimer(signal.ITIMER_REAL, random.uniform(1e-6, {within!r}))
+            kill = threading.Timer(random.uniform(0.0, {within!r}), os.kill, (os.getpid(), signal.SIGTERM))
+            kill.daemon = True
+            kill.start()
 
 
 sys.meta_path.insert(0, Arm())

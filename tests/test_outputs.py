@@ -417,15 +417,31 @@ IN_A_FINALIZER = """class Finalized:
     Finalized()"""
 
 
+# a weakref's callback is the same (importlib's own module locks have one: a run by hand lost its kill there)
+IN_A_WEAKREF_CALLBACK = """import weakref
+
+    class Watched:
+        pass
+
+    def callback(ref):
+        os.kill(os.getpid(), signal.SIGTERM)  # handled at the next line of Python: in the callback
+        sum(range(10))
+
+    watched = Watched()
+    ref = weakref.ref(watched, callback)
+    del watched"""
+
 HIDDEN = {"wrapped by a native module's init": ("taichi._lib.core.taichi_python", IN_A_NATIVE_INIT),
-          "inside a finalizer": ("taichi._lib", IN_A_FINALIZER)}  # fmt: skip
+          "inside a finalizer": ("taichi._lib", IN_A_FINALIZER),
+          "inside a weakref callback": ("taichi._lib", IN_A_WEAKREF_CALLBACK)}  # fmt: skip
 
 
 @pytest.mark.parametrize("at,when", list(HIDDEN.values()), ids=list(HIDDEN))
 def test_a_sigterm_that_python_would_hide_still_exits_143(tmp_path, at, when):
     """A SIGTERM handled where the exception it raises is not the one that arrives at the command: a native
     module's init wraps it (the random-moment run of `render --solution` met one: exit 1 and a traceback), a
-    finalizer swallows it (exit 0: the kill lost). Either way: exit 143, one line, nothing left behind."""
+    finalizer or a weakref callback can only print it (exit 0: the kill lost). Each way: exit 143, one line,
+    nothing left behind."""
     site = tmp_path / "site"
     site.mkdir()
     (site / "sitecustomize.py").write_text(AT_AN_IMPORT.replace("__AT__", repr(at)).replace("__WHEN__", when))
