@@ -13,11 +13,17 @@ from sim.setup.settings import INTEGRATORS, ConfigError
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
 # 1 and 4 are `check`'s: a check failed, a file could not be run (exercises/checker/results.py EXIT)
-EXIT_INTERRUPTED = 130  # Ctrl-C; a kill (SIGTERM) exits 143
+# an interrupt exits 128 + its signal (signal_of): 130 Ctrl-C, 143 a kill (SIGTERM)
 
 
 class Terminated(KeyboardInterrupt):
     """SIGTERM, turned into an exception so that temporary files are cleaned up on the way out."""
+
+
+def signal_of(interrupt):
+    """The signal behind an interrupt: SIGTERM for Terminated, SIGINT for any other KeyboardInterrupt. A command
+    that it ends exits 128 + it (143, 130)."""
+    return signal.SIGTERM if isinstance(interrupt, Terminated) else signal.SIGINT
 
 
 def catch_interrupts():
@@ -43,7 +49,7 @@ def on_unraisable(unraisable):
     """sys.unraisablehook: an interrupt raised where Python can only print it and run on (a finalizer, a weakref
     callback, both run at any line by the garbage collector) comes again a few ms later, not lost."""
     if isinstance(unraisable.exc_value, KeyboardInterrupt):
-        _again_soon(signal.SIGTERM if isinstance(unraisable.exc_value, Terminated) else signal.SIGINT)
+        _again_soon(signal_of(unraisable.exc_value))
         return
     sys.__unraisablehook__(unraisable)  # Python's own: it prints what it ignored
 

@@ -163,7 +163,7 @@ def _folder(task, args, timeout, lang):
     from exercises.checker.sandbox import sandbox_kind
     from exercises.checker.texts import say
 
-    from .args import Terminated, interrupt_of
+    from .args import interrupt_of, signal_of
 
     files = sorted(f for f in os.listdir(args.file) if f.endswith(".py") and os.path.isfile(os.path.join(args.file, f)))
     if not files:
@@ -205,7 +205,7 @@ def _folder(task, args, timeout, lang):
             stop = interrupt_of(exc)
             if stop is None:
                 raise
-            code = 143 if isinstance(stop, Terminated) else 130
+            code = 128 + signal_of(stop)
             if rows:
                 _summary(stage, rows)
                 _grades(stage, entries, args.weight_map)

@@ -12,7 +12,7 @@ import warnings
 
 from sim.setup.settings import ConfigError
 
-from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, EXIT_INTERRUPTED, Parser, Terminated, catch_interrupts, interrupt_of
+from .args import EXIT_BAD_INPUT, EXIT_DIVERGED, Parser, catch_interrupts, interrupt_of, signal_of
 
 
 def build_parser():
@@ -55,7 +55,7 @@ def entry():
         signal.signal(signal.SIGINT, _late)
         signal.signal(signal.SIGTERM, _late)
     except KeyboardInterrupt as exc:  # main acts on interrupts during the work; this one came after it
-        _late(signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT, None)
+        _late(signal_of(exc), None)
     _settle(code)
 
 
@@ -64,7 +64,7 @@ def _late(signum, frame):
     from .files import temp
 
     temp.end_temp()
-    os._exit(143 if signum == signal.SIGTERM else EXIT_INTERRUPTED)
+    os._exit(128 + signum)
 
 
 def _settle(code):
@@ -92,7 +92,7 @@ def _run(args):
         if stop is None:
             return _failed(args.command, exc)
         print(f"biyon {args.command}: interrupted; nothing partial written", file=sys.stderr)
-        return 143 if isinstance(stop, Terminated) else EXIT_INTERRUPTED
+        return 128 + signal_of(stop)
 
 
 def _failed(command, exc):

@@ -460,8 +460,6 @@ def test_a_signal_in_importlibs_own_code_is_acted_on_after_it():
     lock held, and the next import of any other thread waits for ever (a random-moment SIGTERM left `render
     --solution` joining its live child's starter, stuck in find_spec). There the handler sends the signal again,
     to be acted on past importlib's code; in the command's own code it raises."""
-    import importlib.machinery
-
     from app.args import Terminated, on_interrupt
 
     frames = []
@@ -472,7 +470,6 @@ def test_a_signal_in_importlibs_own_code_is_acted_on_after_it():
 
     sys.meta_path.insert(0, Look())
     try:
-        importlib.machinery.PathFinder.invalidate_caches()
         with contextlib.suppress(ImportError):
             __import__("biyon_no_such_module")
     finally:
