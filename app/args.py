@@ -39,6 +39,8 @@ def on_interrupt(signum, frame):
     own code it does not: raised between its lock's acquire and its `with`, the import lock would stay held, and
     the next import of another thread (the live child's starter) would wait for ever. There the signal comes
     again a few ms later."""
+    if frame is not None and frame.f_code is _alarm.__code__:
+        frame = frame.f_back  # sent again by _again_soon's alarm: the line that the alarm came at
     if frame is not None and frame.f_code.co_filename.startswith("<frozen importlib"):
         _again_soon(signum)
         return
@@ -55,13 +57,19 @@ def on_unraisable(unraisable):
 
 
 def _again_soon(signum):
-    """The signal again in a few ms, from a thread: sent from the handler itself, it would be handled at once,
-    inside the handler, for ever."""
-    import threading
+    """The signal again in a few ms, by a one-shot SIGALRM whose handler sends it: sent from the handler itself, it
+    would be handled at once, inside the handler, for ever; a thread started here could wait for ever on a lock
+    of `threading` that the interrupted line holds."""
+    _AGAIN[:] = [signum]
+    signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, 0.002)
 
-    again = threading.Timer(0.002, os.kill, (os.getpid(), signum))
-    again.daemon = True  # the process may end first: nothing to wait for
-    again.start()
+
+_AGAIN = [signal.SIGTERM]  # the signal that _again_soon keeps for its alarm
+
+
+def _alarm(signum, frame):
+    os.kill(os.getpid(), _AGAIN[0])
 
 
 def interrupt_of(exc):
